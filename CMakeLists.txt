@@ -1,0 +1,37 @@
+# MotionPyramid: batched humanoid physics, nn, RL and the motion pyramid.
+cmake_minimum_required(VERSION 3.25)
+project(MotionPyramid LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MPYR_NATIVE "Compile for this machine's instruction set (-march=native)" ON)
+option(MPYR_WERROR "Treat warnings as errors" OFF)
+option(MPYR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+include(cmake/MpyrCompileOptions.cmake)
+
+find_package(OpenMP REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+
+enable_testing()
+include(CTest)
+
+# Layers, lowest first. A layer only links the layers listed before it.
+foreach(layer engine nn humanoid rl pyramid apps)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+    add_subdirectory(${layer})
+  endif()
+endforeach()
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,56 @@
+// mpyr: the MotionPyramid command-line program. Sub-commands live in apps/commands/, one per file.
+#include <algorithm>
+#include <exception>
+#include <iostream>
+#include <sstream>
+
+#include "apps/cli.hpp"
+
+namespace {
+
+void print_help(std::ostream& out) {
+  auto commands = mpyr::cli::registry();
+  std::sort(commands.begin(), commands.end(),
+            [](const auto& a, const auto& b) { return a.name < b.name; });
+  out << "usage: mpyr <command> [options]\n\ncommands:\n";
+  for (const auto& c : commands) out << "  " << c.name << " " << c.usage << "\n      " << c.summary << "\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> words(argv + 1, argv + argc);
+  if (words.empty() || words[0] == "--help" || words[0] == "-h" || words[0] == "help") {
+    print_help(words.empty() ? std::cerr : std::cout);
+    return words.empty() ? 2 : 0;
+  }
+  // The longest registered name that prefixes the words wins ("bench physics" before "bench").
+  const mpyr::cli::Command* chosen = nullptr;
+  size_t chosen_words = 0;
+  for (const auto& c : mpyr::cli::registry()) {
+    std::istringstream name(c.name);
+    std::string part;
+    size_t n = 0;
+    bool match = true;
+    while (name >> part) {
+      if (n >= words.size() || words[n] != part) { match = false; break; }
+      ++n;
+    }
+    if (match && n > chosen_words) { chosen = &c; chosen_words = n; }
+  }
+  if (!chosen) {
+    std::cerr << "mpyr: unknown command '" << words[0] << "'\n\n";
+    print_help(std::cerr);
+    return 2;
+  }
+  try {
+    mpyr::cli::Args args(chosen->name, std::vector<std::string>(words.begin() + chosen_words, words.end()));
+    return chosen->run(args);
+  } catch (const mpyr::cli::UsageError& e) {
+    std::cerr << "mpyr " << e.what() << "\nusage: mpyr " << chosen->name << " " << chosen->usage << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "mpyr " << chosen->name << ": error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs every system dependency of MotionPyramid from Debian packages.
+# Idempotent: does nothing when all packages are present. Run as root (or with sudo).
+set -euo pipefail
+
+PACKAGES=(
+  build-essential cmake ninja-build git pkg-config
+  libeigen3-dev libccd-dev libfcl-dev libtinyxml2-dev libmujoco-dev
+  libbenchmark-dev libgtest-dev libgmock-dev
+  libpng-dev zlib1g-dev libzip-dev
+  libopenblas-dev
+)
+
+missing=()
+for package in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$package")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+echo "setup: installing ${missing[*]}" >&2
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -q
+$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
