@@ -7,7 +7,14 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+// GCC 12 reports false "uninitialized" warnings inside its own AVX-512 intrinsics (the
+// _mm512_undefined_* idiom) once they are inlined; the state below applies to those header lines.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <immintrin.h>
 #include <experimental/simd>
+#pragma GCC diagnostic pop
 
 namespace mpyr::engine {
 

@@ -1,0 +1,23 @@
+// TreeLayout: index tables derived once from a Model for the tree-sparse mass matrix.
+// Row i of the sparse matrix holds the entries (i, i), (i, parent(i)), (i, parent(parent(i))), ...
+// so the row of an ancestor a of i is a suffix of row i: factorisation updates are contiguous.
+#pragma once
+
+#include <vector>
+
+#include "engine/model.hpp"
+
+namespace mpyr::engine {
+
+struct TreeLayout {
+  int nv = 0;
+  std::vector<int> row_start;   // nv + 1 entries into the sparse storage
+  std::vector<int> row_length;  // = dof depth
+  std::vector<int> row_dofs;    // for each stored entry, its column dof
+  std::vector<int> body_root;   // per body: the child of the world that heads its tree (0 for the world)
+  int nnz() const { return row_start.empty() ? 0 : row_start.back(); }
+
+  static TreeLayout build(const Model& model);
+};
+
+}  // namespace mpyr::engine
