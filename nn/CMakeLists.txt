@@ -1,0 +1,38 @@
+# nn/: tensors, layers, MLP, losses, distributions, Adam, normaliser, checkpoints, fused level pass.
+# GEMM backends are optional Debian packages; each one found is compiled in so benchmarks can
+# compare them, and MPYR_NN_GEMM names the one nn::gemm uses (see docs/nn.md for the measurement).
+set(MPYR_NN_GEMM "onednn" CACHE STRING "GEMM backend of nn::gemm (eigen, openblas, blis, onednn)")
+
+add_library(mpyr_nn
+  activation.cpp gemm.cpp gemm_eigen.cpp linear.cpp mlp.cpp
+)
+target_link_libraries(mpyr_nn PUBLIC mpyr_options OpenMP::OpenMP_CXX PRIVATE Eigen3::Eigen)
+target_compile_definitions(mpyr_nn PRIVATE MPYR_NN_DEFAULT_GEMM="${MPYR_NN_GEMM}")
+
+# OpenBLAS is linked before BLIS: both export cblas_sgemm, and the first one loaded wins.
+find_library(MPYR_OPENBLAS_LIBRARY NAMES openblas)
+find_path(MPYR_OPENBLAS_INCLUDE NAMES cblas-openblas.h)
+if(MPYR_OPENBLAS_LIBRARY AND MPYR_OPENBLAS_INCLUDE)
+  target_sources(mpyr_nn PRIVATE gemm_openblas.cpp)
+  target_link_libraries(mpyr_nn PRIVATE ${MPYR_OPENBLAS_LIBRARY})
+  target_compile_definitions(mpyr_nn PUBLIC MPYR_NN_HAVE_OPENBLAS)
+endif()
+find_library(MPYR_BLIS_LIBRARY NAMES blis)
+find_path(MPYR_BLIS_INCLUDE NAMES blis.h)
+if(MPYR_BLIS_LIBRARY AND MPYR_BLIS_INCLUDE)
+  target_sources(mpyr_nn PRIVATE gemm_blis.cpp)
+  target_link_libraries(mpyr_nn PRIVATE ${MPYR_BLIS_LIBRARY})
+  target_compile_definitions(mpyr_nn PUBLIC MPYR_NN_HAVE_BLIS)
+endif()
+# Not find_package(dnnl): Debian's dnnl-config requires OpenCL headers that the CPU path never uses.
+find_library(MPYR_DNNL_LIBRARY NAMES dnnl)
+find_path(MPYR_DNNL_INCLUDE NAMES oneapi/dnnl/dnnl.h)
+if(MPYR_DNNL_LIBRARY AND MPYR_DNNL_INCLUDE)
+  target_sources(mpyr_nn PRIVATE gemm_onednn.cpp)
+  target_link_libraries(mpyr_nn PRIVATE ${MPYR_DNNL_LIBRARY})
+  target_compile_definitions(mpyr_nn PUBLIC MPYR_NN_HAVE_ONEDNN)
+endif()
+
+# GCC 12 reports a false maybe-uninitialized inside its own AVX-512 intrinsics when inlining
+# Eigen's packet code; the warning is about the compiler's header, not our code.
+set_source_files_properties(gemm_eigen.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)

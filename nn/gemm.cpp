@@ -1,0 +1,98 @@
+// Dispatch of nn::gemm to the selected backend, and the thread count every backend follows.
+#include "nn/gemm.hpp"
+
+#include <omp.h>
+
+#include <array>
+#include <atomic>
+#include <initializer_list>
+
+#include "nn/gemm_internal.hpp"
+
+#ifndef MPYR_NN_DEFAULT_GEMM
+#define MPYR_NN_DEFAULT_GEMM "onednn"
+#endif
+
+namespace mpyr::nn {
+namespace {
+
+constexpr std::array kBackends{
+    GemmBackend{"eigen", detail::eigen_sgemm},
+#ifdef MPYR_NN_HAVE_OPENBLAS
+    GemmBackend{"openblas", detail::openblas_sgemm},
+#endif
+#ifdef MPYR_NN_HAVE_BLIS
+    GemmBackend{"blis", detail::blis_sgemm},
+#endif
+#ifdef MPYR_NN_HAVE_ONEDNN
+    GemmBackend{"onednn", detail::onednn_sgemm},
+#endif
+};
+
+const GemmBackend* find_backend(std::string_view name) {
+  for (const GemmBackend& backend : kBackends) {
+    if (backend.name == name) return &backend;
+  }
+  return nullptr;
+}
+
+// The configured backend, else the next fastest one this build has (order of docs/nn.md).
+const GemmBackend* default_backend() {
+  for (std::string_view name : {std::string_view(MPYR_NN_DEFAULT_GEMM), std::string_view("onednn"),
+                                std::string_view("openblas")}) {
+    if (const GemmBackend* backend = find_backend(name)) return backend;
+  }
+  return &kBackends[0];
+}
+
+std::atomic<const GemmBackend*> active_backend{default_backend()};
+std::atomic<int> thread_count{1};
+
+// Runs once at load so a program that never calls set_num_threads still gets one predictable
+// count everywhere (OpenBLAS and BLIS otherwise pick their own from the core count).
+const bool threads_initialised = [] {
+  set_num_threads(1);
+  return true;
+}();
+
+}  // namespace
+
+void gemm(Trans trans_a, Trans trans_b, int m, int n, int k, float alpha, const float* a, int lda,
+          const float* b, int ldb, float beta, float* c, int ldc) {
+  active_backend.load(std::memory_order_relaxed)
+      ->sgemm(trans_a, trans_b, m, n, k, alpha, a, lda, b, ldb, beta, c, ldc);
+}
+
+void gemm(Trans trans_a, Trans trans_b, int m, int n, int k, double alpha, const double* a,
+          int lda, const double* b, int ldb, double beta, double* c, int ldc) {
+  detail::eigen_dgemm(trans_a, trans_b, m, n, k, alpha, a, lda, b, ldb, beta, c, ldc);
+}
+
+std::span<const GemmBackend> gemm_backends() { return kBackends; }
+
+const GemmBackend& gemm_backend() { return *active_backend.load(); }
+
+bool set_gemm_backend(std::string_view name) {
+  const GemmBackend* backend = find_backend(name);
+  if (backend == nullptr) return false;
+  active_backend.store(backend);
+  return true;
+}
+
+void set_num_threads(int threads) {
+  if (threads < 1) threads = 1;
+  (void)threads_initialised;
+  thread_count.store(threads);
+  omp_set_num_threads(threads);
+  detail::eigen_set_threads(threads);
+#ifdef MPYR_NN_HAVE_OPENBLAS
+  detail::openblas_set_threads(threads);
+#endif
+#ifdef MPYR_NN_HAVE_BLIS
+  detail::blis_set_threads(threads);
+#endif
+}
+
+int num_threads() { return thread_count.load(); }
+
+}  // namespace mpyr::nn

@@ -1,0 +1,61 @@
+// Linear layer kernels: one GEMM each for forward, dW and dx, plus one fused element-wise pass.
+// Row loops split over OpenMP threads; the bias gradient splits over columns so each column
+// sums its rows in the same order for any thread count (bit-identical results).
+#include "nn/linear.hpp"
+
+
+#include <algorithm>
+
+#include "nn/gemm.hpp"
+
+namespace mpyr::nn {
+
+template <class T>
+void linear_forward(const T* x, const T* weight, const T* bias, int batch, int in, int out,
+                    Activation activation, T* pre, T* post) {
+  gemm(Trans::No, Trans::No, batch, out, in, T(1), x, in, weight, out, T(0), pre, out);
+  const int64_t work = static_cast<int64_t>(batch) * out;
+#pragma omp parallel for schedule(static) if (work > 32768)
+  for (int row = 0; row < batch; ++row) {
+    T* pre_row = pre + static_cast<int64_t>(row) * out;
+    for (int col = 0; col < out; ++col) pre_row[col] += bias[col];
+    activation_forward(activation, pre_row, post + static_cast<int64_t>(row) * out, out);
+  }
+}
+
+template <class T>
+void linear_backward(const T* x, const T* weight, const T* pre, const T* post, int batch, int in,
+                     int out, Activation activation, T* d_post, T* d_weight, T* d_bias, T* d_x) {
+  const int64_t work = static_cast<int64_t>(batch) * out;
+  // Blocks of 16 columns keep each thread's slice of a row on whole cache lines.
+  const int blocks = (out + 15) / 16;
+#pragma omp parallel for schedule(static) if (work > 32768)
+  for (int block = 0; block < blocks; ++block) {
+    const int col_begin = block * 16;
+    const int col_end = std::min(out, col_begin + 16);
+    const int width = col_end - col_begin;
+    T sums[16] = {};
+    for (int row = 0; row < batch; ++row) {
+      const int64_t offset = static_cast<int64_t>(row) * out + col_begin;
+      activation_backward(activation, pre + offset, post + offset, d_post + offset,
+                          d_post + offset, width);
+      for (int c = 0; c < width; ++c) sums[c] += d_post[offset + c];
+    }
+    for (int c = 0; c < width; ++c) d_bias[col_begin + c] += sums[c];
+  }
+  gemm(Trans::Yes, Trans::No, in, out, batch, T(1), x, in, d_post, out, T(1), d_weight, out);
+  if (d_x != nullptr)
+    gemm(Trans::No, Trans::Yes, batch, in, out, T(1), d_post, out, weight, out, T(0), d_x, in);
+}
+
+template void linear_forward<float>(const float*, const float*, const float*, int, int, int,
+                                    Activation, float*, float*);
+template void linear_forward<double>(const double*, const double*, const double*, int, int, int,
+                                     Activation, double*, double*);
+template void linear_backward<float>(const float*, const float*, const float*, const float*, int,
+                                     int, int, Activation, float*, float*, float*, float*);
+template void linear_backward<double>(const double*, const double*, const double*,
+                                      const double*, int, int, int, Activation, double*, double*,
+                                      double*, double*);
+
+}  // namespace mpyr::nn

@@ -1,0 +1,89 @@
+// Every compiled GEMM backend against a naive double triple loop, over all transpose cases,
+// padded leading dimensions and beta values.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "nn/gemm.hpp"
+#include "nn/random.hpp"
+
+namespace mpyr::nn {
+namespace {
+
+struct Case {
+  Trans ta, tb;
+  int m, n, k;
+  float alpha, beta;
+};
+
+double stored(const std::vector<float>& values, Trans trans, int ld, int row, int col) {
+  return trans == Trans::Yes ? values[static_cast<size_t>(col * ld + row)]
+                             : values[static_cast<size_t>(row * ld + col)];
+}
+
+void check_backend(const GemmBackend& backend, const Case& c) {
+  Random random(7);
+  // Leading dimensions wider than the stored rows exercise the stride arguments.
+  const int a_rows = c.ta == Trans::Yes ? c.k : c.m, a_cols = c.ta == Trans::Yes ? c.m : c.k;
+  const int b_rows = c.tb == Trans::Yes ? c.n : c.k, b_cols = c.tb == Trans::Yes ? c.k : c.n;
+  const int lda = a_cols + 3, ldb = b_cols + 5, ldc = c.n + 2;
+  std::vector<float> a(static_cast<size_t>(a_rows * lda)), b(static_cast<size_t>(b_rows * ldb)),
+      out(static_cast<size_t>(c.m * ldc));
+  for (float& v : a) v = static_cast<float>(random.uniform(-1, 1));
+  for (float& v : b) v = static_cast<float>(random.uniform(-1, 1));
+  for (float& v : out) v = static_cast<float>(random.uniform(-1, 1));
+  const std::vector<float> initial = out;
+  backend.sgemm(c.ta, c.tb, c.m, c.n, c.k, c.alpha, a.data(), lda, b.data(), ldb, c.beta,
+                out.data(), ldc);
+  for (int i = 0; i < c.m; ++i) {
+    for (int j = 0; j < c.n; ++j) {
+      double expected = 0.0;
+      for (int p = 0; p < c.k; ++p)
+        expected += stored(a, c.ta, lda, i, p) * stored(b, c.tb, ldb, p, j);
+      expected = c.alpha * expected + c.beta * initial[static_cast<size_t>(i * ldc + j)];
+      ASSERT_NEAR(out[static_cast<size_t>(i * ldc + j)], expected, 1e-4 * (1.0 + c.k))
+          << std::string(backend.name) << " at (" << i << "," << j << ")";
+    }
+  }
+}
+
+TEST(Gemm, EveryBackendMatchesNaiveProduct) {
+  const std::vector<Case> cases = {
+      {Trans::No, Trans::No, 17, 33, 29, 1.0f, 0.0f},  {Trans::No, Trans::Yes, 31, 7, 64, 0.5f, 1.0f},
+      {Trans::Yes, Trans::No, 9, 40, 13, 1.0f, 1.0f},  {Trans::Yes, Trans::Yes, 24, 19, 35, 2.0f, 0.5f},
+      {Trans::No, Trans::No, 1, 69, 390, 1.0f, 0.0f},
+  };
+  ASSERT_FALSE(gemm_backends().empty());
+  for (const GemmBackend& backend : gemm_backends())
+    for (const Case& c : cases) check_backend(backend, c);
+}
+
+TEST(Gemm, BetaZeroIgnoresNanInOutput) {
+  for (const GemmBackend& backend : gemm_backends()) {
+    std::vector<float> a(4, 1.0f), b(4, 2.0f), out(4, std::nanf(""));
+    backend.sgemm(Trans::No, Trans::No, 2, 2, 2, 1.0f, a.data(), 2, b.data(), 2, 0.0f, out.data(),
+                  2);
+    for (float v : out) EXPECT_EQ(v, 4.0f) << std::string(backend.name);
+  }
+}
+
+TEST(Gemm, DoubleReferencePath) {
+  const std::vector<double> a = {1, 2, 3, 4, 5, 6};  // 2x3
+  const std::vector<double> b = {1, 0, 0, 1, 1, 1};  // 3x2
+  std::vector<double> out(4, 0.0);
+  gemm(Trans::No, Trans::No, 2, 2, 3, 1.0, a.data(), 3, b.data(), 2, 0.0, out.data(), 2);
+  EXPECT_EQ(out, (std::vector<double>{4, 5, 10, 11}));
+}
+
+TEST(Gemm, BackendSelection) {
+  const std::string original(gemm_backend().name);
+  EXPECT_TRUE(set_gemm_backend("eigen"));
+  EXPECT_EQ(gemm_backend().name, "eigen");
+  EXPECT_FALSE(set_gemm_backend("no-such-backend"));
+  EXPECT_TRUE(set_gemm_backend(original));
+}
+
+}  // namespace
+}  // namespace mpyr::nn
