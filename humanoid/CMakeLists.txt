@@ -1,0 +1,6 @@
+# humanoid/: SMPL humanoid, motion import (BVH, AMASS .npz), motion library, observations, rewards.
+# Knows the engine, never nn/.
+find_package(ZLIB REQUIRED)
+file(GLOB HUMANOID_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(mpyr_humanoid STATIC ${HUMANOID_SOURCES})
+target_link_libraries(mpyr_humanoid PUBLIC mpyr_options Eigen3::Eigen PRIVATE ZLIB::ZLIB)
