@@ -422,8 +422,12 @@ void Reader::read_default(const XMLElement* e, const DefaultClass& parent, bool 
   }
   if (!top_level && classes_.count(name)) fail_attribute(e, "class", "class \"" + name + "\" is defined twice");
   DefaultClass own = parent;
+  std::set<std::string_view> seen;
   for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
     const std::string_view kind = c->Name();
+    if (kind != "default" && !seen.insert(kind).second) {
+      fail(c, "a default class can hold only one <" + std::string(kind) + ">");
+    }
     if (kind == "joint") {
       apply_joint_attributes(c, own.joint);
     } else if (kind == "geom") {

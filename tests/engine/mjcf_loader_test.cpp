@@ -222,7 +222,11 @@ ErrorSummary expect_same_as_mujoco(const std::string& xml,
   const Model ours = load_mjcf_string(xml, "inline.xml");
   const MjModelPtr reference = mujoco_load_string(xml);
   if (!reference) return {};
-  return expect_matches_mujoco(ours, reference.get(), diagonalised_by_mujoco);
+  const ErrorSummary worst = expect_matches_mujoco(ours, reference.get(), diagonalised_by_mujoco);
+  std::cout << "inline model vs MuJoCo, max relative error: mass " << worst.mass << ", com "
+            << worst.com << ", principal inertia " << worst.principal_inertia << ", geoms "
+            << worst.geom << "\n";
+  return worst;
 }
 
 // ---- forward kinematics at qpos0, only what the tests need ----------------------------------
@@ -568,6 +572,16 @@ TEST(MjcfLoader, JointsAndGeomsAreNumberedPerBodyBeforeChildren) {
   EXPECT_EQ(m.geom_name, (std::vector<std::string>{"ga", "gb", "gc"}));
 }
 
+TEST(MjcfLoader, MasslessMovingBodyCarriedByAWeldedChild) {
+  // MuJoCo accepts a jointed body without geoms when a child without joints has mass.
+  const std::string xml = R"(<mujoco><worldbody>
+    <body name="carrier"><joint axis="0 1 0"/>
+      <body name="load" pos="0 0 -1"><geom type="box" size="0.1 0.1 0.1"/></body>
+    </body>
+  </worldbody></mujoco>)";
+  expect_same_as_mujoco(xml);
+}
+
 // ---- errors ---------------------------------------------------------------------------------
 
 // The message must name the file, the line, and every given fragment (element, attribute, value).
@@ -661,6 +675,16 @@ TEST(MjcfLoaderErrors, RulesMuJoCoAlsoEnforces) {
                "<body name=\"x\"><geom size=\"1\"/></body>\n</worldbody>\n</mujoco>",
                4, {"duplicate body name", "line 3"});
   expect_error("<mujoco>\n<actuator>\n<motor joint=\"nope\"/>\n</actuator>\n</mujoco>", 3, {"<motor>", "nope"});
+}
+
+TEST(MjcfLoaderErrors, DefaultsAndClasses) {
+  expect_error("<mujoco>\n<default>\n<geom size=\"1\"/>\n<geom density=\"2\"/>\n</default>\n</mujoco>",
+               4, {"<geom>", "only one"});
+  expect_error("<mujoco>\n<default>\n<default>\n</default>\n</default>\n</mujoco>", 3, {"<default>", "class"});
+  expect_error("<mujoco>\n<default>\n<joint name=\"j\"/>\n</default>\n</mujoco>", 3, {"<joint", "'name'"});
+  expect_error("<mujoco>\n<worldbody>\n<body childclass=\"nope\">\n</body>\n</worldbody>\n</mujoco>",
+               3, {"'childclass'", "nope"});
+  expect_error("<mujoco>\n<default>\n<site/>\n</default>\n</mujoco>", 3, {"<site>"});
 }
 
 // Every rejected model above that is valid MJCF for MuJoCo would be a gap in the subset; those
