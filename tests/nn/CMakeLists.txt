@@ -1,7 +1,12 @@
 # tests/nn: unit tests of the nn library (gradient checks in double, optimiser, checkpoints, ...).
 mpyr_add_test(nn_tests
   SOURCES
+    test_checkpoint.cpp
+    test_distributions.cpp
     test_gemm.cpp
     test_layers.cpp
+    test_losses.cpp
     test_mlp.cpp
+    test_normalizer.cpp
+    test_optim.cpp
   LIBS mpyr_nn)

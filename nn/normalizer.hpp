@@ -1,0 +1,49 @@
+// Running mean / standard deviation of observations, applied as (x - mean) / sqrt(var + eps)
+// clipped to [-clip, clip] (5 by default). Statistics are kept in double and merge exactly like
+// one pass over the union of the data (Chan et al.), so workers can each update and then merge.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "nn/tensor.hpp"
+
+namespace mpyr::nn {
+
+class RunningNormalizer {
+ public:
+  explicit RunningNormalizer(int dim, double epsilon = 1e-5, float clip = 5.0f);
+
+  // Adds a batch [batch, dim]; the batch's own mean and variance are two-pass. Allocates nothing.
+  void update(const float* rows, int batch);
+  void merge(const RunningNormalizer& other);
+  // out may alias in. With no data yet, the identity map (mean 0, variance 1) is used.
+  void normalize(const float* in, float* out, int batch) const;
+
+  int dim() const { return dim_; }
+  double count() const { return count_; }
+  double epsilon() const { return epsilon_; }
+  float clip() const { return clip_; }
+  std::span<const double> mean() const { return mean_; }
+  // Population variance (M2 / count).
+  std::vector<double> variance() const;
+  // For checkpoints: restores count, mean and population variance.
+  void set_state(double count, std::span<const double> mean, std::span<const double> variance);
+
+ private:
+  void refresh_affine();
+
+  int dim_;
+  double epsilon_;
+  float clip_;
+  double count_ = 0.0;
+  std::vector<double> mean_;
+  std::vector<double> m2_;  // sum of squared deviations from mean_
+  std::vector<double> batch_mean_;
+  std::vector<double> batch_m2_;
+  // normalize() computes x * scale + shift in float; refreshed after every change.
+  AlignedVector<float> scale_;
+  AlignedVector<float> shift_;
+};
+
+}  // namespace mpyr::nn
