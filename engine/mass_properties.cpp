@@ -18,14 +18,17 @@ constexpr double kMinMass = 1e-15;
 double geom_volume(GeomType type, const Vec3d& size) {
   constexpr double pi = std::numbers::pi;
   switch (type) {
-    case GeomType::Sphere: return 4.0 * pi * size[0] * size[0] * size[0] / 3.0;
+    case GeomType::Sphere:
+      return 4.0 * pi * size[0] * size[0] * size[0] / 3.0;
     case GeomType::Capsule: {
       const double radius = size[0];
       const double cylinder_height = 2.0 * size[1];
       return pi * (radius * radius * cylinder_height + 4.0 * radius * radius * radius / 3.0);
     }
-    case GeomType::Box: return 8.0 * size[0] * size[1] * size[2];
-    case GeomType::Plane: return 0.0;
+    case GeomType::Box:
+      return 8.0 * size[0] * size[1] * size[2];
+    case GeomType::Plane:
+      return 0.0;
   }
   return 0.0;
 }
@@ -42,7 +45,8 @@ Vec3d geom_principal_inertia(GeomType type, const Vec3d& size, double mass) {
       // The two end caps together make one sphere; mass splits by volume.
       const double sphere_mass = mass * 4.0 * radius / (4.0 * radius + 3.0 * height);
       const double cylinder_mass = mass - sphere_mass;
-      const double cylinder_transverse = cylinder_mass * (3.0 * radius * radius + height * height) / 12.0;
+      const double cylinder_transverse =
+          cylinder_mass * (3.0 * radius * radius + height * height) / 12.0;
       const double cylinder_axial = cylinder_mass * radius * radius / 2.0;
       const double sphere_moment = 2.0 * sphere_mass * radius * radius / 5.0;
       // Displacement of the caps to the cylinder ends, as MuJoCo 2.2.2 accounts for it.
@@ -54,7 +58,8 @@ Vec3d geom_principal_inertia(GeomType type, const Vec3d& size, double mass) {
       const double x2 = size[0] * size[0], y2 = size[1] * size[1], z2 = size[2] * size[2];
       return {mass * (y2 + z2) / 3.0, mass * (x2 + z2) / 3.0, mass * (x2 + y2) / 3.0};
     }
-    case GeomType::Plane: return {0.0, 0.0, 0.0};
+    case GeomType::Plane:
+      return {0.0, 0.0, 0.0};
   }
   return {0.0, 0.0, 0.0};
 }

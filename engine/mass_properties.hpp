@@ -45,9 +45,9 @@ struct MassElement {
 };
 
 struct BodyMassProperties {
-  double mass = 0.0;        // kg
-  Vec3d com{0, 0, 0};       // centre of mass in the body frame (m)
-  Mat3d inertia{};          // about com, body-frame axes (kg m^2), row-major
+  double mass = 0.0;   // kg
+  Vec3d com{0, 0, 0};  // centre of mass in the body frame (m)
+  Mat3d inertia{};     // about com, body-frame axes (kg m^2), row-major
 };
 
 // Sum of the elements: total mass, mass-weighted centre, and inertia about that centre by the

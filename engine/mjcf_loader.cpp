@@ -8,9 +8,11 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <charconv>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <numbers>
@@ -172,8 +174,9 @@ void Reader::check_attributes(const XMLElement* e,
     }
     std::string list;
     for (std::string_view name : allowed) list += (list.empty() ? "" : ", ") + std::string(name);
-    fail_attribute(e, a->Name(),
-                   "unsupported attribute (supported here: " + (list.empty() ? "none" : list) + ")");
+    fail_attribute(
+        e, a->Name(),
+        "unsupported attribute (supported here: " + (list.empty() ? "none" : list) + ")");
   }
 }
 
@@ -201,9 +204,9 @@ std::vector<double> Reader::numbers(const XMLElement* e, const char* attribute, 
     i = end;
   }
   if (values.size() < min_count || values.size() > max_count) {
-    std::string expected = min_count == max_count ? std::to_string(min_count)
-                                                  : std::to_string(min_count) + " to " +
-                                                        std::to_string(max_count);
+    std::string expected = min_count == max_count
+                               ? std::to_string(min_count)
+                               : std::to_string(min_count) + " to " + std::to_string(max_count);
     if (max_count == SIZE_MAX) expected = "at least " + std::to_string(min_count);
     fail_attribute(e, attribute,
                    "expected " + expected + " number(s), got " + std::to_string(values.size()) +
@@ -213,7 +216,11 @@ std::vector<double> Reader::numbers(const XMLElement* e, const char* attribute, 
 }
 
 int Reader::integer(const XMLElement* e, const char* attribute) const {
-  const std::string_view text(e->Attribute(attribute));
+  std::string_view text(e->Attribute(attribute));
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.front())))
+    text.remove_prefix(1);
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back())))
+    text.remove_suffix(1);
   int value = 0;
   const auto [stop, error] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (error != std::errc() || stop != text.data() + text.size()) {
@@ -262,7 +269,8 @@ Quatd Reader::orientation_quat(const XMLElement* e, const Orientation& orientati
   const auto& v = orientation.values;
   const double angle_scale = compiler_.angle_in_degrees ? kDegreesToRadians : 1.0;
   switch (orientation.kind) {
-    case Orientation::Kind::None: return {1, 0, 0, 0};
+    case Orientation::Kind::None:
+      return {1, 0, 0, 0};
     case Orientation::Kind::Quat: {
       const double norm = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3]);
       if (norm < 1e-10) fail(e, "quaternion has zero norm");
@@ -310,13 +318,14 @@ Model Reader::read(const tinyxml2::XMLDocument& doc) {
   model_.source_path = file_;
 
   static const std::set<std::string_view> supported_sections = {
-      "compiler", "option", "size",     "default", "asset",
+      "compiler",  "option",  "size",     "default", "asset",
       "worldbody", "contact", "actuator", "sensor",  "visual"};
   int top_level_defaults = 0;
   for (const XMLElement* c = root->FirstChildElement(); c; c = c->NextSiblingElement()) {
     if (!supported_sections.count(c->Name())) {
-      fail(c, "unsupported element in <mujoco> (supported: compiler, option, size, default, "
-              "asset, worldbody, contact, actuator, sensor, visual)");
+      fail(c,
+           "unsupported element in <mujoco> (supported: compiler, option, size, default, "
+           "asset, worldbody, contact, actuator, sensor, visual)");
     }
     if (std::string_view(c->Name()) == "default" && ++top_level_defaults > 1) {
       fail(c, "only one top-level <default> is supported; nest classes inside it");
@@ -382,9 +391,10 @@ void Reader::read_compiler(const XMLElement* e) {
   if (const char* seq = e->Attribute("eulerseq")) {
     const std::string s = seq;
     const bool valid = s.size() == 3 && std::all_of(s.begin(), s.end(), [](char c) {
-      return std::string_view("xyzXYZ").find(c) != std::string_view::npos;
-    });
-    if (!valid) fail_attribute(e, "eulerseq", "expected three of x, y, z, X, Y, Z, got \"" + s + "\"");
+                         return std::string_view("xyzXYZ").find(c) != std::string_view::npos;
+                       });
+    if (!valid)
+      fail_attribute(e, "eulerseq", "expected three of x, y, z, X, Y, Z, got \"" + s + "\"");
     compiler_.euler_sequence = s;
   }
   if (e->FirstChildElement()) fail(e->FirstChildElement(), "unsupported element in <compiler>");
@@ -420,7 +430,8 @@ void Reader::read_default(const XMLElement* e, const DefaultClass& parent, bool 
   if (top_level && name != "main") {
     fail_attribute(e, "class", "the top-level default class is always \"main\"");
   }
-  if (!top_level && classes_.count(name)) fail_attribute(e, "class", "class \"" + name + "\" is defined twice");
+  if (!top_level && classes_.count(name))
+    fail_attribute(e, "class", "class \"" + name + "\" is defined twice");
   DefaultClass own = parent;
   std::set<std::string_view> seen;
   for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
@@ -441,7 +452,8 @@ void Reader::read_default(const XMLElement* e, const DefaultClass& parent, bool 
     }
   }
   classes_[name] = own;
-  for (const XMLElement* c = e->FirstChildElement("default"); c; c = c->NextSiblingElement("default")) {
+  for (const XMLElement* c = e->FirstChildElement("default"); c;
+       c = c->NextSiblingElement("default")) {
     read_default(c, own, false);
   }
 }
@@ -456,7 +468,8 @@ void Reader::read_asset(const XMLElement* e) {
   }
 }
 
-const DefaultClass& Reader::class_for(const XMLElement* e, const std::string& inherited_class) const {
+const DefaultClass& Reader::class_for(const XMLElement* e,
+                                      const std::string& inherited_class) const {
   std::string name = inherited_class;
   if (const char* c = e->Attribute("class")) name = c;
   const auto it = classes_.find(name);
@@ -470,8 +483,8 @@ const DefaultClass& Reader::class_for(const XMLElement* e, const std::string& in
 void Reader::apply_joint_attributes(const XMLElement* e, JointSpec& joint) const {
   const bool in_default = std::string_view(e->Parent()->ToElement()->Name()) == "default";
   if (in_default) {
-    check_attributes(e, {"type", "pos", "axis", "limited", "range", "armature", "damping",
-                         "stiffness", "user"});
+    check_attributes(
+        e, {"type", "pos", "axis", "limited", "range", "armature", "damping", "stiffness", "user"});
   } else {
     check_attributes(e, {"name", "class", "type", "pos", "axis", "limited", "range", "armature",
                          "damping", "stiffness", "user"});
@@ -485,9 +498,11 @@ void Reader::apply_joint_attributes(const XMLElement* e, JointSpec& joint) const
     } else if (type == "free") {
       joint.type = JointType::Free;
     } else if (type == "slide") {
-      fail_attribute(e, "type", "joint type \"slide\" is not supported (supported: hinge, ball, free)");
+      fail_attribute(e, "type",
+                     "joint type \"slide\" is not supported (supported: hinge, ball, free)");
     } else {
-      fail_attribute(e, "type", "unknown joint type \"" + type + "\" (supported: hinge, ball, free)");
+      fail_attribute(e, "type",
+                     "unknown joint type \"" + type + "\" (supported: hinge, ball, free)");
     }
   }
   if (e->Attribute("pos")) joint.pos = vec3(e, "pos");
@@ -511,9 +526,9 @@ void Reader::apply_geom_attributes(const XMLElement* e, GeomSpec& geom) const {
   const bool in_default = std::string_view(e->Parent()->ToElement()->Name()) == "default";
   // `material` only selects rendering colours and textures: accepted and ignored.
   if (in_default) {
-    check_attributes(e, {"type", "size", "pos", "quat", "axisangle", "euler", "fromto", "density",
-                         "mass", "friction", "contype", "conaffinity", "condim", "margin", "rgba",
-                         "material"});
+    check_attributes(
+        e, {"type", "size", "pos", "quat", "axisangle", "euler", "fromto", "density", "mass",
+            "friction", "contype", "conaffinity", "condim", "margin", "rgba", "material"});
   } else {
     check_attributes(e, {"name", "class", "type", "size", "pos", "quat", "axisangle", "euler",
                          "fromto", "density", "mass", "friction", "contype", "conaffinity",
@@ -530,11 +545,12 @@ void Reader::apply_geom_attributes(const XMLElement* e, GeomSpec& geom) const {
     } else if (type == "box") {
       geom.type = GeomType::Box;
     } else if (type == "mesh" || type == "hfield" || type == "cylinder" || type == "ellipsoid") {
-      fail_attribute(e, "type", "geom type \"" + type +
-                                    "\" is not supported (supported: plane, sphere, capsule, box)");
+      fail_attribute(
+          e, "type",
+          "geom type \"" + type + "\" is not supported (supported: plane, sphere, capsule, box)");
     } else {
-      fail_attribute(e, "type", "unknown geom type \"" + type +
-                                    "\" (supported: plane, sphere, capsule, box)");
+      fail_attribute(e, "type",
+                     "unknown geom type \"" + type + "\" (supported: plane, sphere, capsule, box)");
     }
   }
   if (e->Attribute("size")) {
@@ -603,8 +619,9 @@ void Reader::read_worldbody(const XMLElement* e) {
     } else if (kind == "light" || kind == "camera") {
       // rendering only
     } else {
-      fail(c, "unsupported element in <worldbody> (supported: body, geom; light and camera are "
-              "ignored)");
+      fail(c,
+           "unsupported element in <worldbody> (supported: body, geom; light and camera are "
+           "ignored)");
     }
   }
   for (const XMLElement* c : children) read_body(c, 0, "main");
@@ -657,16 +674,17 @@ void Reader::read_body(const XMLElement* e, int parent, const std::string& inher
     } else if (kind == "light" || kind == "camera") {
       // rendering only
     } else {
-      fail(c, "unsupported element in <body> (supported: body, joint, freejoint, geom, inertial; "
-              "light and camera are ignored)");
+      fail(c,
+           "unsupported element in <body> (supported: body, joint, freejoint, geom, inertial; "
+           "light and camera are ignored)");
     }
   }
 
   BodyMassProperties mass;
   bool use_inertial = false;
   if (inertial) {
-    check_attributes(inertial, {"pos", "quat", "axisangle", "euler", "mass", "diaginertia",
-                                "fullinertia"});
+    check_attributes(inertial,
+                     {"pos", "quat", "axisangle", "euler", "mass", "diaginertia", "fullinertia"});
     if (!inertial->Attribute("pos")) fail(inertial, "attribute 'pos' is required");
     if (!inertial->Attribute("mass")) fail(inertial, "attribute 'mass' is required");
     use_inertial = compiler_.inertia_from_geom != InertiaFromGeom::True;
@@ -678,7 +696,8 @@ void Reader::read_body(const XMLElement* e, int parent, const std::string& inher
     Orientation frame;
     read_orientation(inertial, frame);
     if (inertial->Attribute("fullinertia")) {
-      if (inertial->Attribute("diaginertia")) fail(inertial, "give diaginertia or fullinertia, not both");
+      if (inertial->Attribute("diaginertia"))
+        fail(inertial, "give diaginertia or fullinertia, not both");
       if (frame.kind != Orientation::Kind::None) {
         fail(inertial, "fullinertia already fixes the axes; remove the orientation");
       }
@@ -705,7 +724,8 @@ void Reader::read_body(const XMLElement* e, int parent, const std::string& inher
   for (const XMLElement* c : children) read_body(c, id, child_class);
 }
 
-void Reader::add_joint(const XMLElement* e, int body, const JointSpec& spec, const std::string& name) {
+void Reader::add_joint(const XMLElement* e, int body, const JointSpec& spec,
+                       const std::string& name) {
   if (spec.type == JointType::Free) {
     if (model_.body_parent[body] != 0) {
       fail(e, "a free joint is only allowed on a body whose parent is the world");
@@ -723,14 +743,19 @@ void Reader::add_joint(const XMLElement* e, int body, const JointSpec& spec, con
 
   bool limited = false;
   switch (spec.limited) {
-    case Limited::True: limited = true; break;
-    case Limited::False: limited = false; break;
+    case Limited::True:
+      limited = true;
+      break;
+    case Limited::False:
+      limited = false;
+      break;
     case Limited::Auto:
       if (compiler_.autolimits) {
         limited = spec.range_defined;
       } else if (spec.range_defined) {
-        fail(e, "joint has a range but no 'limited'; MuJoCo 2.2.2 needs limited=\"true\" or "
-                "\"false\" here (or <compiler autolimits=\"true\"/>)");
+        fail(e,
+             "joint has a range but no 'limited'; MuJoCo 2.2.2 needs limited=\"true\" or "
+             "\"false\" here (or <compiler autolimits=\"true\"/>)");
       }
       break;
   }
@@ -796,8 +821,9 @@ MassElement Reader::add_geom(const XMLElement* e, int body, const GeomSpec& spec
       break;
     case GeomType::Capsule:
       if (!(size[0] > 0) || !(size[1] > 0)) {
-        fail(e, "a capsule needs a positive radius and half length (size=\"r h\" or size=\"r\" "
-                "with fromto)");
+        fail(e,
+             "a capsule needs a positive radius and half length (size=\"r h\" or size=\"r\" "
+             "with fromto)");
       }
       break;
     case GeomType::Box:
@@ -875,16 +901,19 @@ void Reader::read_sensor(const XMLElement* e) {
   if (e->FirstChildElement()) fail(e->FirstChildElement(), "sensors are not supported");
 }
 
-void Reader::check_unique_names(const std::vector<std::string>& names, const std::vector<int>& lines,
-                                const char* what) const {
+void Reader::check_unique_names(const std::vector<std::string>& names,
+                                const std::vector<int>& lines, const char* what) const {
   std::map<std::string, int> first_line;
   for (size_t i = 0; i < names.size(); ++i) {
     if (names[i].empty()) continue;
     const auto [it, inserted] = first_line.emplace(names[i], lines[i]);
     if (!inserted) {
+      const std::string first = it->second > 0
+                                    ? "first defined on line " + std::to_string(it->second)
+                                    : "the name of the world body";
       throw MjcfError(file_, lines[i],
                       std::string("<") + what + " name=\"" + names[i] + "\">: duplicate " + what +
-                          " name (first defined on line " + std::to_string(it->second) + ")");
+                          " name (" + first + ")");
     }
   }
 }
@@ -900,7 +929,8 @@ void Reader::check_moving_bodies_have_mass() const {
     if (has_mass) continue;
     bool welded_child_has_mass = false;
     for (int c = b + 1; c < m.nbody(); ++c) {
-      if (m.body_parent[c] == b && m.body_dof_count[c] == 0 && m.body_mass[c] >= kMinMassOrInertia) {
+      if (m.body_parent[c] == b && m.body_dof_count[c] == 0 &&
+          m.body_mass[c] >= kMinMassOrInertia) {
         welded_child_has_mass = true;
       }
     }
@@ -931,7 +961,7 @@ Model load_mjcf_string(const std::string& xml, const std::string& name_for_messa
 
 Model load_mjcf(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw MjcfError(path, 0, "cannot open the file for reading");
+  if (!in) throw MjcfError(path, 0, std::string("cannot open the file: ") + std::strerror(errno));
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw MjcfError(path, 0, "error while reading the file");

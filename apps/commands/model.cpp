@@ -31,13 +31,27 @@ std::string json_string(const std::string& text) {
   std::string out = "\"";
   for (const char c : text) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
-      case '\b': out += "\\b"; break;
-      case '\f': out += "\\f"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\b':
+        out += "\\b";
+        break;
+      case '\f':
+        out += "\\f";
+        break;
       default:
         if (static_cast<unsigned char>(c) < 0x20) {
           char escaped[8];
@@ -73,24 +87,25 @@ void print_json(const Model& m) {
   out += "  \"bodies\": [\n";
   for (int b = 0; b < m.nbody(); ++b) {
     const int parent = m.body_parent[b];
-    out += "    {\"id\": " + std::to_string(b) + ", \"name\": " + json_string(m.body_name[b]) +
-           ", \"parent\": " + (parent < 0 ? std::string("null") : json_string(m.body_name[parent])) +
-           ", \"parent_id\": " + std::to_string(parent) +
-           ", \"mass_kg\": " + json_number(m.body_mass[b]) +
-           ", \"com_body_frame_m\": " + json_array(m.body_com[b].data(), 3) +
-           ", \"principal_inertia_kg_m2\": " + json_array(m.body_principal_inertia[b].data(), 3) +
-           "}" + (b + 1 < m.nbody() ? "," : "") + "\n";
+    out +=
+        "    {\"id\": " + std::to_string(b) + ", \"name\": " + json_string(m.body_name[b]) +
+        ", \"parent\": " + (parent < 0 ? std::string("null") : json_string(m.body_name[parent])) +
+        ", \"parent_id\": " + std::to_string(parent) +
+        ", \"mass_kg\": " + json_number(m.body_mass[b]) +
+        ", \"com_body_frame_m\": " + json_array(m.body_com[b].data(), 3) +
+        ", \"principal_inertia_kg_m2\": " + json_array(m.body_principal_inertia[b].data(), 3) +
+        "}" + (b + 1 < m.nbody() ? "," : "") + "\n";
   }
   out += "  ],\n  \"joints\": [\n";
   for (int j = 0; j < m.njoint(); ++j) {
     const bool free = m.joint_type[j] == JointType::Free;
     out += "    {\"id\": " + std::to_string(j) + ", \"name\": " + json_string(m.joint_name[j]) +
            ", \"type\": " + json_string(engine::to_string(m.joint_type[j])) +
-           ", \"body\": " + json_string(m.body_name[m.joint_body[j]]) +
-           ", \"axis_body_frame\": " + (free ? std::string("null") : json_array(m.joint_axis[j].data(), 3)) +
-           ", \"limited\": " + (has_range(m, j) ? "true" : "false") +
-           ", \"range_rad\": " + (has_range(m, j) ? json_array(m.joint_range[j].data(), 2) : std::string("null")) +
-           "}" + (j + 1 < m.njoint() ? "," : "") + "\n";
+           ", \"body\": " + json_string(m.body_name[m.joint_body[j]]) + ", \"axis_body_frame\": " +
+           (free ? std::string("null") : json_array(m.joint_axis[j].data(), 3)) +
+           ", \"limited\": " + (has_range(m, j) ? "true" : "false") + ", \"range_rad\": " +
+           (has_range(m, j) ? json_array(m.joint_range[j].data(), 2) : std::string("null")) + "}" +
+           (j + 1 < m.njoint() ? "," : "") + "\n";
   }
   out += "  ]\n}\n";
   std::cout << out;
@@ -144,19 +159,19 @@ void print_table(const Model& m) {
               m.nbody(), m.njoint(), m.nq, m.nv, m.ngeom(), m.nu(), m.total_mass());
 }
 
-const cli::Registrar registrar({"model", "<file.xml> [--json]",
-                                "print the bodies, joints and totals the MJCF loader builds from a file",
-                                [](cli::Args& args) {
-                                  const bool json = args.flag("json");
-                                  args.finish(1, 1);
-                                  const Model model = engine::load_mjcf(args.positional()[0]);
-                                  if (json) {
-                                    print_json(model);
-                                  } else {
-                                    print_table(model);
-                                  }
-                                  return 0;
-                                }});
+const cli::Registrar registrar(
+    {"model", "<file.xml> [--json]",
+     "print the bodies, joints and totals the MJCF loader builds from a file", [](cli::Args& args) {
+       const bool json = args.flag("json");
+       args.finish(1, 1);
+       const Model model = engine::load_mjcf(args.positional()[0]);
+       if (json) {
+         print_json(model);
+       } else {
+         print_table(model);
+       }
+       return 0;
+     }});
 
 }  // namespace
 }  // namespace mpyr::apps

@@ -84,7 +84,8 @@ TEST(MassProperties, CapsuleMatchesMuJoCoOnRandomSizes) {
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) {
         double full = 0.0;
-        for (int k = 0; k < 3; ++k) full += rotation[3 * r + k] * m->body_inertia[3 * body + k] * rotation[3 * c + k];
+        for (int k = 0; k < 3; ++k)
+          full += rotation[3 * r + k] * m->body_inertia[3 * body + k] * rotation[3 * c + k];
         const double expected = r == c ? ours[r] : 0.0;
         const double error = std::fabs(full - expected) / ours[0];
         worst = std::max(worst, error);
@@ -119,9 +120,9 @@ TEST(MassProperties, ParallelAxisSum) {
   // Two equal spheres at x = +-d: centre at 0, extra m d^2 each about y and z, none about x.
   const double m = 2.0, r = 0.1, d = 0.5;
   const double own = 0.4 * m * r * r;
-  const BodyMassProperties body = combine_mass_elements(
-      {MassElement{m, {d, 0, 0}, {1, 0, 0, 0}, {own, own, own}},
-       MassElement{m, {-d, 0, 0}, {1, 0, 0, 0}, {own, own, own}}});
+  const BodyMassProperties body =
+      combine_mass_elements({MassElement{m, {d, 0, 0}, {1, 0, 0, 0}, {own, own, own}},
+                             MassElement{m, {-d, 0, 0}, {1, 0, 0, 0}, {own, own, own}}});
   EXPECT_EQ(body.mass, 2 * m);
   EXPECT_NEAR(body.com[0], 0.0, 1e-16);
   EXPECT_NEAR(body.inertia[0], 2 * own, 1e-15);
@@ -130,9 +131,9 @@ TEST(MassProperties, ParallelAxisSum) {
   EXPECT_NEAR(body.inertia[1], 0.0, 1e-16);
 
   // Unequal masses off-axis: com and a product of inertia, by hand.
-  const BodyMassProperties skew = combine_mass_elements(
-      {MassElement{1.0, {1, 1, 0}, {1, 0, 0, 0}, {0, 0, 0}},
-       MassElement{3.0, {-1, -1, 0}, {1, 0, 0, 0}, {0, 0, 0}}});
+  const BodyMassProperties skew =
+      combine_mass_elements({MassElement{1.0, {1, 1, 0}, {1, 0, 0, 0}, {0, 0, 0}},
+                             MassElement{3.0, {-1, -1, 0}, {1, 0, 0, 0}, {0, 0, 0}}});
   EXPECT_NEAR(skew.com[0], -0.5, 1e-15);
   EXPECT_NEAR(skew.com[1], -0.5, 1e-15);
   // Point masses at (1.5, 1.5) and (-0.5, -0.5) from the com: Ixy = -sum m x y = -(2.25 + 0.75).
@@ -151,7 +152,8 @@ TEST(MassProperties, RotatedBoxInertia) {
 }
 
 TEST(MassProperties, MasslessBodies) {
-  const BodyMassProperties one = combine_mass_elements({MassElement{0.0, {1, 2, 3}, {1, 0, 0, 0}, {0, 0, 0}}});
+  const BodyMassProperties one =
+      combine_mass_elements({MassElement{0.0, {1, 2, 3}, {1, 0, 0, 0}, {0, 0, 0}}});
   EXPECT_EQ(one.com, (Vec3d{1, 2, 3}));  // like MuJoCo: a lone geom keeps its centre
   EXPECT_THROW(combine_mass_elements({MassElement{0.0, {1, 2, 3}, {1, 0, 0, 0}, {0, 0, 0}},
                                       MassElement{0.0, {0, 2, 3}, {1, 0, 0, 0}, {0, 0, 0}}}),

@@ -63,7 +63,8 @@ template <class A, class B>
 double relative_error(const A& ours, const B* reference, size_t n) {
   double diff = 0.0, scale = 0.0;
   for (size_t k = 0; k < n; ++k) {
-    diff = std::max(diff, std::fabs(static_cast<double>(ours[k]) - static_cast<double>(reference[k])));
+    diff =
+        std::max(diff, std::fabs(static_cast<double>(ours[k]) - static_cast<double>(reference[k])));
     scale = std::max(scale, std::fabs(static_cast<double>(reference[k])));
   }
   return scale > 0.0 ? diff / scale : diff;
@@ -75,19 +76,26 @@ struct ErrorSummary {
 
 int mujoco_geom_type(GeomType t) {
   switch (t) {
-    case GeomType::Plane: return mjGEOM_PLANE;
-    case GeomType::Sphere: return mjGEOM_SPHERE;
-    case GeomType::Capsule: return mjGEOM_CAPSULE;
-    case GeomType::Box: return mjGEOM_BOX;
+    case GeomType::Plane:
+      return mjGEOM_PLANE;
+    case GeomType::Sphere:
+      return mjGEOM_SPHERE;
+    case GeomType::Capsule:
+      return mjGEOM_CAPSULE;
+    case GeomType::Box:
+      return mjGEOM_BOX;
   }
   return -1;
 }
 
 int mujoco_joint_type(JointType t) {
   switch (t) {
-    case JointType::Free: return mjJNT_FREE;
-    case JointType::Ball: return mjJNT_BALL;
-    case JointType::Hinge: return mjJNT_HINGE;
+    case JointType::Free:
+      return mjJNT_FREE;
+    case JointType::Ball:
+      return mjJNT_BALL;
+    case JointType::Hinge:
+      return mjJNT_HINGE;
   }
   return -1;
 }
@@ -120,8 +128,10 @@ ErrorSummary expect_matches_mujoco(const Model& ours, const mjModel* m,
       EXPECT_EQ(ours.body_name[b], mj_name(m, mjOBJ_BODY, b));
     }
     EXPECT_EQ(ours.body_parent[b], b == 0 ? -1 : m->body_parentid[b]);
-    EXPECT_LT(track(worst.body_frame, relative_error(ours.body_pos[b], m->body_pos + 3 * b, 3)), kRelTol);
-    EXPECT_LT(track(worst.body_frame, relative_error(ours.body_quat[b], m->body_quat + 4 * b, 4)), kRelTol);
+    EXPECT_LT(track(worst.body_frame, relative_error(ours.body_pos[b], m->body_pos + 3 * b, 3)),
+              kRelTol);
+    EXPECT_LT(track(worst.body_frame, relative_error(ours.body_quat[b], m->body_quat + 4 * b, 4)),
+              kRelTol);
     EXPECT_LT(track(worst.mass, relative_error(&ours.body_mass[b], m->body_mass + b, 1)), kRelTol);
     EXPECT_LT(track(worst.com, relative_error(ours.body_com[b], m->body_ipos + 3 * b, 3)), kRelTol);
     // MuJoCo keeps principal moments and their frame; rebuild the full body-frame inertia.
@@ -159,18 +169,24 @@ ErrorSummary expect_matches_mujoco(const Model& ours, const mjModel* m,
     EXPECT_EQ(ours.joint_body[j], m->jnt_bodyid[j]);
     EXPECT_EQ(ours.joint_qpos_adr[j], m->jnt_qposadr[j]);
     EXPECT_EQ(ours.joint_dof_adr[j], m->jnt_dofadr[j]);
-    EXPECT_LT(track(worst.joint, relative_error(ours.joint_pos[j], m->jnt_pos + 3 * j, 3)), kRelTol);
-    EXPECT_LT(track(worst.joint, relative_error(ours.joint_axis[j], m->jnt_axis + 3 * j, 3)), kRelTol);
+    EXPECT_LT(track(worst.joint, relative_error(ours.joint_pos[j], m->jnt_pos + 3 * j, 3)),
+              kRelTol);
+    EXPECT_LT(track(worst.joint, relative_error(ours.joint_axis[j], m->jnt_axis + 3 * j, 3)),
+              kRelTol);
     EXPECT_EQ(ours.joint_limited[j], m->jnt_limited[j] != 0);
-    EXPECT_LT(track(worst.joint, relative_error(ours.joint_range[j], m->jnt_range + 2 * j, 2)), kRelTol);
+    EXPECT_LT(track(worst.joint, relative_error(ours.joint_range[j], m->jnt_range + 2 * j, 2)),
+              kRelTol);
     EXPECT_EQ(ours.joint_stiffness[j], m->jnt_stiffness[j]);
     const auto& user = ours.joint_user[j];
     EXPECT_LE(static_cast<int>(user.size()), m->nuser_jnt);
     if (static_cast<int>(user.size()) > m->nuser_jnt) continue;
     for (int k = 0; k < m->nuser_jnt; ++k) {
-      EXPECT_EQ(k < static_cast<int>(user.size()) ? user[k] : 0.0, m->jnt_user[m->nuser_jnt * j + k]);
+      EXPECT_EQ(k < static_cast<int>(user.size()) ? user[k] : 0.0,
+                m->jnt_user[m->nuser_jnt * j + k]);
     }
-    const auto user_or_zero = [&](size_t k) { return k < user.size() ? m->jnt_user[m->nuser_jnt * j + k] : 0.0; };
+    const auto user_or_zero = [&](size_t k) {
+      return k < user.size() ? m->jnt_user[m->nuser_jnt * j + k] : 0.0;
+    };
     EXPECT_EQ(ours.joint_kp[j], user_or_zero(0));
     EXPECT_EQ(ours.joint_kd[j], user_or_zero(1));
     EXPECT_EQ(ours.joint_torque_limit[j], user_or_zero(3));
@@ -188,9 +204,11 @@ ErrorSummary expect_matches_mujoco(const Model& ours, const mjModel* m,
     EXPECT_EQ(ours.geom_name[g], mj_name(m, mjOBJ_GEOM, g));
     EXPECT_EQ(mujoco_geom_type(ours.geom_type[g]), m->geom_type[g]);
     EXPECT_EQ(ours.geom_body[g], m->geom_bodyid[g]);
-    EXPECT_LT(track(worst.geom, relative_error(ours.geom_size[g], m->geom_size + 3 * g, 3)), kRelTol);
+    EXPECT_LT(track(worst.geom, relative_error(ours.geom_size[g], m->geom_size + 3 * g, 3)),
+              kRelTol);
     EXPECT_LT(track(worst.geom, relative_error(ours.geom_pos[g], m->geom_pos + 3 * g, 3)), kRelTol);
-    EXPECT_LT(track(worst.geom, relative_error(ours.geom_quat[g], m->geom_quat + 4 * g, 4)), kRelTol);
+    EXPECT_LT(track(worst.geom, relative_error(ours.geom_quat[g], m->geom_quat + 4 * g, 4)),
+              kRelTol);
     EXPECT_LT(relative_error(ours.geom_friction[g], m->geom_friction + 3 * g, 3), kRelTol);
     EXPECT_EQ(ours.geom_contype[g], m->geom_contype[g]);
     EXPECT_EQ(ours.geom_conaffinity[g], m->geom_conaffinity[g]);
@@ -273,11 +291,14 @@ double lowest_point(const Model& m, int g, const Pose& pose) {
   const Mat3d r = quat_to_matrix(pose.quat);
   const Vec3d& s = m.geom_size[g];
   switch (m.geom_type[g]) {
-    case GeomType::Sphere: return pose.pos[2] - s[0];
-    case GeomType::Capsule: return pose.pos[2] - std::fabs(r[8]) * s[1] - s[0];
+    case GeomType::Sphere:
+      return pose.pos[2] - s[0];
+    case GeomType::Capsule:
+      return pose.pos[2] - std::fabs(r[8]) * s[1] - s[0];
     case GeomType::Box:
       return pose.pos[2] - std::fabs(r[6]) * s[0] - std::fabs(r[7]) * s[1] - std::fabs(r[8]) * s[2];
-    case GeomType::Plane: break;
+    case GeomType::Plane:
+      break;
   }
   return 0.0;
 }
@@ -315,7 +336,8 @@ TEST(MjcfLoader, HumanoidIsZUpAndStandsOnTheFloor) {
   const std::vector<Pose> poses = geom_world_poses(ours);
   double lowest = 1e9;
   for (int g = 0; g < ours.ngeom(); ++g) {
-    if (ours.geom_type[g] != GeomType::Plane) lowest = std::min(lowest, lowest_point(ours, g, poses[g]));
+    if (ours.geom_type[g] != GeomType::Plane)
+      lowest = std::min(lowest, lowest_point(ours, g, poses[g]));
   }
   EXPECT_NEAR(lowest, 0.0, 1e-12);
   const int head = ours.find_body("Head");
@@ -341,7 +363,8 @@ std::string chain_xml(const std::string& root_frame) {
   return R"(<mujoco>
   <worldbody>
     <geom type="plane" size="5 5 0.1"/>
-    <body name="root" )" + root_frame + R"(>
+    <body name="root" )" +
+         root_frame + R"(>
       <freejoint/>
       <geom type="sphere" size="0.1"/>
       <body name="thigh" pos="0.1 -0.1 0.02">
@@ -360,7 +383,8 @@ std::string chain_xml(const std::string& root_frame) {
 TEST(MjcfLoader, YUpAndZUpDifferOnlyByTheRootRotation) {
   const std::string y_up = chain_xml(R"(pos="0.3 0.7 -0.2")");
   // +90 deg about x takes y to z: the Y-up root position (0.3, 0.7, -0.2) becomes (0.3, 0.2, 0.7).
-  const std::string z_up = chain_xml(R"(pos="0.3 0.2 0.7" quat="0.7071067811865476 0.7071067811865476 0 0")");
+  const std::string z_up =
+      chain_xml(R"(pos="0.3 0.2 0.7" quat="0.7071067811865476 0.7071067811865476 0 0")");
   expect_same_as_mujoco(y_up);
   expect_same_as_mujoco(z_up);
   const Model a = load_mjcf_string(y_up, "y_up.xml");
@@ -424,22 +448,22 @@ TEST(MjcfLoader, DefaultsNestedClassesAndChildclass) {
   const Model m = load_mjcf_string(xml, "classes.xml");
   EXPECT_EQ(m.name, "classes");
   const int hip = m.find_joint("hip"), ankle = m.find_joint("ankle");
-  EXPECT_EQ(m.dof_damping[m.joint_dof_adr[hip]], 3.0);     // from class limb, via childclass
-  EXPECT_EQ(m.dof_armature[m.joint_dof_adr[hip]], 0.1);    // inherited from main
-  EXPECT_EQ(m.dof_damping[m.joint_dof_adr[ankle]], 3.0);   // foot inherits limb
+  EXPECT_EQ(m.dof_damping[m.joint_dof_adr[hip]], 3.0);    // from class limb, via childclass
+  EXPECT_EQ(m.dof_armature[m.joint_dof_adr[hip]], 0.1);   // inherited from main
+  EXPECT_EQ(m.dof_damping[m.joint_dof_adr[ankle]], 3.0);  // foot inherits limb
   EXPECT_EQ(m.joint_kp[hip], 100.0);
   EXPECT_EQ(m.joint_torque_limit[hip], 80.0);
-  EXPECT_EQ(m.geom_type[2], GeomType::Capsule);            // limb geom type
-  EXPECT_EQ(m.geom_type[3], GeomType::Sphere);             // class="main" overrides childclass
+  EXPECT_EQ(m.geom_type[2], GeomType::Capsule);  // limb geom type
+  EXPECT_EQ(m.geom_type[3], GeomType::Sphere);   // class="main" overrides childclass
   EXPECT_EQ(m.geom_contype[4], 2);
   EXPECT_EQ(m.geom_friction[4][0], 0.9);
-  EXPECT_EQ(m.geom_friction[4][1], 0.005);                 // MuJoCo's default torsional friction
+  EXPECT_EQ(m.geom_friction[4][1], 0.005);  // MuJoCo's default torsional friction
   EXPECT_EQ(m.actuator_gear[0], 2.0);
   EXPECT_EQ(m.actuator_gear[1], 5.0);
 }
 
 TEST(MjcfLoader, FromtoCapsuleOrientationMatchesMuJoCo) {
-  const char* segments[] = {"0 0 0 0 0 -1", "0 0 0 0 0 1",   "0.1 0.2 0.3 0.4 -0.5 0.6",
+  const char* segments[] = {"0 0 0 0 0 -1", "0 0 0 0 0 1",     "0.1 0.2 0.3 0.4 -0.5 0.6",
                             "0 0 0 1 0 0",  "0 0 0 0 1e-12 1", "-0.2 0.1 0 0.3 0.1 -0.4"};
   std::string xml = "<mujoco><worldbody><body>\n";
   for (const char* s : segments) {
@@ -594,7 +618,8 @@ void expect_error(const std::string& xml, int line, std::initializer_list<std::s
     EXPECT_NE(message.find("broken_model.xml:" + std::to_string(line) + ":"), std::string::npos)
         << message;
     EXPECT_EQ(error.line, line);
-    for (const std::string& f : fragments) EXPECT_NE(message.find(f), std::string::npos) << f << " in: " << message;
+    for (const std::string& f : fragments)
+      EXPECT_NE(message.find(f), std::string::npos) << f << " in: " << message;
   }
 }
 
@@ -614,7 +639,8 @@ TEST(MjcfLoaderErrors, UnknownAttribute) {
 }
 
 TEST(MjcfLoaderErrors, BadNumber) {
-  expect_error(in_body("<geom type=\"box\" size=\"1 2 x\"/>"), 3, {"<geom>", "'size'", "'x'", "1 2 x"});
+  expect_error(in_body("<geom type=\"box\" size=\"1 2 x\"/>"), 3,
+               {"<geom>", "'size'", "'x'", "1 2 x"});
 }
 
 TEST(MjcfLoaderErrors, WrongVectorLength) {
@@ -623,7 +649,8 @@ TEST(MjcfLoaderErrors, WrongVectorLength) {
 }
 
 TEST(MjcfLoaderErrors, SlideJointIsUnsupported) {
-  expect_error(in_body("<joint name=\"s\" type=\"slide\"/>"), 3, {"<joint name=\"s\">", "'type'", "slide"});
+  expect_error(in_body("<joint name=\"s\" type=\"slide\"/>"), 3,
+               {"<joint name=\"s\">", "'type'", "slide"});
 }
 
 TEST(MjcfLoaderErrors, MissingFile) {
@@ -639,7 +666,8 @@ TEST(MjcfLoaderErrors, MissingFile) {
 
 TEST(MjcfLoaderErrors, MalformedXml) {
   // tinyxml2 reports the element left open.
-  expect_error("<mujoco>\n<worldbody>\n<body>\n</worldbody>\n</mujoco>", 3, {"malformed XML", "body"});
+  expect_error("<mujoco>\n<worldbody>\n<body>\n</worldbody>\n</mujoco>", 3,
+               {"malformed XML", "body"});
 }
 
 TEST(MjcfLoaderErrors, MeshGeomIsUnsupported) {
@@ -648,60 +676,72 @@ TEST(MjcfLoaderErrors, MeshGeomIsUnsupported) {
 }
 
 TEST(MjcfLoaderErrors, FreejointOnNonRootBody) {
-  expect_error("<mujoco>\n<worldbody>\n<body><geom size=\"1\"/>\n<body><freejoint name=\"f\"/>"
-               "<geom size=\"1\"/></body>\n</body>\n</worldbody>\n</mujoco>",
-               4, {"<freejoint name=\"f\">", "free joint"});
+  expect_error(
+      "<mujoco>\n<worldbody>\n<body><geom size=\"1\"/>\n<body><freejoint name=\"f\"/>"
+      "<geom size=\"1\"/></body>\n</body>\n</worldbody>\n</mujoco>",
+      4, {"<freejoint name=\"f\">", "free joint"});
 }
 
 TEST(MjcfLoaderErrors, ExcludeNamingAnUnknownBody) {
-  expect_error("<mujoco>\n<worldbody>\n<body name=\"a\"><geom size=\"1\"/></body>\n</worldbody>\n"
-               "<contact>\n<exclude body1=\"a\" body2=\"nope\"/>\n</contact>\n</mujoco>",
-               6, {"<exclude>", "'body2'", "nope"});
+  expect_error(
+      "<mujoco>\n<worldbody>\n<body name=\"a\"><geom size=\"1\"/></body>\n</worldbody>\n"
+      "<contact>\n<exclude body1=\"a\" body2=\"nope\"/>\n</contact>\n</mujoco>",
+      6, {"<exclude>", "'body2'", "nope"});
 }
 
 TEST(MjcfLoaderErrors, RulesMuJoCoAlsoEnforces) {
   expect_error(in_body("<joint range=\"-10 10\"/>"), 3, {"<joint>", "limited"});
   expect_error(in_body("<joint range=\"10 -10\" limited=\"true\"/>"), 3, {"<joint>", "range"});
   expect_error(in_body("<geom size=\"0.1\" condim=\"2\"/>"), 3, {"'condim'"});
-  expect_error(in_body("<geom type=\"sphere\" size=\"0.1\" fromto=\"0 0 0 1 1 1\"/>"), 3, {"fromto"});
+  expect_error(in_body("<geom type=\"sphere\" size=\"0.1\" fromto=\"0 0 0 1 1 1\"/>"), 3,
+               {"fromto"});
   expect_error(in_body("<geom type=\"capsule\" size=\"0.1\"/>"), 3, {"capsule"});
   expect_error(in_body("<geom size=\"0.1\" quat=\"1 0 0 0\" euler=\"0 0 1\"/>"), 3, {"euler"});
   expect_error(in_body("<joint class=\"nope\"/>"), 3, {"'class'", "nope"});
-  expect_error("<mujoco>\n<compiler coordinate=\"global\"/>\n</mujoco>", 2, {"<compiler>", "'coordinate'", "global"});
-  expect_error("<mujoco>\n<sensor>\n<accelerometer site=\"s\"/>\n</sensor>\n</mujoco>", 3, {"<accelerometer"});
-  expect_error("<mujoco>\n<worldbody>\n<body name=\"m\">\n<joint/>\n</body>\n</worldbody>\n</mujoco>",
-               3, {"<body name=\"m\">", "mass"});
-  expect_error("<mujoco>\n<worldbody>\n<body name=\"x\"><geom size=\"1\"/></body>\n"
-               "<body name=\"x\"><geom size=\"1\"/></body>\n</worldbody>\n</mujoco>",
-               4, {"duplicate body name", "line 3"});
-  expect_error("<mujoco>\n<actuator>\n<motor joint=\"nope\"/>\n</actuator>\n</mujoco>", 3, {"<motor>", "nope"});
+  expect_error("<mujoco>\n<compiler coordinate=\"global\"/>\n</mujoco>", 2,
+               {"<compiler>", "'coordinate'", "global"});
+  expect_error("<mujoco>\n<sensor>\n<accelerometer site=\"s\"/>\n</sensor>\n</mujoco>", 3,
+               {"<accelerometer"});
+  expect_error(
+      "<mujoco>\n<worldbody>\n<body name=\"m\">\n<joint/>\n</body>\n</worldbody>\n</mujoco>", 3,
+      {"<body name=\"m\">", "mass"});
+  expect_error(
+      "<mujoco>\n<worldbody>\n<body name=\"x\"><geom size=\"1\"/></body>\n"
+      "<body name=\"x\"><geom size=\"1\"/></body>\n</worldbody>\n</mujoco>",
+      4, {"duplicate body name", "line 3"});
+  expect_error("<mujoco>\n<actuator>\n<motor joint=\"nope\"/>\n</actuator>\n</mujoco>", 3,
+               {"<motor>", "nope"});
 }
 
 TEST(MjcfLoaderErrors, DefaultsAndClasses) {
-  expect_error("<mujoco>\n<default>\n<geom size=\"1\"/>\n<geom density=\"2\"/>\n</default>\n</mujoco>",
-               4, {"<geom>", "only one"});
-  expect_error("<mujoco>\n<default>\n<default>\n</default>\n</default>\n</mujoco>", 3, {"<default>", "class"});
-  expect_error("<mujoco>\n<default>\n<joint name=\"j\"/>\n</default>\n</mujoco>", 3, {"<joint", "'name'"});
-  expect_error("<mujoco>\n<worldbody>\n<body childclass=\"nope\">\n</body>\n</worldbody>\n</mujoco>",
-               3, {"'childclass'", "nope"});
+  expect_error(
+      "<mujoco>\n<default>\n<geom size=\"1\"/>\n<geom density=\"2\"/>\n</default>\n</mujoco>", 4,
+      {"<geom>", "only one"});
+  expect_error("<mujoco>\n<default>\n<default>\n</default>\n</default>\n</mujoco>", 3,
+               {"<default>", "class"});
+  expect_error("<mujoco>\n<default>\n<joint name=\"j\"/>\n</default>\n</mujoco>", 3,
+               {"<joint", "'name'"});
+  expect_error(
+      "<mujoco>\n<worldbody>\n<body childclass=\"nope\">\n</body>\n</worldbody>\n</mujoco>", 3,
+      {"'childclass'", "nope"});
   expect_error("<mujoco>\n<default>\n<site/>\n</default>\n</mujoco>", 3, {"<site>"});
 }
 
 // Every rejected model above that is valid MJCF for MuJoCo would be a gap in the subset; those
 // that MuJoCo itself rejects, it must reject too (so our rule is MuJoCo's, not a new one).
 TEST(MjcfLoaderErrors, MuJoCoRejectsTheSameModels) {
-  for (const std::string& xml : {in_body("<joint range=\"-10 10\"/>"),
-                                in_body("<joint range=\"10 -10\" limited=\"true\"/>"),
-                                in_body("<geom size=\"0.1\" condim=\"2\"/>"),
-                                in_body("<geom type=\"sphere\" size=\"0.1\" fromto=\"0 0 0 1 1 1\"/>"),
-                                in_body("<geom type=\"capsule\" size=\"0.1\"/>"),
-                                in_body("<geom type=\"box\" size=\"1 2 x\"/>"),
-                                in_body("<geom size=\"0.1\" pos=\"1 2\"/>"),
-                                std::string("<mujoco><worldbody><body><joint/></body></worldbody></mujoco>"),
-                                std::string("<mujoco><worldbody><body><geom size=\"1\"/><body><freejoint/>"
-                                            "<geom size=\"1\"/></body></body></worldbody></mujoco>")}) {
+  for (const std::string& xml :
+       {in_body("<joint range=\"-10 10\"/>"), in_body("<joint range=\"10 -10\" limited=\"true\"/>"),
+        in_body("<geom size=\"0.1\" condim=\"2\"/>"),
+        in_body("<geom type=\"sphere\" size=\"0.1\" fromto=\"0 0 0 1 1 1\"/>"),
+        in_body("<geom type=\"capsule\" size=\"0.1\"/>"),
+        in_body("<geom type=\"box\" size=\"1 2 x\"/>"), in_body("<geom size=\"0.1\" pos=\"1 2\"/>"),
+        std::string("<mujoco><worldbody><body><joint/></body></worldbody></mujoco>"),
+        std::string("<mujoco><worldbody><body><geom size=\"1\"/><body><freejoint/>"
+                    "<geom size=\"1\"/></body></body></worldbody></mujoco>")}) {
     char error[1000] = "";
-    mjModel* m = mj_loadXML(write_temp_xml(xml, "mujoco_rejects").c_str(), nullptr, error, sizeof error);
+    mjModel* m =
+        mj_loadXML(write_temp_xml(xml, "mujoco_rejects").c_str(), nullptr, error, sizeof error);
     EXPECT_EQ(m, nullptr) << xml;
     if (m) mj_deleteModel(m);
   }
