@@ -3,6 +3,8 @@
 // throw MotionFileError; nothing else may escape, and no single parse may take long.
 #include <gtest/gtest.h>
 
+#include <time.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -158,16 +160,24 @@ std::string check_parsed(const BvhMotion& m) {
   return {};
 }
 
+// CPU time of this thread, so a parse is not blamed for the time the shared machine preempted it.
+double thread_cpu_ms() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return 1e3 * static_cast<double>(now.tv_sec) + 1e-6 * static_cast<double>(now.tv_nsec);
+}
+
 TEST(BvhFuzz, HundredThousandMutatedInputs) {
   constexpr int kInputs = 100'000;
   ASSERT_NO_THROW(parse_bvh(kSeed, "seed.bvh"));
   Mutator mutator(20240917);
   int parsed = 0, rejected = 0;
   double slowest_ms = 0.0;
+  int slowest_input = -1;
   const auto start = std::chrono::steady_clock::now();
   for (int i = 0; i < kInputs; ++i) {
     const std::string input = mutator.mutate(kSeed);
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = thread_cpu_ms();
     try {
       const BvhMotion m = parse_bvh(input, "fuzz.bvh");
       const std::string broken = check_parsed(m);
@@ -182,18 +192,31 @@ TEST(BvhFuzz, HundredThousandMutatedInputs) {
     } catch (const std::exception& error) {
       FAIL() << "input " << i << ": escaped " << typeid(error).name() << ": " << error.what() << "\n" << input;
     }
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    slowest_ms = std::max(slowest_ms, ms);
+    double ms = thread_cpu_ms() - t0;
+    // A slow parse is timed again: the input is to blame only if it is slow every time, not when
+    // the shared machine hiccuped once.
+    for (int retry = 0; retry < 3 && ms > 2.0; ++retry) {
+      const double t1 = thread_cpu_ms();
+      try {
+        parse_bvh(input, "fuzz.bvh");
+      } catch (const MotionFileError&) {
+      }
+      ms = std::min(ms, thread_cpu_ms() - t1);
+    }
+    if (ms > slowest_ms) {
+      slowest_ms = ms;
+      slowest_input = i;
+    }
   }
   const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << "[fuzz] " << kInputs << " inputs: " << parsed << " parsed, " << rejected << " rejected, "
-            << total_s << " s total, slowest parse " << slowest_ms << " ms\n";
+            << total_s << " s total, slowest parse " << slowest_ms << " ms CPU (input " << slowest_input << ")\n";
   EXPECT_EQ(parsed + rejected, kInputs);
   // Both outcomes must be common, or the mutations are not exercising the reader.
   EXPECT_GT(parsed, kInputs / 100);
   EXPECT_GT(rejected, kInputs / 2);
-  // Generous for sanitizer builds on a shared machine; a hang or quadratic blow-up is far above.
-  EXPECT_LT(slowest_ms, 250.0);
+  // A small input parses in microseconds (tens under sanitizers); a hang or blow-up is far above.
+  EXPECT_LT(slowest_ms, 50.0);
 }
 
 }  // namespace
