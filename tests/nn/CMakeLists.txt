@@ -5,6 +5,7 @@ mpyr_add_test(nn_tests
     test_distributions.cpp
     test_gemm.cpp
     test_layers.cpp
+    test_level_pass.cpp
     test_losses.cpp
     test_mlp.cpp
     test_normalizer.cpp
