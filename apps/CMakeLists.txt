@@ -1,6 +1,6 @@
 # apps/: the mpyr command-line program. Every file in commands/ registers one sub-command.
 file(GLOB MPYR_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
-add_executable(mpyr main.cpp cli.cpp ${MPYR_COMMAND_SOURCES})
+add_executable(mpyr main.cpp cli.cpp progress.cpp engine_setup.cpp ${MPYR_COMMAND_SOURCES})
 set(MPYR_APP_LIBS mpyr_engine)
 foreach(lib mpyr_nn mpyr_humanoid mpyr_rl mpyr_pyramid)
   if(TARGET ${lib})
@@ -10,3 +10,4 @@ endforeach()
 find_package(PkgConfig)
 target_link_libraries(mpyr PRIVATE mpyr_options ${MPYR_APP_LIBS} mujoco)
 set_target_properties(mpyr PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+target_compile_definitions(mpyr PRIVATE MPYR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

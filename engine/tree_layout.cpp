@@ -17,6 +17,17 @@ TreeLayout TreeLayout::build(const Model& model) {
   for (int b = 1; b < model.nbody(); ++b) {
     t.body_root[b] = model.body_parent[b] == 0 ? b : t.body_root[model.body_parent[b]];
   }
+  t.dof_words = (model.nv + 31) / 32;
+  t.body_dof_bits.assign(static_cast<size_t>(model.nbody()) * t.dof_words, 0u);
+  for (int b = 1; b < model.nbody(); ++b) {
+    int last = -1;  // deepest dof at or above b
+    for (int a = b; a > 0 && last < 0; a = model.body_parent[a]) {
+      if (model.body_dof_count[a] > 0) last = model.body_dof_start[a] + model.body_dof_count[a] - 1;
+    }
+    for (int j = last; j >= 0; j = model.dof_parent[j]) {
+      t.body_dof_bits[static_cast<size_t>(b) * t.dof_words + j / 32] |= 1u << (j % 32);
+    }
+  }
   return t;
 }
 

@@ -3,6 +3,7 @@
 // so the row of an ancestor a of i is a suffix of row i: factorisation updates are contiguous.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "engine/model.hpp"
@@ -15,6 +16,10 @@ struct TreeLayout {
   std::vector<int> row_length;  // = dof depth
   std::vector<int> row_dofs;    // for each stored entry, its column dof
   std::vector<int> body_root;   // per body: the child of the world that heads its tree (0 for the world)
+  // Per body, a bit set over dofs: bit j is set when dof j moves the body (j on its path to the
+  // root). Stored as dof_words 32-bit words per body, so lanes can gather it by body index.
+  int dof_words = 0;
+  std::vector<std::uint32_t> body_dof_bits;
   int nnz() const { return row_start.empty() ? 0 : row_start.back(); }
 
   static TreeLayout build(const Model& model);

@@ -1,0 +1,32 @@
+// Options shared by the commands that simulate (sim, replay-hash, bench physics): model file,
+// precision, threads, seed, gain scale; and loading the bundled humanoid by default.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "apps/cli.hpp"
+#include "apps/progress.hpp"
+#include "engine/model.hpp"
+#include "engine/step.hpp"
+
+namespace mpyr::apps {
+
+struct EngineOptions {
+  std::string model_path;
+  std::string precision = "float";
+  int threads = 1;
+  std::uint64_t seed = 1;
+  engine::StepConfig config;
+};
+
+// Path of the bundled Z-up SMPL humanoid (found relative to the executable or the source tree).
+std::string default_model_path();
+
+// Reads --model, --precision, --threads, --seed, --gain-scale, --dt, --no-contacts,
+// --no-self-collision, and sets the OpenMP thread count.
+EngineOptions parse_engine_options(cli::Args& args);
+
+engine::Model load_model(const EngineOptions& options);
+
+}  // namespace mpyr::apps

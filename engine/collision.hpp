@@ -1,0 +1,54 @@
+// Stage 2 of step(): collision detection. A CollisionPlan, built once, lists every geom pair that
+// may touch (contype/conaffinity, no parent-child or same-body pairs, MJCF exclusions) with the
+// kernel that handles it. detect_contacts() runs the plan over a lane block: a bounding-sphere
+// test, the analytic lane kernel (or FCL per lane for pairs without one), and per-lane compaction
+// of active contacts into the fixed slots of a ContactSet.
+#pragma once
+
+#include <vector>
+
+#include "engine/block_data.hpp"
+#include "engine/contact_set.hpp"
+#include "engine/step_config.hpp"
+
+namespace mpyr::engine {
+
+enum class PairKernel : unsigned char {
+  PlaneSphere, PlaneCapsule, PlaneBox, SphereSphere, SphereCapsule, CapsuleCapsule, Fcl
+};
+
+struct CollisionPair {
+  int geom_a, geom_b;  // kernel argument order: the normal points from a to b
+  PairKernel kernel;
+  double margin;       // sum of the geoms' margins (m)
+  double friction;     // max of the geoms' sliding friction
+  double reach;        // bounding radius sum + margin (m); infinite for planes
+};
+
+struct CollisionPlan {
+  std::vector<CollisionPair> pairs;
+  std::vector<double> geom_bounding_radius;
+  static CollisionPlan build(const Model& model, const StepConfig& config);
+};
+
+// World poses of every geom of a block (from forward_kinematics).
+template <class L>
+struct GeomPoses {
+  std::vector<Vec3<L>> position;
+  std::vector<Mat3<L>> rotation;
+  void resize(const Model& m) {
+    position.resize(m.ngeom());
+    rotation.resize(m.ngeom());
+  }
+};
+
+template <class L>
+void geom_poses(const Model& model, const Kinematics<L>& kin, GeomPoses<L>& out);
+
+// Fills `contacts` (slots sized to config.max_contacts by the caller). When a lane has more
+// active candidates than slots, the shallowest contact is replaced and overflow is counted.
+template <class L>
+void detect_contacts(const Model& model, const CollisionPlan& plan, const GeomPoses<L>& poses,
+                     ContactSet<L>& contacts);
+
+}  // namespace mpyr::engine

@@ -1,0 +1,188 @@
+// Contact solve over the lane type. Rows of slots beyond the block's largest contact count are
+// skipped (a uniform bound); inactive rows in a lane have zero Jacobian and zero impulse.
+#include "engine/contact_solver.hpp"
+
+#include <algorithm>
+
+#include "engine/factorization.hpp"
+
+namespace mpyr::engine {
+
+template <class L>
+void ContactScratch<L>::resize(const Model& model, int max_contacts) {
+  const size_t rows = 3 * static_cast<size_t>(max_contacts);
+  jacobian.resize(rows * model.nv);
+  response.resize(rows * model.nv);
+  delassus.resize(rows * rows);
+  rhs.resize(rows);
+  impulse.resize(rows);
+  inverse_diagonal.resize(rows);
+  regulariser.resize(rows);
+  coefficient.resize(model.nv);
+}
+
+namespace {
+
+// coefficient[j] = (dof j moves body_b) - (dof j moves body_a), per lane.
+inline void dof_coefficients(const TreeLayout& layout, double body_a_id, double body_b_id, double* coefficient) {
+  const int body_a = static_cast<int>(body_a_id), body_b = static_cast<int>(body_b_id);
+  const std::uint32_t* bits_a = layout.body_dof_bits.data() + static_cast<size_t>(body_a) * layout.dof_words;
+  const std::uint32_t* bits_b = layout.body_dof_bits.data() + static_cast<size_t>(body_b) * layout.dof_words;
+  for (int j = 0; j < layout.nv; ++j) {
+    const int ba = (bits_a[j / 32] >> (j % 32)) & 1u, bb = (bits_b[j / 32] >> (j % 32)) & 1u;
+    coefficient[j] = static_cast<double>(bb - ba);
+  }
+}
+
+inline void dof_coefficients(const TreeLayout& layout, const FloatPack& body_a_id, const FloatPack& body_b_id,
+                             FloatPack* coefficient) {
+  const IntPack body_a = stdx::static_simd_cast<IntPack>(body_a_id);
+  const IntPack body_b = stdx::static_simd_cast<IntPack>(body_b_id);
+  const int words = layout.dof_words;
+  const std::uint32_t* bits = layout.body_dof_bits.data();
+  for (int w = 0; w < words; ++w) {
+    const IntPack wa([&](auto i) { return static_cast<std::int32_t>(bits[body_a[i] * words + w]); });
+    const IntPack wb([&](auto i) { return static_cast<std::int32_t>(bits[body_b[i] * words + w]); });
+    const int end = std::min(layout.nv, 32 * (w + 1));
+    for (int j = 32 * w; j < end; ++j) {
+      const IntPack diff = ((wb >> (j % 32)) & 1) - ((wa >> (j % 32)) & 1);
+      coefficient[j] = stdx::static_simd_cast<FloatPack>(diff);
+    }
+  }
+}
+
+// Two unit tangents completing the normal to a right-handed frame, branch-free.
+template <class L>
+void tangent_frame(const Vec3<L>& n, Vec3<L>& t1, Vec3<L>& t2) {
+  // Cross with the world axis least aligned with n.
+  const auto use_x = lane_abs(n.x) < splat<L>(0.57735);
+  const Vec3<L> ref = select(use_x, splat3<L>(1.0, 0.0, 0.0), splat3<L>(0.0, 0.0, 1.0));
+  Vec3<L> t = cross(n, ref);
+  t = (splat<L>(1.0) / lane_sqrt(squared_norm(t))) * t;
+  t1 = t;
+  t2 = cross(n, t1);
+}
+
+}  // namespace
+
+template <class L>
+void solve_contacts(const Model& model, const TreeLayout& layout, const StepConfig& config,
+                    const Kinematics<L>& kin, const ContactSet<L>& contacts, const L* factor, const L* qvel,
+                    L* qacc, L* contact_force_normal, ContactScratch<L>& s) {
+  const int nv = model.nv;
+  const int nc = contacts.max_count;
+  const int rows = 3 * nc;
+  const L zero = splat<L>(0.0), one = splat<L>(1.0);
+  for (int k = 0; k < static_cast<int>(contacts.slots.size()); ++k) contact_force_normal[k] = zero;
+  if (nc == 0) return;
+
+  const double d = config.contact_impedance, tc = config.contact_timeconst, zeta = config.contact_dampratio;
+  const L damping = splat<L>(2.0 / (d * tc));
+  const L stiffness = splat<L>(1.0 / (d * d * tc * tc * zeta * zeta));
+  const L impedance = splat<L>(d);
+  const L regularisation = splat<L>((1.0 - d) / d);
+
+  // Jacobian rows: direction . (S_j.linear + S_j.angular x (p - c_j)) for the moving bodies.
+  for (int k = 0; k < nc; ++k) {
+    const ContactSlot<L>& c = contacts.slots[k];
+    dof_coefficients(layout, c.body_a, c.body_b, s.coefficient.data());
+    Vec3<L> dir[3];
+    dir[0] = c.normal;
+    tangent_frame(c.normal, dir[1], dir[2]);
+    int current_root = -1;
+    Vec3<L> arm_x_dir[3] = {{zero, zero, zero}, {zero, zero, zero}, {zero, zero, zero}};
+    for (int j = 0; j < nv; ++j) {
+      const int root = layout.body_root[model.dof_body[j]];
+      if (root != current_root) {
+        current_root = root;
+        const Vec3<L> arm = c.position - kin.reference_point[model.dof_body[j]];
+        for (int r = 0; r < 3; ++r) arm_x_dir[r] = cross(arm, dir[r]);
+      }
+      const Motion<L>& S = kin.dof_axis[j];
+      const L coeff = s.coefficient[j] * c.active;
+      for (int r = 0; r < 3; ++r) {
+        s.jacobian[(3 * k + r) * nv + j] = coeff * (dot(S.linear, dir[r]) + dot(S.angular, arm_x_dir[r]));
+      }
+    }
+  }
+
+  // Response M^-1 J^T and the Delassus matrix.
+  for (int r = 0; r < rows; ++r) {
+    L* y = s.response.data() + static_cast<size_t>(r) * nv;
+    const L* jr = s.jacobian.data() + static_cast<size_t>(r) * nv;
+    for (int j = 0; j < nv; ++j) y[j] = jr[j];
+    solve_ldl(layout, factor, y);
+  }
+  for (int r = 0; r < rows; ++r) {
+    const L* jr = s.jacobian.data() + static_cast<size_t>(r) * nv;
+    for (int c = 0; c <= r; ++c) {
+      const L* yc = s.response.data() + static_cast<size_t>(c) * nv;
+      L acc = zero;
+      for (int j = 0; j < nv; ++j) acc += jr[j] * yc[j];
+      s.delassus[r * rows + c] = acc;
+      s.delassus[c * rows + r] = acc;
+    }
+  }
+
+  // Right-hand side: reference acceleration minus the unconstrained constraint acceleration.
+  for (int k = 0; k < nc; ++k) {
+    const ContactSlot<L>& c = contacts.slots[k];
+    for (int r = 0; r < 3; ++r) {
+      const int row = 3 * k + r;
+      const L* jr = s.jacobian.data() + static_cast<size_t>(row) * nv;
+      L velocity = zero, acceleration = zero;
+      for (int j = 0; j < nv; ++j) {
+        velocity += jr[j] * qvel[j];
+        acceleration += jr[j] * qacc[j];
+      }
+      L reference = -damping * velocity;
+      if (r == 0) reference -= stiffness * impedance * c.distance;
+      s.rhs[row] = c.active * (reference - acceleration);
+      const L diag = s.delassus[row * rows + row];
+      s.regulariser[row] = regularisation * diag;
+      const L denom = diag + s.regulariser[row];
+      s.inverse_diagonal[row] = select(c.active > splat<L>(0.5), one / select(denom > zero, denom, one), zero);
+      s.impulse[row] = zero;
+    }
+  }
+
+  // Projected Gauss-Seidel, contact by contact: normal row, tangent rows, cone projection.
+  for (int sweep = 0; sweep < config.solver_iterations; ++sweep) {
+    for (int k = 0; k < nc; ++k) {
+      for (int r = 0; r < 3; ++r) {
+        const int row = 3 * k + r;
+        const L* a = s.delassus.data() + static_cast<size_t>(row) * rows;
+        L residual = s.regulariser[row] * s.impulse[row] - s.rhs[row];
+        for (int c = 0; c < rows; ++c) residual += a[c] * s.impulse[c];
+        L updated = s.impulse[row] - residual * s.inverse_diagonal[row];
+        if (r == 0) updated = lane_max(updated, zero);
+        s.impulse[row] = updated;
+      }
+      const L limit = contacts.slots[k].friction * s.impulse[3 * k];
+      const L t1 = s.impulse[3 * k + 1], t2 = s.impulse[3 * k + 2];
+      const L norm = lane_sqrt(t1 * t1 + t2 * t2);
+      const L scale = select(norm > limit, limit / select(norm > zero, norm, one), one);
+      s.impulse[3 * k + 1] = t1 * scale;
+      s.impulse[3 * k + 2] = t2 * scale;
+    }
+  }
+
+  for (int r = 0; r < rows; ++r) {
+    const L* y = s.response.data() + static_cast<size_t>(r) * nv;
+    const L f = s.impulse[r];
+    for (int j = 0; j < nv; ++j) qacc[j] += y[j] * f;
+  }
+  for (int k = 0; k < nc; ++k) contact_force_normal[k] = s.impulse[3 * k];
+}
+
+template struct ContactScratch<double>;
+template struct ContactScratch<FloatPack>;
+template void solve_contacts<double>(const Model&, const TreeLayout&, const StepConfig&, const Kinematics<double>&,
+                                     const ContactSet<double>&, const double*, const double*, double*, double*,
+                                     ContactScratch<double>&);
+template void solve_contacts<FloatPack>(const Model&, const TreeLayout&, const StepConfig&,
+                                        const Kinematics<FloatPack>&, const ContactSet<FloatPack>&,
+                                        const FloatPack*, const FloatPack*, FloatPack*, FloatPack*,
+                                        ContactScratch<FloatPack>&);
+
+}  // namespace mpyr::engine

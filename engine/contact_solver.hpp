@@ -1,0 +1,31 @@
+// Stage 5 of step(): frictional contact as soft constraints (MuJoCo-style reference acceleration
+// and regularisation), elliptic friction cone, projected Gauss-Seidel with a fixed sweep count on
+// the Delassus matrix A = J M^-1 J^T (M including the implicit PD terms).
+#pragma once
+
+#include <vector>
+
+#include "engine/block_data.hpp"
+#include "engine/contact_set.hpp"
+#include "engine/step_config.hpp"
+
+namespace mpyr::engine {
+
+template <class L>
+struct ContactScratch {
+  std::vector<L> jacobian;      // rows x nv: per contact normal, tangent1, tangent2
+  std::vector<L> response;      // rows x nv: M^-1 J^T, row-wise
+  std::vector<L> delassus;      // rows x rows
+  std::vector<L> rhs, impulse, inverse_diagonal, regulariser;
+  std::vector<L> coefficient;   // nv: +1/-1/0 per dof for the current contact's bodies
+  void resize(const Model& model, int max_contacts);
+};
+
+// factor: L^T D L of the augmented mass matrix. qacc: in unconstrained, out constrained.
+// contact_force_normal: per slot, the solved normal force (N), for diagnostics.
+template <class L>
+void solve_contacts(const Model& model, const TreeLayout& layout, const StepConfig& config,
+                    const Kinematics<L>& kin, const ContactSet<L>& contacts, const L* factor, const L* qvel,
+                    L* qacc, L* contact_force_normal, ContactScratch<L>& scratch);
+
+}  // namespace mpyr::engine

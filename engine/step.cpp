@@ -1,0 +1,128 @@
+// The step pipeline over lane blocks, and the Simulator that owns model-derived tables and
+// per-thread workspaces.
+#include "engine/step.hpp"
+
+#include <omp.h>
+
+#include "engine/bias_forces.hpp"
+#include "engine/factorization.hpp"
+#include "engine/integration.hpp"
+#include "engine/joint_forces.hpp"
+#include "engine/kinematics.hpp"
+#include "engine/mass_matrix.hpp"
+
+namespace mpyr::engine {
+
+template <class L>
+StepWorkspace<L>::StepWorkspace(const Model& model, const TreeLayout& layout, const StepConfig& config) {
+  qpos.resize(model.nq);
+  qvel.resize(model.nv);
+  target.resize(model.nu());
+  mass_matrix.resize(layout.nnz());
+  bias.resize(model.nv);
+  force.resize(model.nv);
+  qacc.resize(model.nv);
+  contact_normal_force.resize(config.max_contacts);
+  kin.resize(model);
+  vel.resize(model);
+  composite.resize(model.nbody());
+  body_force.resize(model.nbody());
+  geoms.resize(model);
+  contacts.slots.resize(config.max_contacts);
+  contact_scratch.resize(model, config.max_contacts);
+}
+
+template <class L>
+void step_block(const Model& model, const TreeLayout& layout, const CollisionPlan& plan, const StepConfig& config,
+                BatchState<RealOf<L>>& state, int first_env, StepWorkspace<L>& ws) {
+  using Real = RealOf<L>;
+  const size_t stride = state.stride;
+  auto at = [&](auto& array, int coord) -> Real* { return array.data() + coord * stride + first_env; };
+  for (int i = 0; i < model.nq; ++i) ws.qpos[i] = load<L>(at(state.qpos, i));
+  for (int i = 0; i < model.nv; ++i) ws.qvel[i] = load<L>(at(state.qvel, i));
+  for (int i = 0; i < model.nu(); ++i) ws.target[i] = load<L>(at(state.target, i));
+
+  forward_kinematics(model, layout, ws.qpos.data(), ws.kin);
+  body_velocities(model, ws.kin, ws.qvel.data(), ws.vel);
+  if (config.contacts) {
+    geom_poses(model, ws.kin, ws.geoms);
+    detect_contacts(model, plan, ws.geoms, ws.contacts);
+  } else {
+    ws.contacts.max_count = 0;
+    ws.contacts.count = splat<L>(0.0);
+    ws.contacts.overflow = splat<L>(0.0);
+  }
+
+  mass_matrix(model, layout, ws.kin, ws.composite.data(), ws.mass_matrix.data());
+  bias_forces(model, ws.kin, ws.vel, ws.qvel.data(), ws.body_force.data(), ws.bias.data());
+  for (int i = 0; i < model.nv; ++i) ws.force[i] = load<L>(at(state.applied_force, i)) - ws.bias[i];
+  joint_forces(model, layout, config, ws.qpos.data(), ws.qvel.data(), ws.target.data(), ws.force.data(),
+               ws.mass_matrix.data());
+
+  factorize_ldl(layout, ws.mass_matrix.data());
+  for (int i = 0; i < model.nv; ++i) ws.qacc[i] = ws.force[i];
+  solve_ldl(layout, ws.mass_matrix.data(), ws.qacc.data());
+  solve_contacts(model, layout, config, ws.kin, ws.contacts, ws.mass_matrix.data(), ws.qvel.data(), ws.qacc.data(),
+                 ws.contact_normal_force.data(), ws.contact_scratch);
+
+  // Integrate into copies so that a lane that goes bad can keep its last good state.
+  std::vector<L>& next_qpos = ws.next_qpos;
+  std::vector<L>& next_qvel = ws.next_qvel;
+  next_qpos = ws.qpos;
+  next_qvel = ws.qvel;
+  integrate(model, config.timestep, ws.qacc.data(), next_qpos.data(), next_qvel.data());
+
+  auto healthy = is_finite(next_qpos[0]);
+  for (int i = 1; i < model.nq; ++i) healthy = healthy && is_finite(next_qpos[i]);
+  const L max_linear = splat<L>(config.max_linear_speed), max_angular = splat<L>(config.max_angular_speed);
+  for (int d = 0; d < model.nv; ++d) {
+    const bool linear = model.joint_type[model.dof_joint[d]] == JointType::Free &&
+                        d - model.joint_dof_adr[model.dof_joint[d]] < 3;
+    healthy = healthy && is_finite(next_qvel[d]) && (lane_abs(next_qvel[d]) <= (linear ? max_linear : max_angular));
+  }
+  L was_flagged = splat<L>(0.0);
+  for (int lane = 0; lane < lane_width<L>; ++lane) lane_set(was_flagged, lane, state.flagged[first_env + lane]);
+  const auto advance = healthy && (was_flagged < splat<L>(0.5));
+  for (int i = 0; i < model.nq; ++i) store(select(advance, next_qpos[i], ws.qpos[i]), at(state.qpos, i));
+  for (int i = 0; i < model.nv; ++i) store(select(advance, next_qvel[i], ws.qvel[i]), at(state.qvel, i));
+  for (int lane = 0; lane < lane_width<L>; ++lane) {
+    const int e = first_env + lane;
+    if (!mask_get(advance, lane)) state.flagged[e] = 1;
+    else state.steps[e] += 1;
+    state.contact_count[e] = static_cast<std::int32_t>(lane_get(ws.contacts.count, lane));
+    state.contact_overflow[e] += static_cast<std::int32_t>(lane_get(ws.contacts.overflow, lane));
+  }
+}
+
+template <class Real>
+Simulator<Real>::Simulator(Model model, StepConfig config)
+    : model_(std::move(model)), config_(config), layout_(TreeLayout::build(model_)),
+      plan_(CollisionPlan::build(model_, config_)) {
+  model_.timestep = config_.timestep;
+}
+
+template <class Real>
+void Simulator<Real>::step(BatchState<Real>& state) {
+  const int blocks = state.stride / kLaneWidth;
+  const int threads = omp_get_max_threads();
+  while (static_cast<int>(workspaces_.size()) < threads) {
+    workspaces_.push_back(std::make_unique<StepWorkspace<Lane>>(model_, layout_, config_));
+  }
+#pragma omp parallel for schedule(static)
+  for (int block = 0; block < blocks; ++block) {
+    StepWorkspace<Lane>& ws = *workspaces_[omp_get_thread_num()];
+    step_block<Lane>(model_, layout_, plan_, config_, state, block * kLaneWidth, ws);
+  }
+}
+
+template <class Real>
+void Simulator<Real>::reset(BatchState<Real>& state, const std::vector<int>& envs) const {
+  for (int e : envs) state.reset_env(model_, e);
+}
+
+template struct StepWorkspace<double>;
+template struct StepWorkspace<FloatPack>;
+template class Simulator<double>;
+template class Simulator<float>;
+
+}  // namespace mpyr::engine

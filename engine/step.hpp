@@ -1,0 +1,64 @@
+// step(): one physics step for every environment of a batch. Composes the stages in MuJoCo's
+// order — kinematics, collision, mass matrix and bias forces, implicit joint forces, contact
+// solve, integration — over lane blocks, in parallel with OpenMP. Each block is independent, so
+// results are identical for any thread count and any batch size.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "engine/batch_state.hpp"
+#include "engine/collision.hpp"
+#include "engine/contact_solver.hpp"
+#include "engine/step_config.hpp"
+
+namespace mpyr::engine {
+
+// Scratch for one lane block; one per thread.
+template <class L>
+struct StepWorkspace {
+  std::vector<L> qpos, qvel, target, mass_matrix, bias, force, qacc, contact_normal_force;
+  std::vector<L> next_qpos, next_qvel;  // integrated state, kept apart until the lane is checked
+  Kinematics<L> kin;
+  Velocities<L> vel;
+  std::vector<SpatialInertia<L>> composite;
+  std::vector<Force<L>> body_force;
+  GeomPoses<L> geoms;
+  ContactSet<L> contacts;
+  ContactScratch<L> contact_scratch;
+  StepWorkspace(const Model& model, const TreeLayout& layout, const StepConfig& config);
+};
+
+// The per-block pipeline (exposed for tests and benchmarks). Loads the block starting at env
+// `first_env`, advances it by one step and stores it back.
+template <class L>
+void step_block(const Model& model, const TreeLayout& layout, const CollisionPlan& plan, const StepConfig& config,
+                BatchState<RealOf<L>>& state, int first_env, StepWorkspace<L>& ws);
+
+// Real = float runs FloatPack lanes (fast path); Real = double runs scalar double lanes.
+template <class Real>
+class Simulator {
+ public:
+  using Lane = std::conditional_t<std::is_same_v<Real, float>, FloatPack, double>;
+  static constexpr int kLaneWidth = lane_width<Lane>;
+
+  Simulator(Model model, StepConfig config);
+  const Model& model() const { return model_; }
+  const StepConfig& config() const { return config_; }
+  const TreeLayout& layout() const { return layout_; }
+  const CollisionPlan& collision_plan() const { return plan_; }
+
+  BatchState<Real> make_state(int num_envs) const { return BatchState<Real>(model_, num_envs, kLaneWidth); }
+  void step(BatchState<Real>& state);
+  // Resets the listed environments to the reference configuration; others are untouched.
+  void reset(BatchState<Real>& state, const std::vector<int>& envs) const;
+
+ private:
+  Model model_;
+  StepConfig config_;
+  TreeLayout layout_;
+  CollisionPlan plan_;
+  std::vector<std::unique_ptr<StepWorkspace<Lane>>> workspaces_;  // one per OpenMP thread
+};
+
+}  // namespace mpyr::engine

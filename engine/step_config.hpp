@@ -1,0 +1,25 @@
+// StepConfig: numerical parameters of step() that are not part of the model.
+#pragma once
+
+namespace mpyr::engine {
+
+struct StepConfig {
+  double timestep = 1.0 / 120.0;   // s
+  double gain_scale = 1.0;         // multiplies every joint's kp and kd (stiffness studies)
+  bool joint_limits = true;
+  bool contacts = true;
+  bool self_collision = true;
+  int max_contacts = 16;           // contact slots per environment
+  int solver_iterations = 16;      // projected Gauss-Seidel sweeps, fixed (lockstep, deterministic)
+  // Soft constraints in MuJoCo's parameterisation: reference acceleration -b v - k d r with
+  // b = 2 / (d tc), k = 1 / (d^2 tc^2 zeta^2), regulariser R = (1 - d) / d * A_ii.
+  double contact_timeconst = 0.02;  // s, >= 2 timesteps
+  double contact_dampratio = 1.0;
+  double contact_impedance = 0.95;
+  double limit_timeconst = 0.02;    // s: joint-limit spring/damper relative to the joint inertia
+  // A lane whose state is non-finite or exceeds these speeds is flagged and left frozen.
+  double max_linear_speed = 50.0;   // m/s
+  double max_angular_speed = 300.0; // rad/s
+};
+
+}  // namespace mpyr::engine
