@@ -3,4 +3,4 @@
 find_package(ZLIB REQUIRED)
 file(GLOB HUMANOID_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(mpyr_humanoid STATIC ${HUMANOID_SOURCES})
-target_link_libraries(mpyr_humanoid PUBLIC mpyr_options Eigen3::Eigen PRIVATE ZLIB::ZLIB)
+target_link_libraries(mpyr_humanoid PUBLIC mpyr_options mpyr_engine PRIVATE ZLIB::ZLIB)

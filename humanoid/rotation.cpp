@@ -49,6 +49,44 @@ double quat_angle_between(const Quat& a, const Quat& b) {
   return 2.0 * std::atan2(vec, std::min(1.0, dot));
 }
 
+Quat quat_from_matrix(const std::array<double, 9>& m) {
+  const double trace = m[0] + m[4] + m[8];
+  Quat q;
+  if (trace > 0.0) {
+    const double s = 2.0 * std::sqrt(1.0 + trace);
+    q = {0.25 * s, (m[7] - m[5]) / s, (m[2] - m[6]) / s, (m[3] - m[1]) / s};
+  } else if (m[0] > m[4] && m[0] > m[8]) {
+    const double s = 2.0 * std::sqrt(1.0 + m[0] - m[4] - m[8]);
+    q = {(m[7] - m[5]) / s, 0.25 * s, (m[1] + m[3]) / s, (m[2] + m[6]) / s};
+  } else if (m[4] > m[8]) {
+    const double s = 2.0 * std::sqrt(1.0 + m[4] - m[0] - m[8]);
+    q = {(m[2] - m[6]) / s, (m[1] + m[3]) / s, 0.25 * s, (m[5] + m[7]) / s};
+  } else {
+    const double s = 2.0 * std::sqrt(1.0 + m[8] - m[0] - m[4]);
+    q = {(m[3] - m[1]) / s, (m[2] + m[6]) / s, (m[5] + m[7]) / s, 0.25 * s};
+  }
+  return quat_normalized(q);
+}
+
+Quat quat_between_directions(const Vec3& from, const Vec3& to) {
+  const auto unit = [](const Vec3& v) {
+    const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    return Vec3{v[0] / n, v[1] / n, v[2] / n};
+  };
+  const Vec3 u = unit(from), v = unit(to);
+  const double dot = u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+  if (dot < -1.0 + 1e-12) {
+    // Any axis perpendicular to u: cross with the coordinate axis least aligned with it.
+    const int least = std::fabs(u[0]) < std::fabs(u[1]) ? (std::fabs(u[0]) < std::fabs(u[2]) ? 0 : 2)
+                                                        : (std::fabs(u[1]) < std::fabs(u[2]) ? 1 : 2);
+    Vec3 e{0, 0, 0};
+    e[static_cast<std::size_t>(least)] = 1.0;
+    const Vec3 axis = unit({u[1] * e[2] - u[2] * e[1], u[2] * e[0] - u[0] * e[2], u[0] * e[1] - u[1] * e[0]});
+    return {0.0, axis[0], axis[1], axis[2]};
+  }
+  return quat_normalized({1.0 + dot, u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]});
+}
+
 bool is_valid_euler_axes(const EulerAxes& axes) {
   for (int a : axes)
     if (a < 0 || a > 2) return false;

@@ -25,6 +25,12 @@ Quat quat_from_rotation_vector(const Vec3& rotation_vector);
 // Geodesic angle (rad, in [0, pi]) between two rotations; q and -q are the same rotation.
 double quat_angle_between(const Quat& a, const Quat& b);
 
+// Rotation of a proper orthonormal row-major matrix (Shepperd's method, stable for every angle).
+Quat quat_from_matrix(const std::array<double, 9>& m);
+// Smallest rotation taking direction `from` onto direction `to` (neither needs unit length; both
+// must be non-zero). Opposite directions give a half turn about an axis perpendicular to `from`.
+Quat quat_between_directions(const Vec3& from, const Vec3& to);
+
 bool is_valid_euler_axes(const EulerAxes& axes);
 Quat euler_to_quat(const EulerAxes& axes, const Vec3& angles_rad);
 // Inverse of euler_to_quat: middle angle in [-pi/2, pi/2], outer angles in (-pi, pi]. At the
