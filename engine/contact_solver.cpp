@@ -68,12 +68,13 @@ void tangent_frame(const Vec3<L>& n, Vec3<L>& t1, Vec3<L>& t2) {
 template <class L>
 void solve_contacts(const Model& model, const TreeLayout& layout, const StepConfig& config,
                     const Kinematics<L>& kin, const ContactSet<L>& contacts, const L* factor, const L* qvel,
-                    L* qacc, L* contact_force_normal, ContactScratch<L>& s) {
+                    const L* qacc, L* constraint_force, L* contact_force_normal, ContactScratch<L>& s) {
   const int nv = model.nv;
   const int nc = contacts.max_count;
   const int rows = 3 * nc;
   const L zero = splat<L>(0.0), one = splat<L>(1.0);
   for (int k = 0; k < static_cast<int>(contacts.slots.size()); ++k) contact_force_normal[k] = zero;
+  for (int j = 0; j < nv; ++j) constraint_force[j] = zero;
   if (nc == 0) return;
 
   const double d = config.contact_impedance, tc = config.contact_timeconst, zeta = config.contact_dampratio;
@@ -168,9 +169,9 @@ void solve_contacts(const Model& model, const TreeLayout& layout, const StepConf
   }
 
   for (int r = 0; r < rows; ++r) {
-    const L* y = s.response.data() + static_cast<size_t>(r) * nv;
+    const L* jr = s.jacobian.data() + static_cast<size_t>(r) * nv;
     const L f = s.impulse[r];
-    for (int j = 0; j < nv; ++j) qacc[j] += y[j] * f;
+    for (int j = 0; j < nv; ++j) constraint_force[j] += jr[j] * f;
   }
   for (int k = 0; k < nc; ++k) contact_force_normal[k] = s.impulse[3 * k];
 }
@@ -178,11 +179,11 @@ void solve_contacts(const Model& model, const TreeLayout& layout, const StepConf
 template struct ContactScratch<double>;
 template struct ContactScratch<FloatPack>;
 template void solve_contacts<double>(const Model&, const TreeLayout&, const StepConfig&, const Kinematics<double>&,
-                                     const ContactSet<double>&, const double*, const double*, double*, double*,
-                                     ContactScratch<double>&);
+                                     const ContactSet<double>&, const double*, const double*, const double*,
+                                     double*, double*, ContactScratch<double>&);
 template void solve_contacts<FloatPack>(const Model&, const TreeLayout&, const StepConfig&,
                                         const Kinematics<FloatPack>&, const ContactSet<FloatPack>&,
-                                        const FloatPack*, const FloatPack*, FloatPack*, FloatPack*,
-                                        ContactScratch<FloatPack>&);
+                                        const FloatPack*, const FloatPack*, const FloatPack*, FloatPack*,
+                                        FloatPack*, ContactScratch<FloatPack>&);
 
 }  // namespace mpyr::engine

@@ -21,11 +21,12 @@ struct ContactScratch {
   void resize(const Model& model, int max_contacts);
 };
 
-// factor: L^T D L of the augmented mass matrix. qacc: in unconstrained, out constrained.
-// contact_force_normal: per slot, the solved normal force (N), for diagnostics.
+// factor: L^T D L of the augmented mass matrix; qacc: the unconstrained acceleration.
+// Outputs: constraint_force (nv) = J^T lambda, the generalized contact force; contact_force_normal
+// per slot, the solved normal force (N), for diagnostics.
 template <class L>
 void solve_contacts(const Model& model, const TreeLayout& layout, const StepConfig& config,
                     const Kinematics<L>& kin, const ContactSet<L>& contacts, const L* factor, const L* qvel,
-                    L* qacc, L* contact_force_normal, ContactScratch<L>& scratch);
+                    const L* qacc, L* constraint_force, L* contact_force_normal, ContactScratch<L>& scratch);
 
 }  // namespace mpyr::engine

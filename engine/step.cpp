@@ -23,6 +23,10 @@ StepWorkspace<L>::StepWorkspace(const Model& model, const TreeLayout& layout, co
   force.resize(model.nv);
   qacc.resize(model.nv);
   contact_normal_force.resize(config.max_contacts);
+  constraint_force.resize(model.nv);
+  implicit_lower.resize(layout.nnz());
+  implicit_upper.resize(layout.nnz());
+  bias_derivative.resize(model);
   kin.resize(model);
   vel.resize(model);
   composite.resize(model.nbody());
@@ -59,11 +63,30 @@ void step_block(const Model& model, const TreeLayout& layout, const CollisionPla
   joint_forces(model, layout, config, ws.qpos.data(), ws.qvel.data(), ws.target.data(), ws.force.data(),
                ws.mass_matrix.data());
 
+  if (config.implicit_coriolis) {
+    ws.implicit_lower = ws.mass_matrix;
+    ws.implicit_upper = ws.mass_matrix;
+    add_bias_velocity_derivative(model, layout, ws.kin, ws.vel, ws.qvel.data(), config.timestep,
+                                 ws.implicit_lower.data(), ws.implicit_upper.data(), ws.bias_derivative);
+  }
+
+  // Contacts are solved against the symmetric augmented M (as MuJoCo's implicit integrator does
+  // with its constraint solver); the total force is then solved with M + h D where enabled.
   factorize_ldl(layout, ws.mass_matrix.data());
   for (int i = 0; i < model.nv; ++i) ws.qacc[i] = ws.force[i];
   solve_ldl(layout, ws.mass_matrix.data(), ws.qacc.data());
   solve_contacts(model, layout, config, ws.kin, ws.contacts, ws.mass_matrix.data(), ws.qvel.data(), ws.qacc.data(),
-                 ws.contact_normal_force.data(), ws.contact_scratch);
+                 ws.constraint_force.data(), ws.contact_normal_force.data(), ws.contact_scratch);
+  const bool constrained = ws.contacts.max_count > 0;
+  if (config.implicit_coriolis) {
+    for (int i = 0; i < model.nv; ++i) ws.qacc[i] = ws.force[i] + ws.constraint_force[i];
+    factorize_lu(layout, ws.implicit_lower.data(), ws.implicit_upper.data());
+    solve_lu(layout, ws.implicit_lower.data(), ws.implicit_upper.data(), ws.qacc.data());
+  } else if (constrained) {
+    std::vector<L>& correction = ws.constraint_force;
+    solve_ldl(layout, ws.mass_matrix.data(), correction.data());
+    for (int i = 0; i < model.nv; ++i) ws.qacc[i] += correction[i];
+  }
 
   // Integrate into copies so that a lane that goes bad can keep its last good state.
   std::vector<L>& next_qpos = ws.next_qpos;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/batch_state.hpp"
+#include "engine/bias_derivative.hpp"
 #include "engine/collision.hpp"
 #include "engine/contact_solver.hpp"
 #include "engine/step_config.hpp"
@@ -19,6 +20,9 @@ template <class L>
 struct StepWorkspace {
   std::vector<L> qpos, qvel, target, mass_matrix, bias, force, qacc, contact_normal_force;
   std::vector<L> next_qpos, next_qvel;  // integrated state, kept apart until the lane is checked
+  std::vector<L> constraint_force;      // J^T lambda
+  std::vector<L> implicit_lower, implicit_upper;  // M + h D, tree-sparse nonsymmetric (LU in place)
+  BiasDerivativeScratch<L> bias_derivative;
   Kinematics<L> kin;
   Velocities<L> vel;
   std::vector<SpatialInertia<L>> composite;

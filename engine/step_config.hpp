@@ -7,6 +7,9 @@ struct StepConfig {
   double timestep = 1.0 / 120.0;   // s
   double gain_scale = 1.0;         // multiplies every joint's kp and kd (stiffness studies)
   bool joint_limits = true;
+  // Treat the velocity dependence of the Coriolis/centrifugal forces implicitly: (M + h dC/dv).
+  // Explicit, they make the step unstable once h * |omega| nears 1 (tests/engine: energy test).
+  bool implicit_coriolis = true;
   bool contacts = true;
   bool self_collision = true;
   int max_contacts = 16;           // contact slots per environment

@@ -17,6 +17,15 @@ TreeLayout TreeLayout::build(const Model& model) {
   for (int b = 1; b < model.nbody(); ++b) {
     t.body_root[b] = model.body_parent[b] == 0 ? b : t.body_root[model.body_parent[b]];
   }
+  t.body_subtree_end.assign(model.nbody(), model.nbody());
+  for (int b = 0; b < model.nbody(); ++b) {
+    for (int c = b + 1; c < model.nbody(); ++c) {
+      if (model.body_depth[c] <= model.body_depth[b]) {
+        t.body_subtree_end[b] = c;
+        break;
+      }
+    }
+  }
   t.dof_words = (model.nv + 31) / 32;
   t.body_dof_bits.assign(static_cast<size_t>(model.nbody()) * t.dof_words, 0u);
   for (int b = 1; b < model.nbody(); ++b) {

@@ -20,6 +20,7 @@ struct TreeLayout {
   // root). Stored as dof_words 32-bit words per body, so lanes can gather it by body index.
   int dof_words = 0;
   std::vector<std::uint32_t> body_dof_bits;
+  std::vector<int> body_subtree_end;  // bodies are in depth-first order: subtree of b = [b, end)
   int nnz() const { return row_start.empty() ? 0 : row_start.back(); }
 
   static TreeLayout build(const Model& model);
