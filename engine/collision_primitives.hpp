@@ -45,12 +45,12 @@ struct BoxGeom {
   Vec3<L> half_sizes;  // along the box axes
 };
 
-namespace collision_detail {
+// Each kernel is flattened: GCC 12 leaves the small lane_math.hpp helpers (select, dot) and
+// the ones below out of line in large translation units ("call is cold", unit-growth limits),
+// which for FloatPack costs a round trip through memory per call, about half the kernel time.
+#define MPYR_COLLISION_KERNEL [[gnu::flatten]] inline
 
-// GCC 12 judges calls into these helpers "cold" next to libstdc++'s simd internals and keeps
-// them out of line, which costs a round trip through memory per FloatPack argument; they are a
-// handful of instructions each, so inlining is forced.
-#define MPYR_COLLISION_INLINE [[gnu::always_inline]] inline
+namespace collision_detail {
 
 // Thresholds depend on the precision of the lane: a float lane cannot resolve directions of
 // vectors much shorter than its rounding noise on metre-scale coordinates.
@@ -73,28 +73,27 @@ struct Tolerance<FloatPack> {
 // inline the wrappers ("optimization level attribute mismatch") and every use becomes a call
 // through memory. A compare and a blend inline, and are exact for the finite values used here.
 template <class L>
-MPYR_COLLISION_INLINE L min_of(const L& a, const L& b) {
+inline L min_of(const L& a, const L& b) {
   return select(a < b, a, b);
 }
 template <class L>
-MPYR_COLLISION_INLINE L max_of(const L& a, const L& b) {
+inline L max_of(const L& a, const L& b) {
   return select(a > b, a, b);
 }
 template <class L>
-MPYR_COLLISION_INLINE L clamp_to(const L& x, const L& lo, const L& hi) {
+inline L clamp_to(const L& x, const L& lo, const L& hi) {
   return min_of(max_of(x, lo), hi);
 }
 
 template <class L>
-MPYR_COLLISION_INLINE Vec3<L> midpoint(const Vec3<L>& a, const Vec3<L>& b) {
+inline Vec3<L> midpoint(const Vec3<L>& a, const Vec3<L>& b) {
   return splat<L>(0.5) * (a + b);
 }
 
 // v / |v| where |v|^2 > min_squared_length, `fallback` elsewhere. The division is guarded so that
 // the unused branch cannot produce a NaN either (both sides of a select are always evaluated).
 template <class L>
-MPYR_COLLISION_INLINE Vec3<L> normalize_or(const Vec3<L>& v, const Vec3<L>& fallback,
-                                           double min_squared_length) {
+inline Vec3<L> normalize_or(const Vec3<L>& v, const Vec3<L>& fallback, double min_squared_length) {
   const L length_squared = squared_norm(v);
   const L floor = splat<L>(min_squared_length);
   const L inverse_length = splat<L>(1.0) / lane_sqrt(max_of(length_squared, floor));
@@ -105,7 +104,7 @@ MPYR_COLLISION_INLINE Vec3<L> normalize_or(const Vec3<L>& v, const Vec3<L>& fall
 // least aligned with u keeps the cross product at least sqrt(2/3)|u| long, so the normalisation is
 // well conditioned; u = 0 yields world x.
 template <class L>
-MPYR_COLLISION_INLINE Vec3<L> any_perpendicular(const Vec3<L>& u) {
+inline Vec3<L> any_perpendicular(const Vec3<L>& u) {
   const L ax = lane_abs(u.x), ay = lane_abs(u.y), az = lane_abs(u.z);
   const auto use_x = (ax <= ay) && (ax <= az);
   const auto use_y = !use_x && (ay <= az);
@@ -120,11 +119,9 @@ MPYR_COLLISION_INLINE Vec3<L> any_perpendicular(const Vec3<L>& u) {
 // direction from a to b (or a fallback when the centres coincide). Shared by every kernel whose
 // geometry reduces to two spheres once the closest points of the core segments are known.
 template <class L>
-MPYR_COLLISION_INLINE ContactCandidate<L> sphere_pair_contact(const Vec3<L>& center_a,
-                                                              const L& radius_a,
-                                                              const Vec3<L>& center_b,
-                                                              const L& radius_b,
-                                                              const Vec3<L>& normal) {
+inline ContactCandidate<L> sphere_pair_contact(const Vec3<L>& center_a, const L& radius_a,
+                                               const Vec3<L>& center_b, const L& radius_b,
+                                               const Vec3<L>& normal) {
   // Projecting on the normal instead of taking |b - a| gives the same value when the normal is the
   // true direction and ~0 when it is a fallback for coincident centres, with no extra sqrt.
   const L centre_distance = dot(normal, center_b - center_a);
@@ -137,8 +134,7 @@ MPYR_COLLISION_INLINE ContactCandidate<L> sphere_pair_contact(const Vec3<L>& cen
 }
 
 template <class L>
-MPYR_COLLISION_INLINE ContactCandidate<L> point_plane_contact(const PlaneGeom<L>& plane,
-                                                              const Vec3<L>& point) {
+inline ContactCandidate<L> point_plane_contact(const PlaneGeom<L>& plane, const Vec3<L>& point) {
   ContactCandidate<L> c;
   c.distance = dot(point - plane.point, plane.normal);
   c.normal = plane.normal;
@@ -151,8 +147,8 @@ MPYR_COLLISION_INLINE ContactCandidate<L> point_plane_contact(const PlaneGeom<L>
 // ---- plane pairs: the plane is geom A, so every normal is the plane normal ----
 
 template <class L>
-inline ContactCandidate<L> collide_plane_sphere(const PlaneGeom<L>& plane,
-                                                const SphereGeom<L>& sphere) {
+MPYR_COLLISION_KERNEL ContactCandidate<L> collide_plane_sphere(const PlaneGeom<L>& plane,
+                                                               const SphereGeom<L>& sphere) {
   const Vec3<L> lowest_point = sphere.center - sphere.radius * plane.normal;
   return collision_detail::point_plane_contact(plane, lowest_point);
 }
@@ -161,8 +157,8 @@ inline ContactCandidate<L> collide_plane_sphere(const PlaneGeom<L>& plane,
 // center - half_length*axis. Two fixed slots let a capsule lying on the ground rest on both ends
 // instead of see-sawing on whichever end happens to be deeper.
 template <class L>
-inline std::array<ContactCandidate<L>, 2> collide_plane_capsule(const PlaneGeom<L>& plane,
-                                                                const CapsuleGeom<L>& capsule) {
+MPYR_COLLISION_KERNEL std::array<ContactCandidate<L>, 2> collide_plane_capsule(
+    const PlaneGeom<L>& plane, const CapsuleGeom<L>& capsule) {
   const Vec3<L> half_segment = capsule.half_length * capsule.axis;
   return {
       collide_plane_sphere(plane, SphereGeom<L>{capsule.center + half_segment, capsule.radius}),
@@ -178,8 +174,8 @@ inline std::array<ContactCandidate<L>, 2> collide_plane_capsule(const PlaneGeom<
 // it along the face's first and second in-face axes (cyclic order after the face axis),
 // candidate 3 along both.
 template <class L>
-inline std::array<ContactCandidate<L>, 4> collide_plane_box(const PlaneGeom<L>& plane,
-                                                            const BoxGeom<L>& box) {
+MPYR_COLLISION_KERNEL std::array<ContactCandidate<L>, 4> collide_plane_box(
+    const PlaneGeom<L>& plane, const BoxGeom<L>& box) {
   const Vec3<L> axis[3] = {column(box.rotation, 0), column(box.rotation, 1),
                            column(box.rotation, 2)};
   const L half[3] = {box.half_sizes.x, box.half_sizes.y, box.half_sizes.z};
@@ -212,7 +208,8 @@ inline std::array<ContactCandidate<L>, 4> collide_plane_box(const PlaneGeom<L>& 
 // Coincident centres have no contact direction; world +z is used then (deterministic, and for
 // a z-up world it pushes geom B upwards, which is as good as any choice).
 template <class L>
-inline ContactCandidate<L> collide_sphere_sphere(const SphereGeom<L>& a, const SphereGeom<L>& b) {
+MPYR_COLLISION_KERNEL ContactCandidate<L> collide_sphere_sphere(const SphereGeom<L>& a,
+                                                                const SphereGeom<L>& b) {
   const Vec3<L> up = splat3<L>(0.0, 0.0, 1.0);
   const Vec3<L> normal = collision_detail::normalize_or(
       b.center - a.center, up, collision_detail::Tolerance<L>::tiny_squared_length);
@@ -222,8 +219,8 @@ inline ContactCandidate<L> collide_sphere_sphere(const SphereGeom<L>& a, const S
 // A sphere centre on the capsule's segment has no contact direction; a direction perpendicular
 // to the capsule axis is used then, the way out of the capsule's cylindrical part.
 template <class L>
-inline ContactCandidate<L> collide_sphere_capsule(const SphereGeom<L>& sphere,
-                                                  const CapsuleGeom<L>& capsule) {
+MPYR_COLLISION_KERNEL ContactCandidate<L> collide_sphere_capsule(const SphereGeom<L>& sphere,
+                                                                 const CapsuleGeom<L>& capsule) {
   using namespace collision_detail;
   const L along = clamp_to(dot(sphere.center - capsule.center, capsule.axis), -capsule.half_length,
                            capsule.half_length);
@@ -244,8 +241,8 @@ inline ContactCandidate<L> collide_sphere_capsule(const SphereGeom<L>& sphere,
 // middle of the overlap is chosen so that two capsules lying side by side touch at the centre
 // of their common stretch rather than at an end.
 template <class L>
-inline ContactCandidate<L> collide_capsule_capsule(const CapsuleGeom<L>& a,
-                                                   const CapsuleGeom<L>& b) {
+MPYR_COLLISION_KERNEL ContactCandidate<L> collide_capsule_capsule(const CapsuleGeom<L>& a,
+                                                                  const CapsuleGeom<L>& b) {
   using namespace collision_detail;
   using Tol = Tolerance<L>;
   const Vec3<L> b_to_a = a.center - b.center;
@@ -280,4 +277,4 @@ inline ContactCandidate<L> collide_capsule_capsule(const CapsuleGeom<L>& a,
 
 }  // namespace mpyr::engine
 
-#undef MPYR_COLLISION_INLINE
+#undef MPYR_COLLISION_KERNEL
