@@ -4,7 +4,6 @@
 
 #include <algorithm>
 
-#include "engine/factorization.hpp"
 
 namespace mpyr::engine {
 
@@ -19,23 +18,30 @@ void ContactScratch<L>::resize(const Model& model, int max_contacts) {
   inverse_diagonal.resize(rows);
   regulariser.resize(rows);
   coefficient.resize(model.nv);
+  inverse_sqrt_pivot.resize(model.nv);
+  moves.resize(model.nv);
+  slot_dofs.resize(max_contacts);
+  for (auto& d : slot_dofs) d.reserve(model.nv);
 }
 
 namespace {
 
-// coefficient[j] = (dof j moves body_b) - (dof j moves body_a), per lane.
-inline void dof_coefficients(const TreeLayout& layout, double body_a_id, double body_b_id, double* coefficient) {
+// coefficient[j] = (dof j moves body_b) - (dof j moves body_a), per lane; moves[j] = 1 where dof j
+// moves either body (the union of the two root paths, closed under "ancestor of").
+inline void dof_coefficients(const TreeLayout& layout, double body_a_id, double body_b_id, double* coefficient,
+                             double* moves) {
   const int body_a = static_cast<int>(body_a_id), body_b = static_cast<int>(body_b_id);
   const std::uint32_t* bits_a = layout.body_dof_bits.data() + static_cast<size_t>(body_a) * layout.dof_words;
   const std::uint32_t* bits_b = layout.body_dof_bits.data() + static_cast<size_t>(body_b) * layout.dof_words;
   for (int j = 0; j < layout.nv; ++j) {
     const int ba = (bits_a[j / 32] >> (j % 32)) & 1u, bb = (bits_b[j / 32] >> (j % 32)) & 1u;
     coefficient[j] = static_cast<double>(bb - ba);
+    moves[j] = static_cast<double>(bb | ba);
   }
 }
 
 inline void dof_coefficients(const TreeLayout& layout, const FloatPack& body_a_id, const FloatPack& body_b_id,
-                             FloatPack* coefficient) {
+                             FloatPack* coefficient, FloatPack* moves) {
   const IntPack body_a = stdx::static_simd_cast<IntPack>(body_a_id);
   const IntPack body_b = stdx::static_simd_cast<IntPack>(body_b_id);
   const int words = layout.dof_words;
@@ -45,8 +51,9 @@ inline void dof_coefficients(const TreeLayout& layout, const FloatPack& body_a_i
     const IntPack wb([&](auto i) { return static_cast<std::int32_t>(bits[body_b[i] * words + w]); });
     const int end = std::min(layout.nv, 32 * (w + 1));
     for (int j = 32 * w; j < end; ++j) {
-      const IntPack diff = ((wb >> (j % 32)) & 1) - ((wa >> (j % 32)) & 1);
-      coefficient[j] = stdx::static_simd_cast<FloatPack>(diff);
+      const IntPack bit_b = (wb >> (j % 32)) & 1, bit_a = (wa >> (j % 32)) & 1;
+      coefficient[j] = stdx::static_simd_cast<FloatPack>(bit_b - bit_a);
+      moves[j] = stdx::static_simd_cast<FloatPack>(bit_b | bit_a);
     }
   }
 }
@@ -83,16 +90,28 @@ void solve_contacts(const Model& model, const TreeLayout& layout, const StepConf
   const L impedance = splat<L>(d);
   const L regularisation = splat<L>((1.0 - d) / d);
 
-  // Jacobian rows: direction . (S_j.linear + S_j.angular x (p - c_j)) for the moving bodies.
+  // Each slot's rows are nonzero only on the dofs that move one of its bodies in some lane of the
+  // block. That set is closed under "ancestor of", so the half-solve L^-T J^T stays inside it too;
+  // every loop below runs over it alone. Skipped terms are exact zeros in every lane, so results
+  // do not depend on which other environments share the block.
   for (int k = 0; k < nc; ++k) {
     const ContactSlot<L>& c = contacts.slots[k];
-    dof_coefficients(layout, c.body_a, c.body_b, s.coefficient.data());
+    dof_coefficients(layout, c.body_a, c.body_b, s.coefficient.data(), s.moves.data());
+    std::vector<int>& dofs = s.slot_dofs[k];
+    dofs.clear();
+    for (int j = 0; j < nv; ++j) {
+      if (any_of(s.moves[j] * c.active != zero)) dofs.push_back(j);
+    }
     Vec3<L> dir[3];
     dir[0] = c.normal;
     tangent_frame(c.normal, dir[1], dir[2]);
+    for (int r = 0; r < 3; ++r) {
+      L* jr = s.jacobian.data() + static_cast<size_t>(3 * k + r) * nv;
+      for (int j = 0; j < nv; ++j) jr[j] = zero;
+    }
     int current_root = -1;
     Vec3<L> arm_x_dir[3] = {{zero, zero, zero}, {zero, zero, zero}, {zero, zero, zero}};
-    for (int j = 0; j < nv; ++j) {
+    for (int j : dofs) {
       const int root = layout.body_root[model.dof_body[j]];
       if (root != current_root) {
         current_root = root;
@@ -107,19 +126,29 @@ void solve_contacts(const Model& model, const TreeLayout& layout, const StepConf
     }
   }
 
-  // Response M^-1 J^T and the Delassus matrix.
+  // With M = L^T D L, A = J M^-1 J^T = W W^T for W^T = D^-1/2 L^-T J^T.
+  for (int j = 0; j < nv; ++j) s.inverse_sqrt_pivot[j] = one / lane_sqrt(factor[layout.row_start[j]]);
   for (int r = 0; r < rows; ++r) {
-    L* y = s.response.data() + static_cast<size_t>(r) * nv;
+    const std::vector<int>& dofs = s.slot_dofs[r / 3];
+    L* w = s.response.data() + static_cast<size_t>(r) * nv;
     const L* jr = s.jacobian.data() + static_cast<size_t>(r) * nv;
-    for (int j = 0; j < nv; ++j) y[j] = jr[j];
-    solve_ldl(layout, factor, y);
+    for (int j = 0; j < nv; ++j) w[j] = jr[j];
+    for (auto it = dofs.rbegin(); it != dofs.rend(); ++it) {
+      const int k = *it;
+      const L* row = factor + layout.row_start[k];
+      const int* cols = layout.row_dofs.data() + layout.row_start[k];
+      const L wk = w[k];
+      for (int p = 1; p < layout.row_length[k]; ++p) w[cols[p]] -= row[p] * wk;
+    }
+    for (int j : dofs) w[j] *= s.inverse_sqrt_pivot[j];
   }
   for (int r = 0; r < rows; ++r) {
-    const L* jr = s.jacobian.data() + static_cast<size_t>(r) * nv;
+    const std::vector<int>& dofs = s.slot_dofs[r / 3];
+    const L* wr = s.response.data() + static_cast<size_t>(r) * nv;
     for (int c = 0; c <= r; ++c) {
-      const L* yc = s.response.data() + static_cast<size_t>(c) * nv;
+      const L* wc = s.response.data() + static_cast<size_t>(c) * nv;
       L acc = zero;
-      for (int j = 0; j < nv; ++j) acc += jr[j] * yc[j];
+      for (int j : dofs) acc += wr[j] * wc[j];
       s.delassus[r * rows + c] = acc;
       s.delassus[c * rows + r] = acc;
     }
@@ -132,7 +161,7 @@ void solve_contacts(const Model& model, const TreeLayout& layout, const StepConf
       const int row = 3 * k + r;
       const L* jr = s.jacobian.data() + static_cast<size_t>(row) * nv;
       L velocity = zero, acceleration = zero;
-      for (int j = 0; j < nv; ++j) {
+      for (int j : s.slot_dofs[k]) {
         velocity += jr[j] * qvel[j];
         acceleration += jr[j] * qacc[j];
       }
@@ -171,7 +200,7 @@ void solve_contacts(const Model& model, const TreeLayout& layout, const StepConf
   for (int r = 0; r < rows; ++r) {
     const L* jr = s.jacobian.data() + static_cast<size_t>(r) * nv;
     const L f = s.impulse[r];
-    for (int j = 0; j < nv; ++j) constraint_force[j] += jr[j] * f;
+    for (int j : s.slot_dofs[r / 3]) constraint_force[j] += jr[j] * f;
   }
   for (int k = 0; k < nc; ++k) contact_force_normal[k] = s.impulse[3 * k];
 }

@@ -14,10 +14,13 @@ namespace mpyr::engine {
 template <class L>
 struct ContactScratch {
   std::vector<L> jacobian;      // rows x nv: per contact normal, tangent1, tangent2
-  std::vector<L> response;      // rows x nv: M^-1 J^T, row-wise
+  std::vector<L> response;      // rows x nv: W = J L^-1 D^-1/2, so that A = W W^T
   std::vector<L> delassus;      // rows x rows
   std::vector<L> rhs, impulse, inverse_diagonal, regulariser;
   std::vector<L> coefficient;   // nv: +1/-1/0 per dof for the current contact's bodies
+  std::vector<L> moves;         // nv: 1 where the dof moves either body of the current contact
+  std::vector<L> inverse_sqrt_pivot;  // nv: D^-1/2 of the factorisation
+  std::vector<std::vector<int>> slot_dofs;  // per slot: dofs on which its rows can be nonzero
   void resize(const Model& model, int max_contacts);
 };
 
