@@ -8,8 +8,8 @@
 //  - fcl::Contact::pos is not one convention: the halfspace routines (sphere, capsule, box) put it
 //    midway between the deepest point and the plane (ours); sphere-sphere puts it on the centre
 //    line at r_a/(r_a+r_b) from centre a; sphere-capsule at q - depth*n (q the closest segment
-//    point); libccd's MPR (capsule-capsule) at an average of portal points. Each comparison below
-//    converts FCL's pos to the midpoint from FCL's own normal and depth and the input radii.
+//    point); libccd's MPR (capsule-capsule) at an average of portal points. The exact comparisons
+//    below convert FCL's pos to the midpoint from FCL's own normal and depth and the input radii.
 //  - fcl::Halfspace(n, d) is the solid n.x <= d, one-sided, the right model of a ground; with the
 //    halfspace as o1 the normal is +n. fcl::Plane is a two-sided sheet (a sphere below it is
 //    pushed down, and pos is the projected centre), so it is not used. fcl::distance cannot take a
@@ -21,11 +21,14 @@
 //    points on o1 and o2. For capsule-capsule that routine also reports the signed distance and
 //    the deepest points when the capsules penetrate. (The signed query goes through libccd's
 //    GJK/EPA and is less accurate: ~1e-6 on sphere pairs.)
-//  - fcl::collide for capsule-capsule goes through libccd's MPR, not an analytic routine: over
-//    5,000 penetrating configurations its depth is off by up to ~1e-6 m, its normal by ~1e-5 and
-//    its pos by ~1e-4 m from the exact answer (figures printed by the test). Capsule-capsule is
-//    therefore checked to 1e-6 against FCL's analytic capsuleCapsuleDistance (through
-//    fcl::distance) and against fcl::collide only at MPR's tolerances.
+//  - fcl::collide for capsule-capsule goes through libccd's MPR, not an analytic routine. MPR
+//    reports the depth along the direction it converges to, not the minimum one: over the 5,000
+//    penetrating configurations below its depth is off by 1.2e-3 m median (p99 9e-2, max 0.19),
+//    its normal by 0.36 median (max 1.4, i.e. ~90 degrees), its pos by 7.6e-3 m median. libccd's
+//    GJK/EPA (signed fcl::distance) does better: depth 3.8e-7 m median, 9e-7 p99, 1.4e-4 max;
+//    normal 1.2e-3 median. Neither reaches 1e-6, so capsule-capsule is checked to 1e-6 against
+//    FCL's analytic capsuleCapsuleDistance (through unsigned fcl::distance), and against MPR and
+//    EPA only at what they achieve (figures printed by the test).
 #include "engine/collision_primitives.hpp"
 
 #include <fcl/fcl.h>
