@@ -142,10 +142,32 @@ void solve_contacts(const Model& model, const TreeLayout& layout, const StepConf
     }
     for (int j : dofs) w[j] *= s.inverse_sqrt_pivot[j];
   }
+  // Four columns at a time: independent accumulators hide the FMA latency; each entry is still
+  // summed over the dofs in order.
   for (int r = 0; r < rows; ++r) {
     const std::vector<int>& dofs = s.slot_dofs[r / 3];
     const L* wr = s.response.data() + static_cast<size_t>(r) * nv;
-    for (int c = 0; c <= r; ++c) {
+    int c = 0;
+    for (; c + 3 <= r; c += 4) {
+      const L* w0 = s.response.data() + static_cast<size_t>(c) * nv;
+      const L* w1 = w0 + nv;
+      const L* w2 = w1 + nv;
+      const L* w3 = w2 + nv;
+      L a0 = zero, a1 = zero, a2 = zero, a3 = zero;
+      for (int j : dofs) {
+        const L x = wr[j];
+        a0 += x * w0[j];
+        a1 += x * w1[j];
+        a2 += x * w2[j];
+        a3 += x * w3[j];
+      }
+      const L sums[4] = {a0, a1, a2, a3};
+      for (int q = 0; q < 4; ++q) {
+        s.delassus[r * rows + c + q] = sums[q];
+        s.delassus[(c + q) * rows + r] = sums[q];
+      }
+    }
+    for (; c <= r; ++c) {
       const L* wc = s.response.data() + static_cast<size_t>(c) * nv;
       L acc = zero;
       for (int j : dofs) acc += wr[j] * wc[j];
@@ -182,8 +204,17 @@ void solve_contacts(const Model& model, const TreeLayout& layout, const StepConf
       for (int r = 0; r < 3; ++r) {
         const int row = 3 * k + r;
         const L* a = s.delassus.data() + static_cast<size_t>(row) * rows;
-        L residual = s.regulariser[row] * s.impulse[row] - s.rhs[row];
-        for (int c = 0; c < rows; ++c) residual += a[c] * s.impulse[c];
+        // four partial sums: a single accumulator would be bound by the FMA latency
+        L p0 = s.regulariser[row] * s.impulse[row] - s.rhs[row], p1 = zero, p2 = zero, p3 = zero;
+        int c = 0;
+        for (; c + 4 <= rows; c += 4) {
+          p0 += a[c] * s.impulse[c];
+          p1 += a[c + 1] * s.impulse[c + 1];
+          p2 += a[c + 2] * s.impulse[c + 2];
+          p3 += a[c + 3] * s.impulse[c + 3];
+        }
+        for (; c < rows; ++c) p0 += a[c] * s.impulse[c];
+        const L residual = (p0 + p1) + (p2 + p3);
         L updated = s.impulse[row] - residual * s.inverse_diagonal[row];
         if (r == 0) updated = lane_max(updated, zero);
         s.impulse[row] = updated;

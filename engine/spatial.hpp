@@ -27,52 +27,52 @@ struct SpatialInertia {
 };
 
 template <class L>
-inline Motion<L> operator+(const Motion<L>& a, const Motion<L>& b) {
+MPYR_LANE_INLINE Motion<L> operator+(const Motion<L>& a, const Motion<L>& b) {
   return {a.angular + b.angular, a.linear + b.linear};
 }
 template <class L>
-inline Motion<L> operator*(const L& s, const Motion<L>& a) {
+MPYR_LANE_INLINE Motion<L> operator*(const L& s, const Motion<L>& a) {
   return {s * a.angular, s * a.linear};
 }
 template <class L>
-inline Force<L> operator+(const Force<L>& a, const Force<L>& b) {
+MPYR_LANE_INLINE Force<L> operator+(const Force<L>& a, const Force<L>& b) {
   return {a.torque + b.torque, a.force + b.force};
 }
 template <class L>
-inline Force<L>& operator+=(Force<L>& a, const Force<L>& b) {
+MPYR_LANE_INLINE Force<L>& operator+=(Force<L>& a, const Force<L>& b) {
   a.torque += b.torque;
   a.force += b.force;
   return a;
 }
 template <class L>
-inline L dot(const Motion<L>& s, const Force<L>& f) {
+MPYR_LANE_INLINE L dot(const Motion<L>& s, const Force<L>& f) {
   return dot(s.angular, f.torque) + dot(s.linear, f.force);
 }
 template <class L>
-inline Motion<L> zero_motion() {
+MPYR_LANE_INLINE Motion<L> zero_motion() {
   const L z = splat<L>(0.0);
   return {{z, z, z}, {z, z, z}};
 }
 template <class L>
-inline Force<L> zero_force() {
+MPYR_LANE_INLINE Force<L> zero_force() {
   const L z = splat<L>(0.0);
   return {{z, z, z}, {z, z, z}};
 }
 
 // Motion cross product a x b (derivative of b moving with velocity a).
 template <class L>
-inline Motion<L> cross_motion(const Motion<L>& a, const Motion<L>& b) {
+MPYR_LANE_INLINE Motion<L> cross_motion(const Motion<L>& a, const Motion<L>& b) {
   return {cross(a.angular, b.angular), cross(a.angular, b.linear) + cross(a.linear, b.angular)};
 }
 
 // Force cross product a x* f.
 template <class L>
-inline Force<L> cross_force(const Motion<L>& a, const Force<L>& f) {
+MPYR_LANE_INLINE Force<L> cross_force(const Motion<L>& a, const Force<L>& f) {
   return {cross(a.angular, f.torque) + cross(a.linear, f.force), cross(a.angular, f.force)};
 }
 
 template <class L>
-inline Force<L> operator*(const SpatialInertia<L>& I, const Motion<L>& v) {
+MPYR_LANE_INLINE Force<L> operator*(const SpatialInertia<L>& I, const Motion<L>& v) {
   const Vec3<L>& w = v.angular;
   Force<L> f;
   f.torque = Vec3<L>{I.ixx * w.x + I.ixy * w.y + I.ixz * w.z, I.ixy * w.x + I.iyy * w.y + I.iyz * w.z,
@@ -83,7 +83,7 @@ inline Force<L> operator*(const SpatialInertia<L>& I, const Motion<L>& v) {
 }
 
 template <class L>
-inline SpatialInertia<L>& operator+=(SpatialInertia<L>& a, const SpatialInertia<L>& b) {
+MPYR_LANE_INLINE SpatialInertia<L>& operator+=(SpatialInertia<L>& a, const SpatialInertia<L>& b) {
   a.ixx += b.ixx;
   a.iyy += b.iyy;
   a.izz += b.izz;
@@ -98,7 +98,7 @@ inline SpatialInertia<L>& operator+=(SpatialInertia<L>& a, const SpatialInertia<
 // Inertia of a body of mass m whose com is at `offset` = com - c, with rotational inertia
 // `inertia_com` about the com in world axes.
 template <class L>
-inline SpatialInertia<L> spatial_inertia(const L& m, const Vec3<L>& offset, const Mat3<L>& inertia_com) {
+MPYR_LANE_INLINE SpatialInertia<L> spatial_inertia(const L& m, const Vec3<L>& offset, const Mat3<L>& inertia_com) {
   const Vec3<L>& d = offset;
   const L dd = dot(d, d);
   SpatialInertia<L> I;
