@@ -37,3 +37,12 @@ endif()
 # GCC 12 reports a false maybe-uninitialized inside its own AVX-512 intrinsics when inlining
 # Eigen's packet code; the warning is about the compiler's header, not our code.
 set_source_files_properties(gemm_eigen.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+
+# nn never relies on floating-point traps, and without them GCC may vectorise rounding and
+# conversions; on AVX-512 machines the element-wise loops run twice as wide with 512-bit vectors.
+target_compile_options(mpyr_nn PRIVATE -fno-trapping-math)
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-mprefer-vector-width=512 MPYR_HAVE_PREFER_512)
+if(MPYR_NATIVE AND MPYR_HAVE_PREFER_512)
+  target_compile_options(mpyr_nn PRIVATE -mprefer-vector-width=512)
+endif()

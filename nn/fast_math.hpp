@@ -13,7 +13,11 @@ inline float exp_fast(float x) {
   // Outside this range expf overflows to inf or underflows to 0; clamping gives the same limits
   // without the integer exponent wrapping around.
   x = x < -87.0f ? -87.0f : (x > 88.0f ? 88.0f : x);
-  const float n = std::floor(x * 1.44269504088896341f + 0.5f);
+  // Adding 1.5 * 2^23 rounds x / ln2 to the nearest integer and leaves it in the low mantissa
+  // bits; unlike floor and float-to-int conversion this vectorises without -fno-trapping-math.
+  constexpr float kRoundMagic = 12582912.0f;
+  const float shifted = x * 1.44269504088896341f + kRoundMagic;
+  const float n = shifted - kRoundMagic;
   // Cody-Waite split of ln 2 keeps r exact enough for a 7th-order polynomial.
   float r = x - n * 0.693359375f;
   r = r - n * -2.12194440e-4f;
@@ -24,8 +28,8 @@ inline float exp_fast(float x) {
   p = p * r + 1.6666665459e-1f;
   p = p * r + 5.0000001201e-1f;
   p = p * r * r + r + 1.0f;
-  const int32_t exponent = static_cast<int32_t>(n) + 127;
-  return p * std::bit_cast<float>(exponent << 23);
+  const int32_t exponent = std::bit_cast<int32_t>(shifted) - std::bit_cast<int32_t>(kRoundMagic);
+  return p * std::bit_cast<float>((exponent + 127) << 23);
 }
 
 inline double exp_fast(double x) { return std::exp(x); }

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <atomic>
+#include <cstdlib>
 #include <initializer_list>
 
 #include "nn/gemm_internal.hpp"
@@ -36,9 +37,12 @@ const GemmBackend* find_backend(std::string_view name) {
   return nullptr;
 }
 
-// The configured backend, else the next fastest one this build has (order of docs/nn.md).
+// $MPYR_NN_GEMM, else the configured backend, else the next fastest one this build has (order
+// of docs/nn.md). The variable lets a run on a loaded or different machine pick another one.
 const GemmBackend* default_backend() {
-  for (std::string_view name : {std::string_view(MPYR_NN_DEFAULT_GEMM), std::string_view("onednn"),
+  const char* from_environment = std::getenv("MPYR_NN_GEMM");
+  for (std::string_view name : {std::string_view(from_environment ? from_environment : ""),
+                                std::string_view(MPYR_NN_DEFAULT_GEMM), std::string_view("onednn"),
                                 std::string_view("openblas")}) {
     if (const GemmBackend* backend = find_backend(name)) return backend;
   }

@@ -1,8 +1,9 @@
 // Linear layer kernels: one GEMM each for forward, dW and dx, plus one fused element-wise pass.
-// Row loops split over OpenMP threads; the bias gradient splits over columns so each column
-// sums its rows in the same order for any thread count (bit-identical results).
+// Row loops split over OpenMP threads; the backward pass splits over column blocks instead.
 #include "nn/linear.hpp"
 
+
+#include <omp.h>
 
 #include <algorithm>
 
@@ -25,25 +26,33 @@ void linear_forward(const T* x, const T* weight, const T* bias, int batch, int i
 
 template <class T>
 void linear_backward(const T* x, const T* weight, const T* pre, const T* post, int batch, int in,
-                     int out, Activation activation, T* d_post, T* d_weight, T* d_bias, T* d_x) {
+                     int out, Activation activation, T* d_post, T* d_weight, T* d_bias, T* d_x,
+                     bool accumulate) {
   const int64_t work = static_cast<int64_t>(batch) * out;
-  // Blocks of 16 columns keep each thread's slice of a row on whole cache lines.
-  const int blocks = (out + 15) / 16;
+  // Threads split the columns into blocks: every column sums its rows in row order whatever the
+  // partition, so the bias gradient is the same for any thread count, and segments of up to
+  // kBlock columns keep the activation loop at full vector width.
+  constexpr int kBlock = 256;
+  const int per_thread = (out + omp_get_max_threads() - 1) / omp_get_max_threads();
+  const int block_width = std::clamp((per_thread + 15) / 16 * 16, 16, kBlock);
+  const int blocks = (out + block_width - 1) / block_width;
 #pragma omp parallel for schedule(static) if (work > 32768)
   for (int block = 0; block < blocks; ++block) {
-    const int col_begin = block * 16;
-    const int col_end = std::min(out, col_begin + 16);
-    const int width = col_end - col_begin;
-    T sums[16] = {};
+    const int col_begin = block * block_width;
+    const int width = std::min(out, col_begin + block_width) - col_begin;
+    T sums[kBlock] = {};
     for (int row = 0; row < batch; ++row) {
       const int64_t offset = static_cast<int64_t>(row) * out + col_begin;
       activation_backward(activation, pre + offset, post + offset, d_post + offset,
                           d_post + offset, width);
-      for (int c = 0; c < width; ++c) sums[c] += d_post[offset + c];
+      const T* d_pre = d_post + offset;
+      for (int c = 0; c < width; ++c) sums[c] += d_pre[c];
     }
-    for (int c = 0; c < width; ++c) d_bias[col_begin + c] += sums[c];
+    for (int c = 0; c < width; ++c)
+      d_bias[col_begin + c] = (accumulate ? d_bias[col_begin + c] : T(0)) + sums[c];
   }
-  gemm(Trans::Yes, Trans::No, in, out, batch, T(1), x, in, d_post, out, T(1), d_weight, out);
+  gemm(Trans::Yes, Trans::No, in, out, batch, T(1), x, in, d_post, out, accumulate ? T(1) : T(0),
+       d_weight, out);
   if (d_x != nullptr)
     gemm(Trans::No, Trans::Yes, batch, in, out, T(1), d_post, out, weight, out, T(0), d_x, in);
 }
@@ -53,9 +62,9 @@ template void linear_forward<float>(const float*, const float*, const float*, in
 template void linear_forward<double>(const double*, const double*, const double*, int, int, int,
                                      Activation, double*, double*);
 template void linear_backward<float>(const float*, const float*, const float*, const float*, int,
-                                     int, int, Activation, float*, float*, float*, float*);
+                                     int, int, Activation, float*, float*, float*, float*, bool);
 template void linear_backward<double>(const double*, const double*, const double*,
                                       const double*, int, int, int, Activation, double*, double*,
-                                      double*, double*);
+                                      double*, double*, bool);
 
 }  // namespace mpyr::nn

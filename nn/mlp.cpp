@@ -89,7 +89,7 @@ const T* Mlp<T>::forward(const T* input, int batch) {
 }
 
 template <class T>
-void Mlp<T>::backward(const T* d_output, T* d_input) {
+void Mlp<T>::backward(const T* d_output, T* d_input, bool accumulate) {
   if (input_ == nullptr) throw std::logic_error("Mlp::backward called before forward");
   const int64_t out_count = static_cast<int64_t>(batch_) * output_size();
   // linear_backward turns d(post) into d(pre) in place, so the caller's array is copied first.
@@ -107,7 +107,7 @@ void Mlp<T>::backward(const T* d_output, T* d_input) {
     const T* post = activation == Activation::Identity ? pre : post_[l].data();
     T* d_x = layer == 0 ? d_input : d_other;
     linear_backward(x, weight(layer), pre, post, batch_, layer_in(layer), layer_out(layer),
-                    activation, d_current, weight_grad(layer), bias_grad(layer), d_x);
+                    activation, d_current, weight_grad(layer), bias_grad(layer), d_x, accumulate);
     std::swap(d_current, d_other);
   }
 }

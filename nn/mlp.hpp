@@ -32,9 +32,10 @@ class Mlp {
   // input: [batch, input_size]; returns [batch, output_size], valid until the next forward.
   // input must stay alive and unchanged until backward.
   const T* forward(const T* input, int batch);
-  // d_output: [batch, output_size] for the batch of the last forward. Accumulates parameter
-  // gradients; writes dL/d(input) to d_input unless it is null.
-  void backward(const T* d_output, T* d_input = nullptr);
+  // d_output: [batch, output_size] for the batch of the last forward. Adds the parameter
+  // gradients into gradients() (accumulate = false overwrites them instead, sparing a
+  // zero_grad pass); writes dL/d(input) to d_input unless it is null.
+  void backward(const T* d_output, T* d_input = nullptr, bool accumulate = true);
   void zero_grad();
 
   int input_size() const { return config_.sizes.front(); }

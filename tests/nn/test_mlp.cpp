@@ -61,6 +61,9 @@ TEST(Mlp, BackwardAccumulatesUntilZeroGrad) {
   const std::vector<double> once(mlp.gradients().begin(), mlp.gradients().end());
   mlp.backward(d.data());
   for (size_t i = 0; i < once.size(); ++i) EXPECT_DOUBLE_EQ(mlp.gradients()[i], 2 * once[i]);
+  // accumulate = false overwrites whatever was there.
+  mlp.backward(d.data(), nullptr, false);
+  for (size_t i = 0; i < once.size(); ++i) EXPECT_DOUBLE_EQ(mlp.gradients()[i], once[i]);
 }
 
 TEST(Mlp, FloatMatchesDoubleReference) {

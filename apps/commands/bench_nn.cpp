@@ -1,0 +1,357 @@
+// `mpyr bench nn`: times our MLP forward and forward+backward on the paper's network shapes,
+// the best raw GEMM backend on the same GEMM shapes, and PyTorch (bench/nn/torch_peer.py run as
+// a co-process) in the same run, interleaved round by round so machine noise hits all alike.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "apps/cli.hpp"
+#include "nn/gemm.hpp"
+#include "nn/mlp.hpp"
+#include "nn/random.hpp"
+#include "nn/tensor.hpp"
+
+namespace {
+
+using mpyr::nn::Trans;
+
+struct Network {
+  std::string name;
+  std::vector<int> sizes;
+};
+
+// The paper's downstream actor, first decoder's action head, and a compact actor.
+const std::vector<Network> kNetworks = {
+    {"actor", {358, 2048, 1024, 512, 32}},
+    {"decoder", {390, 3096, 2048, 1024, 69}},
+    {"compact", {358, 512, 256, 32}},
+};
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::vector<std::string> split(const std::string& text) {
+  std::vector<std::string> parts;
+  std::stringstream stream(text);
+  std::string part;
+  while (std::getline(stream, part, ',')) parts.push_back(part);
+  return parts;
+}
+
+std::vector<int> split_ints(const std::string& option, const std::string& text, int low, int high) {
+  std::vector<int> values;
+  for (const std::string& part : split(text)) {
+    size_t used = 0;
+    int value = 0;
+    try {
+      value = std::stoi(part, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != part.size() || value < low || value > high)
+      throw mpyr::cli::UsageError("--" + option + ": '" + part + "' is not an integer in [" +
+                                  std::to_string(low) + ", " + std::to_string(high) + "]");
+    values.push_back(value);
+  }
+  return values;
+}
+
+// The PyTorch peer: one long-lived python process answering one JSON line per case.
+class TorchPeer {
+ public:
+  TorchPeer(const std::string& python, const std::string& script) {
+    int to_child[2], from_child[2];
+    if (pipe(to_child) != 0 || pipe(from_child) != 0) throw std::runtime_error("pipe failed");
+    pid_ = fork();
+    if (pid_ < 0) throw std::runtime_error("fork failed");
+    if (pid_ == 0) {
+      dup2(to_child[0], STDIN_FILENO);
+      dup2(from_child[1], STDOUT_FILENO);
+      close(to_child[1]);
+      close(from_child[0]);
+      execl(python.c_str(), python.c_str(), script.c_str(), static_cast<char*>(nullptr));
+      std::perror(("mpyr bench nn: cannot run " + python).c_str());
+      _exit(127);
+    }
+    close(to_child[0]);
+    close(from_child[1]);
+    to_ = fdopen(to_child[1], "w");
+    from_ = fdopen(from_child[0], "r");
+  }
+  ~TorchPeer() {
+    if (to_ != nullptr) fclose(to_);
+    if (from_ != nullptr) fclose(from_);
+    if (pid_ > 0) waitpid(pid_, nullptr, 0);
+  }
+  TorchPeer(const TorchPeer&) = delete;
+  TorchPeer& operator=(const TorchPeer&) = delete;
+
+  // Returns the peer's JSON reply line, or an empty string when the peer died.
+  std::string ask(const std::string& request) {
+    if (std::fputs((request + "\n").c_str(), to_) < 0 || std::fflush(to_) != 0) return "";
+    std::string line;
+    int c;
+    while ((c = std::fgetc(from_)) != EOF && c != '\n') line.push_back(static_cast<char>(c));
+    return line;
+  }
+
+ private:
+  pid_t pid_ = -1;
+  FILE* to_ = nullptr;
+  FILE* from_ = nullptr;
+};
+
+// Minimal field reader for the peer's flat JSON replies.
+std::string json_field(const std::string& json, const std::string& key) {
+  const std::string quoted = "\"" + key + "\":";
+  size_t at = json.find(quoted);
+  if (at == std::string::npos) return "";
+  at += quoted.size();
+  while (at < json.size() && json[at] == ' ') ++at;
+  if (at < json.size() && json[at] == '"') {
+    const size_t end = json.find('"', at + 1);
+    return json.substr(at + 1, end - at - 1);
+  }
+  size_t end = at;
+  while (end < json.size() && json[end] != ',' && json[end] != '}') ++end;
+  return json.substr(at, end - at);
+}
+
+std::string find_peer_script(const std::string& explicit_path) {
+  if (!explicit_path.empty()) return explicit_path;
+  std::error_code error;
+  std::filesystem::path directory = std::filesystem::read_symlink("/proc/self/exe", error);
+  // The build tree sits inside (or beside) the source tree; walk up until bench/nn appears.
+  for (; !error && directory.has_relative_path(); directory = directory.parent_path()) {
+    const std::filesystem::path candidate = directory / "bench/nn/torch_peer.py";
+    if (std::filesystem::exists(candidate)) return candidate.string();
+  }
+  if (std::filesystem::exists("bench/nn/torch_peer.py")) return "bench/nn/torch_peer.py";
+  return "";
+}
+
+struct Case {
+  const Network* network = nullptr;
+  bool backward = false;
+  int batch = 0;
+  int threads = 1;
+  double ours_ms = std::numeric_limits<double>::infinity();
+  double torch_ms = std::numeric_limits<double>::infinity();
+  double peak_ms = std::numeric_limits<double>::infinity();
+  std::string peak_backend;
+  double flops = 0;
+  std::string torch_error;
+};
+
+// Buffers for one network at one batch: our MLP, and raw GEMM operands of the same shapes.
+struct Workbench {
+  mpyr::nn::Mlp<float> mlp;
+  std::vector<float> input, d_output;
+  std::vector<mpyr::nn::Tensor<float>> activations, weights;
+  mpyr::nn::Tensor<float> scratch;
+
+  Workbench(const Network& network, int batch) : mlp({network.sizes}) {
+    mlp.init(1);
+    mlp.reserve(batch);
+    mpyr::nn::Random random(2);
+    input.resize(static_cast<size_t>(batch) * network.sizes.front());
+    d_output.resize(static_cast<size_t>(batch) * network.sizes.back());
+    for (float& v : input) v = static_cast<float>(random.normal());
+    for (float& v : d_output) v = static_cast<float>(random.normal());
+    int widest = 0;
+    for (size_t l = 0; l < network.sizes.size(); ++l) {
+      activations.emplace_back(batch, network.sizes[l], 0.01f);
+      widest = std::max(widest, network.sizes[l]);
+      if (l + 1 < network.sizes.size())
+        weights.emplace_back(network.sizes[l], network.sizes[l + 1], 0.01f);
+    }
+    scratch = mpyr::nn::Tensor<float>(std::max<int64_t>(batch, widest), widest, 0.0f);
+  }
+
+  void ours(int batch, bool backward) {
+    mlp.forward(input.data(), batch);
+    if (backward) mlp.backward(d_output.data(), nullptr, false);
+  }
+
+  // Exactly the GEMMs ours() issues, with no element-wise work: the backend's ceiling.
+  void raw_gemms(int batch, bool backward) {
+    const int layers = static_cast<int>(weights.size());
+    for (int l = 0; l < layers; ++l) {
+      const int in = static_cast<int>(weights[static_cast<size_t>(l)].rows());
+      const int out = static_cast<int>(weights[static_cast<size_t>(l)].cols());
+      mpyr::nn::gemm(Trans::No, Trans::No, batch, out, in, 1.0f, activations[static_cast<size_t>(l)].data(), in,
+                     weights[static_cast<size_t>(l)].data(), out, 0.0f, activations[static_cast<size_t>(l) + 1].data(), out);
+    }
+    if (!backward) return;
+    for (int l = layers - 1; l >= 0; --l) {
+      const int in = static_cast<int>(weights[static_cast<size_t>(l)].rows());
+      const int out = static_cast<int>(weights[static_cast<size_t>(l)].cols());
+      mpyr::nn::gemm(Trans::Yes, Trans::No, in, out, batch, 1.0f, activations[static_cast<size_t>(l)].data(), in,
+                     activations[static_cast<size_t>(l) + 1].data(), out, 0.0f, scratch.data(), out);
+      if (l > 0)
+        mpyr::nn::gemm(Trans::No, Trans::Yes, batch, in, out, 1.0f,
+                       activations[static_cast<size_t>(l) + 1].data(), out, weights[static_cast<size_t>(l)].data(), out, 0.0f,
+                       activations[static_cast<size_t>(l)].data(), in);
+    }
+  }
+};
+
+template <class F>
+double time_ms(F&& run, int iterations) {
+  const auto start = std::chrono::steady_clock::now();
+  for (int i = 0; i < iterations; ++i) run();
+  return 1e3 * seconds_since(start) / iterations;
+}
+
+std::string case_name(const Case& c) {
+  return c.network->name + (c.backward ? "/forward_backward" : "/forward") + "/b" +
+         std::to_string(c.batch) + "/t" + std::to_string(c.threads);
+}
+
+int run_bench_nn(mpyr::cli::Args& args) {
+  const bool json = args.flag("json");
+  const std::vector<int> threads = split_ints("threads", args.get_string("threads", "1,2"), 1, 256);
+  const std::vector<int> batches =
+      split_ints("batches", args.get_string("batches", "512,1024,4096"), 1, 1 << 20);
+  const std::vector<std::string> nets = split(args.get_string("nets", "actor,decoder,compact"));
+  const std::string modes = args.get_choice("modes", "both", {"forward", "forward_backward", "both"});
+  const int rounds = static_cast<int>(args.get_int("rounds", 3, 1, 100));
+  const double min_seconds = args.get_double("min-time", 0.2, 0.0, 60.0);
+  const bool use_torch = !args.flag("no-torch");
+  const std::string python = args.get_string("python", "/usr/bin/python3");
+  const std::string script = find_peer_script(args.get_string("torch-script", ""));
+  args.finish();
+
+  std::vector<const Network*> networks;
+  for (const std::string& name : nets) {
+    auto found = std::find_if(kNetworks.begin(), kNetworks.end(),
+                              [&](const Network& n) { return n.name == name; });
+    if (found == kNetworks.end())
+      throw mpyr::cli::UsageError("--nets: unknown network '" + name +
+                                  "', expected actor, decoder or compact");
+    networks.push_back(&*found);
+  }
+  if (use_torch && script.empty())
+    throw std::runtime_error("cannot find bench/nn/torch_peer.py above the executable; pass "
+                             "--torch-script PATH or --no-torch");
+  std::unique_ptr<TorchPeer> peer;
+  if (use_torch) peer = std::make_unique<TorchPeer>(python, script);
+
+  const std::string chosen_backend(mpyr::nn::gemm_backend().name);
+  std::vector<Case> cases;
+  std::string torch_version, torch_blas;
+  for (int thread_count : threads) {
+    for (const Network* network : networks) {
+      for (int batch : batches) {
+        Workbench bench(*network, batch);
+        for (bool backward : {false, true}) {
+          if ((modes == "forward" && backward) || (modes == "forward_backward" && !backward)) continue;
+          Case c;
+          c.network = network;
+          c.backward = backward;
+          c.batch = batch;
+          c.threads = thread_count;
+          c.flops = bench.mlp.forward_flops(batch) +
+                    (backward ? bench.mlp.backward_flops(batch, false) : 0.0);
+          mpyr::nn::set_num_threads(thread_count);
+          mpyr::nn::set_gemm_backend(chosen_backend);
+          // Warm-up call also sizes the iteration count to about min_seconds per measurement.
+          const auto start = std::chrono::steady_clock::now();
+          bench.ours(batch, backward);
+          const double once = std::max(seconds_since(start), 1e-6);
+          const int iterations = std::max(2, static_cast<int>(min_seconds / once));
+          for (int round = 0; round < rounds; ++round) {
+            mpyr::nn::set_gemm_backend(chosen_backend);
+            c.ours_ms = std::min(c.ours_ms, time_ms([&] { bench.ours(batch, backward); }, iterations));
+            if (peer) {
+              std::ostringstream request;
+              request << "{\"sizes\": [";
+              for (size_t i = 0; i < network->sizes.size(); ++i)
+                request << (i ? ", " : "") << network->sizes[i];
+              request << "], \"mode\": \"" << (backward ? "forward_backward" : "forward")
+                      << "\", \"batch\": " << batch << ", \"threads\": " << thread_count
+                      << ", \"iterations\": " << iterations << "}";
+              const std::string reply = peer->ask(request.str());
+              const std::string ms = json_field(reply, "ms");
+              if (!ms.empty()) {
+                c.torch_ms = std::min(c.torch_ms, std::stod(ms));
+                torch_version = json_field(reply, "torch");
+                torch_blas = json_field(reply, "blas");
+              } else {
+                c.torch_error = reply.empty() ? "peer exited" : json_field(reply, "error");
+              }
+            }
+            for (const mpyr::nn::GemmBackend& backend : mpyr::nn::gemm_backends()) {
+              mpyr::nn::set_gemm_backend(backend.name);
+              bench.raw_gemms(batch, backward);  // first call per backend pays JIT / packing setup
+              const double ms = time_ms([&] { bench.raw_gemms(batch, backward); }, iterations);
+              if (ms < c.peak_ms) {
+                c.peak_ms = ms;
+                c.peak_backend = std::string(backend.name);
+              }
+            }
+          }
+          mpyr::nn::set_gemm_backend(chosen_backend);
+          if (!json) {
+            std::printf("%-34s ours %9.2f ms %6.1f GF/s | gemm peak %6.1f GF/s (%s) | torch %9.2f ms | torch/ours %.2f\n",
+                        case_name(c).c_str(), c.ours_ms, c.flops / c.ours_ms * 1e-6,
+                        c.flops / c.peak_ms * 1e-6, c.peak_backend.c_str(), c.torch_ms,
+                        c.torch_ms / c.ours_ms);
+            std::fflush(stdout);
+          }
+          cases.push_back(c);
+        }
+      }
+    }
+  }
+  mpyr::nn::set_num_threads(1);
+
+  if (json) {
+    std::ostringstream out;
+    out.precision(6);
+    out << "{\"gemm_backend\": \"" << chosen_backend << "\", \"rounds\": " << rounds
+        << ", \"torch\": \"" << torch_version << "\", \"torch_blas\": \"" << torch_blas
+        << "\", \"cases\": [";
+    for (size_t i = 0; i < cases.size(); ++i) {
+      const Case& c = cases[i];
+      const bool has_torch = c.torch_ms != std::numeric_limits<double>::infinity();
+      out << (i ? ",\n  " : "\n  ") << "{\"name\": \"" << case_name(c) << "\", \"network\": \""
+          << c.network->name << "\", \"mode\": \"" << (c.backward ? "forward_backward" : "forward")
+          << "\", \"batch\": " << c.batch << ", \"threads\": " << c.threads
+          << ", \"ours_ms\": " << c.ours_ms << ", \"ours_gflops\": " << c.flops / c.ours_ms * 1e-6
+          << ", \"gemm_peak_gflops\": " << c.flops / c.peak_ms * 1e-6
+          << ", \"gemm_peak_backend\": \"" << c.peak_backend << "\", \"torch_ms\": ";
+      if (has_torch)
+        out << c.torch_ms << ", \"torch_over_ours\": " << c.torch_ms / c.ours_ms;
+      else
+        out << "null";
+      if (!c.torch_error.empty()) out << ", \"torch_error\": \"" << c.torch_error << "\"";
+      out << "}";
+    }
+    out << "\n]}\n";
+    std::cout << out.str();
+  }
+  return 0;
+}
+
+const mpyr::cli::Registrar registrar(
+    {"bench nn",
+     "[--json] [--threads 1,2] [--batches 512,1024,4096] [--nets actor,decoder,compact] "
+     "[--modes forward|forward_backward|both] [--rounds 3] [--min-time 0.2] [--no-torch] "
+     "[--python /usr/bin/python3] [--torch-script PATH]",
+     "time nn MLP forward/backward against the best raw GEMM and PyTorch in the same run",
+     run_bench_nn});
+
+}  // namespace
