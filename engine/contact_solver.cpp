@@ -204,17 +204,16 @@ void solve_contacts(const Model& model, const TreeLayout& layout, const StepConf
       for (int r = 0; r < 3; ++r) {
         const int row = 3 * k + r;
         const L* a = s.delassus.data() + static_cast<size_t>(row) * rows;
-        // four partial sums: a single accumulator would be bound by the FMA latency
-        L p0 = s.regulariser[row] * s.impulse[row] - s.rhs[row], p1 = zero, p2 = zero, p3 = zero;
+        // Four partial sums (one accumulator would be bound by the FMA latency). Term c always
+        // goes to partial c % 4, whatever the block's row count, so rows that other lanes add
+        // only contribute exact zeros.
+        L partial[4] = {s.regulariser[row] * s.impulse[row] - s.rhs[row], zero, zero, zero};
         int c = 0;
         for (; c + 4 <= rows; c += 4) {
-          p0 += a[c] * s.impulse[c];
-          p1 += a[c + 1] * s.impulse[c + 1];
-          p2 += a[c + 2] * s.impulse[c + 2];
-          p3 += a[c + 3] * s.impulse[c + 3];
+          for (int q = 0; q < 4; ++q) partial[q] += a[c + q] * s.impulse[c + q];
         }
-        for (; c < rows; ++c) p0 += a[c] * s.impulse[c];
-        const L residual = (p0 + p1) + (p2 + p3);
+        for (; c < rows; ++c) partial[c % 4] += a[c] * s.impulse[c];
+        const L residual = (partial[0] + partial[1]) + (partial[2] + partial[3]);
         L updated = s.impulse[row] - residual * s.inverse_diagonal[row];
         if (r == 0) updated = lane_max(updated, zero);
         s.impulse[row] = updated;
