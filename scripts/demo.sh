@@ -7,4 +7,4 @@ bash scripts/setup.sh
 cmake --preset release >/dev/null
 cmake --build --preset release -j"$(nproc)" --target mpyr
 mkdir -p out
-./build/release/bin/mpyr sim --envs 4096 --seconds 10 --record out/demo.traj "$@"
+./build/release/bin/mpyr sim --envs 4096 --seconds 10 --threads "$(nproc)" --record out/demo.traj "$@"
