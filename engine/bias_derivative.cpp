@@ -31,6 +31,7 @@ void add_bias_velocity_derivative(const Model& model, const TreeLayout& layout, 
                                   const Velocities<L>& vel, const L* qvel, double scale, L* lower, L* upper,
                                   BiasDerivativeScratch<L>& s) {
   const L factor = splat<L>(scale);
+  for (int b = 1; b < model.nbody(); ++b) s.momentum[b] = kin.body_inertia[b] * vel.body_velocity[b];
   for (int j = 0; j < model.nv; ++j) {
     const int bj = model.dof_body[j];
     const int end = layout.body_subtree_end[bj];
@@ -49,7 +50,7 @@ void add_bias_velocity_derivative(const Model& model, const TreeLayout& layout, 
       s.acceleration[c] = da;
       const SpatialInertia<L>& I = kin.body_inertia[c];
       const Motion<L>& v = vel.body_velocity[c];
-      s.force[c] = I * da + cross_force(Sj, I * v) + cross_force(v, I * Sj);
+      s.force[c] = I * da + cross_force(Sj, s.momentum[c]) + cross_force(v, I * Sj);
     }
     for (int c = end - 1; c > bj; --c) s.force[model.body_parent[c]] += s.force[c];
 

@@ -12,9 +12,11 @@ template <class L>
 struct BiasDerivativeScratch {
   std::vector<Motion<L>> acceleration;  // per body: d(acceleration)/d(qvel_j)
   std::vector<Force<L>> force;          // per body: d(subtree force)/d(qvel_j)
+  std::vector<Force<L>> momentum;       // per body: I v, the same for every column
   void resize(const Model& m) {
     acceleration.resize(m.nbody());
     force.resize(m.nbody());
+    momentum.resize(m.nbody());
   }
 };
 
