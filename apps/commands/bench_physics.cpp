@@ -343,6 +343,7 @@ int run_bench(cli::Args& args, const EngineOptions& options) {
   const int mujoco_envs = static_cast<int>(args.get_int("mujoco-envs", std::min(batch, 256), 1, 1 << 16));
   const int probe_envs = static_cast<int>(args.get_int("probe-envs", 64, 1, 1 << 16));
   const double probe_seconds = args.get_double("probe-seconds", 2.0, 0.0, 1e4);
+  const double warmup = args.get_double("warmup", 0.0, 0.0, 1e4);
   args.finish();
   const int threads = options.threads;
   const double ours_dt = options.config.timestep;
@@ -376,20 +377,38 @@ int run_bench(cli::Args& args, const EngineOptions& options) {
   auto state = sim.make_state(batch);
   engine::PdScenario scenario;
   scenario.seed = options.seed;
-  // One untimed step allocates the per-thread workspaces.
-  engine::update_pd_targets(sim.model(), scenario, state);
-  sim.step(state);
+  // Untimed: one step allocates the per-thread workspaces; --warmup moves both engines past the
+  // first moments from rest (standing) into the fallen, contact-rich regime that follows.
+  const long ours_warmup_steps = std::max(1L, std::lround(warmup / ours_dt));
+  for (long s = 0; s < ours_warmup_steps; ++s) {
+    engine::update_pd_targets(sim.model(), scenario, state);
+    sim.step(state);
+  }
+  long ours_batch_steps = ours_warmup_steps;
 
   std::vector<MujocoEnv> envs(mujoco_envs);
   for (int e = 0; e < mujoco_envs; ++e) envs[e] = peer.make_env(e);
+  const long mujoco_warmup_controls = std::lround(warmup / kControlPeriod);
+  {
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t) {
+      pool.emplace_back([&, t] {
+        for (int e = mujoco_envs * t / threads; e < mujoco_envs * (t + 1) / threads; ++e)
+          for (long c = 0; c < mujoco_warmup_controls; ++c)
+            if (!peer.control_step(envs[e], mujoco_substeps)) peer.reset(envs[e]);
+      });
+    }
+    for (auto& thread : pool) thread.join();
+  }
   std::vector<int> cursor(threads);  // per MuJoCo thread: next env of its slice, kept across rounds
   for (int t = 0; t < threads; ++t) cursor[t] = mujoco_envs * t / threads;
+  std::vector<long> mujoco_controls(mujoco_envs, mujoco_warmup_controls);  // simulated time per env
 
   Results r;
   r.mujoco_envs = mujoco_envs;
   const double slice = seconds / rounds;
-  double contact_sum = 0.0;
-  long contact_samples = 0;
+  double contact_sum = 0.0, mujoco_contact_sum = 0.0;
+  long contact_samples = 0, mujoco_contact_samples = 0;
   for (int round = 0; round < rounds; ++round) {
     Round rr;
     long steps = 0;
@@ -402,6 +421,7 @@ int run_bench(cli::Args& args, const EngineOptions& options) {
       ++steps;
       wall = seconds_since(start);
     } while (wall < slice);
+    ours_batch_steps += steps;
     for (int e = 0; e < batch; ++e) contact_sum += state.contact_count[e];
     contact_samples += batch;
     const double ours_cpu = process_cpu_seconds() - cpu_start;
@@ -426,6 +446,7 @@ int run_bench(cli::Args& args, const EngineOptions& options) {
           peer.reset(env);
         }
         mj_steps[t] += mujoco_substeps;
+        ++mujoco_controls[cursor[t]];
         cursor[t] = cursor[t] + 1 < hi ? cursor[t] + 1 : lo;
         elapsed = seconds_since(begin);
       } while (elapsed < slice);
@@ -449,6 +470,8 @@ int run_bench(cli::Args& args, const EngineOptions& options) {
     r.mujoco_cpu += mujoco_cpu;
     rr.ratio = (rr.ours_rate / ours_substeps) / (rr.mujoco_rate / mujoco_substeps);
     rr.cpu_ratio = (rr.ours_cpu_rate / ours_substeps) / (rr.mujoco_cpu_rate / mujoco_substeps);
+    for (const MujocoEnv& env : envs) mujoco_contact_sum += env.data->ncon;
+    mujoco_contact_samples += mujoco_envs;
     r.rounds.push_back(rr);
   }
   r.ours_rate = r.ours_env_steps / r.ours_wall;
@@ -457,6 +480,11 @@ int run_bench(cli::Args& args, const EngineOptions& options) {
   r.mujoco_cpu_rate = r.mujoco_env_steps / r.mujoco_cpu;
   const double cpu_ratio = (r.ours_cpu_rate / ours_substeps) / (r.mujoco_cpu_rate / mujoco_substeps);
   r.ours_mean_contacts = contact_sum / std::max<long>(1, contact_samples);
+  const double mujoco_mean_contacts = mujoco_contact_sum / std::max<long>(1, mujoco_contact_samples);
+  const double ours_sim_seconds = ours_batch_steps * ours_dt;
+  double mujoco_sim_seconds = 0.0;
+  for (long c : mujoco_controls) mujoco_sim_seconds += c * kControlPeriod;
+  mujoco_sim_seconds /= mujoco_envs;
   for (int e = 0; e < batch; ++e) {
     r.ours_flagged += state.flagged[e];
     r.ours_overflow += state.contact_overflow[e];
@@ -493,6 +521,7 @@ int run_bench(cli::Args& args, const EngineOptions& options) {
     field("ours_flagged_envs", std::to_string(r.ours_flagged));
     field("ours_contact_overflow", std::to_string(r.ours_overflow));
     field("ours_mean_active_contacts", json_number(r.ours_mean_contacts));
+    field("ours_sim_seconds_per_env", json_number(ours_sim_seconds));
     field("mujoco_env_steps_per_s", json_number(r.mujoco_rate));
     field("mujoco_dt", json_number(mujoco_dt));
     field("mujoco_dt_stable", mujoco_stable ? "true" : "false");
@@ -503,6 +532,8 @@ int run_bench(cli::Args& args, const EngineOptions& options) {
     field("mujoco_env_steps_per_cpu_s", json_number(r.mujoco_cpu_rate));
     field("mujoco_cpu_share", json_number(r.mujoco_cpu / (r.mujoco_wall * threads)));
     field("mujoco_envs", std::to_string(r.mujoco_envs));
+    field("mujoco_mean_contacts", json_number(mujoco_mean_contacts));
+    field("mujoco_sim_seconds_per_env", json_number(mujoco_sim_seconds));
     field("mujoco_flagged_envs", std::to_string(r.mujoco_flagged));
     field("mujoco_first_failure", r.mujoco_flagged ? json_string(r.mujoco_first_failure) : "null");
     field("mujoco_version", json_string(mj_versionString()));
@@ -547,6 +578,8 @@ int run_bench(cli::Args& args, const EngineOptions& options) {
     field("batch", std::to_string(batch));
     field("precision", json_string(options.precision));
     field("seconds_per_engine", json_number(seconds));
+    field("rounds_count", std::to_string(rounds));
+    field("warmup_sim_seconds", json_number(warmup));
     field("seed", std::to_string(options.seed));
     field("gain_scale", json_number(options.config.gain_scale));
     field("contacts", options.config.contacts ? "true" : "false");
@@ -577,20 +610,27 @@ int run_bench(cli::Args& args, const EngineOptions& options) {
                 mujoco_stable ? "" : "  (no stable dt found)");
     std::printf("\ncontrol_step_ratio %.2f wall, %.2f CPU time (rounds, wall: median %.2f, min %.2f, max %.2f)\n",
                 ratio, cpu_ratio, ratio_median, ratios.front(), ratios.back());
-    std::printf("ours: %.2f active contacts per env on average, %ld contact overflows; MuJoCo: %d envs\n",
-                r.ours_mean_contacts, r.ours_overflow, r.mujoco_envs);
+    std::printf("ours: %.2f active contacts per env on average, %ld contact overflows, %.2f s simulated per env\n",
+                r.ours_mean_contacts, r.ours_overflow, ours_sim_seconds);
+    std::printf("MuJoCo: %d envs, %.2f contacts per env on average, %.2f s simulated per env\n", r.mujoco_envs,
+                mujoco_mean_contacts, mujoco_sim_seconds);
   }
   return 0;
 }
 
+// MuJoCo's default handler prints each warning and appends it to MUJOCO_LOG.TXT in the working
+// directory; the bench reads the counters in mjData::warning instead and reports them itself.
+void ignore_mujoco_warning(const char*) {}
+
 int bench_physics_main(cli::Args& args) {
   const EngineOptions options = parse_engine_options(args);
+  mju_user_warning = ignore_mujoco_warning;
   return options.precision == "double" ? run_bench<double>(args, options) : run_bench<float>(args, options);
 }
 
 const cli::Registrar registrar({"bench physics",
                                 "[--json] [--batch B] [--threads T] [--seconds S] [--precision float|double] "
-                                "[--rounds R] [--mujoco-envs E] [--probe-envs N] [--probe-seconds S] [--seed K] "
+                                "[--rounds R] [--warmup SIM_S] [--mujoco-envs E] [--probe-envs N] [--probe-seconds S] [--seed K] "
                                 "[--model FILE] [--gain-scale G] [--dt H] [--no-contacts] [--no-self-collision]",
                                 "env-steps/s of our engine vs MuJoCo 2.2.2 on the random-PD-target scenario, "
                                 "in the same run",

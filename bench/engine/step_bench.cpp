@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -83,7 +84,10 @@ struct Count {
   double transcendental = 0;  // sin/cos calls per env-step
   double fcl_calls = 0;       // per env-step (lanes in reach of an FCL pair)
   double contact_slots = 0;   // slots the solver loops over (the block's largest count)
+  double contact_slots_squared = 0;
   double contact_rows = 0;
+  double slot_dofs = 0;        // sum over slots of |D_k|, the dofs the slot's rows touch
+  double slot_path_terms = 0;  // sum over slots of P_k = sum over D_k of 2 (depth - 1)
   double total() const {
     return kinematics + collision + mass_matrix + bias_forces + joint_forces + implicit_coriolis + factor_solve +
            contacts + integrate;
@@ -101,7 +105,10 @@ struct Count {
     transcendental += o.transcendental;
     fcl_calls += o.fcl_calls;
     contact_slots += o.contact_slots;
+    contact_slots_squared += o.contact_slots_squared;
     contact_rows += o.contact_rows;
+    slot_dofs += o.slot_dofs;
+    slot_path_terms += o.slot_path_terms;
     return *this;
   }
 };
@@ -256,6 +263,7 @@ template <class L>
 void count_contacts(const Model& m, const TreeLayout& t, const StepConfig& c, const ContactSet<L>& set, Count& n) {
   const int nc = set.max_count, rows = 3 * nc, nv = m.nv;
   n.contact_slots += nc;
+  n.contact_slots_squared += static_cast<double>(nc) * nc;
   n.contact_rows += rows;
   if (nc == 0) return;
   std::vector<std::vector<int>> dofs(nc);
@@ -281,6 +289,8 @@ void count_contacts(const Model& m, const TreeLayout& t, const StepConfig& c, co
       }
     }
     const double nd = static_cast<double>(dofs[k].size());
+    n.slot_dofs += nd;
+    for (int j : dofs[k]) n.slot_path_terms += 2.0 * (t.row_length[j] - 1);
     // moves * active, tangent frame, lever-arm crosses per tree, 3 Jacobian rows per dof
     f += nv + 28 + 30.0 * roots + 37 * nd;
   }
@@ -570,19 +580,40 @@ void BM_StageIntegrate(benchmark::State& bench) {
   report(bench, block);
 }
 
-// Not a timing: steps a 1024-env batch (64 float blocks) through 2 s of the scenario, block by
-// block, and reports the hand count per env-step by stage, averaged over every block-step, with
-// the contact statistics it depends on. One iteration; the reported time is meaningless.
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// Steps a 1024-env batch (64 float blocks) through 2 s of the scenario from rest twice: once timed
+// (thread CPU time, so other load on a shared machine does not count), once block by block with
+// the hand count. Replay is deterministic, so both passes do exactly the same work, and
+// FLOPS = counted operations / timed seconds. Reports the count per env-step by stage with the
+// contact statistics it depends on. One iteration; the benchmark's own time covers both passes.
 void BM_FlopCensus(benchmark::State& bench) {
   constexpr int kEnvs = 1024, kSteps = 240;
   using L = FloatPack;
   Simulator<float> sim(load_mjcf(model_path()), StepConfig{});
-  auto state = sim.make_state(kEnvs);
   PdScenario scenario;
   StepWorkspace<L> ws(sim.model(), sim.layout(), sim.config());
   flops::Count count;
-  double lane_contacts = 0, block_steps = 0;
+  double lane_contacts = 0, block_steps = 0, timed_cpu = 0;
+  std::uint64_t timed_hash = 0;
+  BatchState<float> state;
   for (auto _ : bench) {
+    {
+      auto timed = sim.make_state(kEnvs);
+      const double start = thread_cpu_seconds();
+      for (int s = 0; s < kSteps; ++s) {
+        update_pd_targets(sim.model(), scenario, timed);
+        for (int first = 0; first < kEnvs; first += lane_width<L>)
+          step_block<L>(sim.model(), sim.layout(), sim.collision_plan(), sim.config(), timed, first, ws);
+      }
+      timed_cpu = thread_cpu_seconds() - start;
+      timed_hash = batch_state_hash(timed);
+    }
+    state = sim.make_state(kEnvs);
     for (int s = 0; s < kSteps; ++s) {
       update_pd_targets(sim.model(), scenario, state);
       for (int first = 0; first < kEnvs; first += lane_width<L>) {
@@ -607,10 +638,17 @@ void BM_FlopCensus(benchmark::State& bench) {
   bench.counters["sin_cos"] = per(count.transcendental);
   bench.counters["fcl_calls"] = per(count.fcl_calls);
   bench.counters["block_slots"] = per(count.contact_slots);
+  bench.counters["slot_dofs"] = count.slot_dofs / std::max(1.0, count.contact_slots);
+  bench.counters["slot_path_terms"] = count.slot_path_terms / std::max(1.0, count.contact_slots);
+  bench.counters["block_slots_squared"] = per(count.contact_slots_squared);
   bench.counters["lane_contacts"] = lane_contacts / (block_steps * lane_width<L>);
+  bench.counters["env_steps_per_cpu_s"] = kEnvs * kSteps / timed_cpu;
+  bench.counters["GFLOPS"] = count.total() * lane_width<L> / timed_cpu * 1e-9;
   int flagged = 0;
   for (int e = 0; e < kEnvs; ++e) flagged += state.flagged[e];
   bench.counters["flagged"] = flagged;
+  // The two passes must have done the same work for the ratio to mean anything.
+  if (batch_state_hash(state) != timed_hash) bench.SkipWithError("timed and counted passes diverged");
 }
 BENCHMARK(BM_FlopCensus)->Iterations(1)->Unit(benchmark::kMillisecond);
 
