@@ -1,0 +1,128 @@
+// Rollout storage of semi-Markov transitions: accumulation of r̄_n and γ̄_n per running decision,
+// closing at decision boundaries and episode ends, and carry-over of running decisions.
+#include "rl/rollout_storage.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+namespace mpyr::rl {
+
+RolloutStorage::RolloutStorage(int num_envs, int horizon, int obs_dim, int action_dim, double gamma)
+    : num_envs_(num_envs),
+      horizon_(horizon),
+      obs_dim_(obs_dim),
+      action_dim_(action_dim),
+      // One decision can start per step, plus the one carried in from the previous rollout.
+      slots_per_env_(horizon + 1),
+      gamma_(gamma) {
+  if (num_envs <= 0 || horizon <= 0 || obs_dim <= 0 || action_dim <= 0)
+    throw std::invalid_argument("RolloutStorage: num_envs, horizon, obs_dim and action_dim must be > 0");
+  const size_t slots = static_cast<size_t>(num_envs) * static_cast<size_t>(slots_per_env_);
+  observations_ = nn::Tensor<float>(static_cast<int64_t>(slots), obs_dim);
+  actions_ = nn::Tensor<float>(static_cast<int64_t>(slots), action_dim);
+  for (auto* field : {&log_probs_, &values_, &reward_sums_, &discounts_, &next_values_, &advantages_,
+                      &returns_})
+    field->assign(slots, 0.0f);
+  episode_ends_.assign(slots, 0);
+  durations_.assign(slots, 0);
+  closed_.assign(static_cast<size_t>(num_envs), 0);
+  running_.assign(static_cast<size_t>(num_envs), 0);
+  running_discount_.assign(static_cast<size_t>(num_envs), 1.0);
+  step_decision_mask_.assign(static_cast<size_t>(horizon) * num_envs, 0);
+  completed_.assign(slots, 0);
+}
+
+void RolloutStorage::begin_rollout() {
+  for (int env = 0; env < num_envs_; ++env) {
+    const size_t e = static_cast<size_t>(env);
+    if (running_[e] && closed_[e] > 0) {
+      const int from = slot(env, closed_[e]);
+      const int to = slot(env, 0);
+      std::memcpy(observations_.row(to), observations_.row(from), sizeof(float) * obs_dim_);
+      std::memcpy(actions_.row(to), actions_.row(from), sizeof(float) * action_dim_);
+      const size_t f = static_cast<size_t>(from), t = static_cast<size_t>(to);
+      log_probs_[t] = log_probs_[f];
+      values_[t] = values_[f];
+      reward_sums_[t] = reward_sums_[f];
+      discounts_[t] = discounts_[f];
+      durations_[t] = durations_[f];
+      episode_ends_[t] = 0;
+    }
+    closed_[e] = 0;
+  }
+  std::fill(step_decision_mask_.begin(), step_decision_mask_.end(), uint8_t{0});
+  num_completed_ = 0;
+  step_ = 0;
+}
+
+void RolloutStorage::close_running(int env, float next_value) {
+  const size_t s = static_cast<size_t>(slot(env, closed_[static_cast<size_t>(env)]));
+  next_values_[s] = next_value;
+  ++closed_[static_cast<size_t>(env)];
+  running_[static_cast<size_t>(env)] = 0;
+}
+
+void RolloutStorage::begin_decisions(const uint8_t* decision_mask, const float* obs,
+                                     const float* actions, const float* log_probs,
+                                     const float* values) {
+  if (step_ >= horizon_) throw std::logic_error("RolloutStorage: more steps than the horizon");
+  for (int env = 0; env < num_envs_; ++env) {
+    if (!decision_mask[env]) continue;
+    const size_t e = static_cast<size_t>(env);
+    // The successor's value is V(o_{t_{n+1}}) for the decision it ends.
+    if (running_[e]) close_running(env, values[env]);
+    const int s = slot(env, closed_[e]);
+    const size_t si = static_cast<size_t>(s);
+    std::memcpy(observations_.row(s), obs + static_cast<size_t>(env) * obs_dim_, sizeof(float) * obs_dim_);
+    std::memcpy(actions_.row(s), actions + static_cast<size_t>(env) * action_dim_,
+                sizeof(float) * action_dim_);
+    log_probs_[si] = log_probs[env];
+    values_[si] = values[env];
+    reward_sums_[si] = 0.0f;
+    discounts_[si] = 1.0f;
+    durations_[si] = 0;
+    episode_ends_[si] = 0;
+    running_[e] = 1;
+    running_discount_[e] = 1.0;
+    step_decision_mask_[static_cast<size_t>(step_) * num_envs_ + e] = 1;
+  }
+}
+
+void RolloutStorage::add_step(const float* rewards, const uint8_t* terminated, const uint8_t* truncated,
+                              const float* truncation_values) {
+  for (int env = 0; env < num_envs_; ++env) {
+    const size_t e = static_cast<size_t>(env);
+    if (!running_[e])
+      throw std::logic_error("RolloutStorage: env " + std::to_string(env) + " stepped at step " +
+                             std::to_string(step_) + " without a running decision");
+    const size_t s = static_cast<size_t>(slot(env, closed_[e]));
+    // r̄_n = sum_i gamma^i r_{t_n+i}: the running discount is gamma^i before this step.
+    reward_sums_[s] += static_cast<float>(running_discount_[e] * rewards[env]);
+    running_discount_[e] *= gamma_;
+    ++durations_[s];
+    discounts_[s] = static_cast<float>(running_discount_[e]);
+    if (terminated[env]) {
+      discounts_[s] = 0.0f;
+      episode_ends_[s] = 1;
+      close_running(env, 0.0f);
+    } else if (truncated[env]) {
+      episode_ends_[s] = 1;
+      close_running(env, truncation_values[env]);
+    }
+  }
+  ++step_;
+}
+
+void RolloutStorage::end_rollout(const uint8_t* next_decision_mask, const float* next_values) {
+  for (int env = 0; env < num_envs_; ++env) {
+    if (running_[static_cast<size_t>(env)] && next_decision_mask[env]) close_running(env, next_values[env]);
+  }
+  num_completed_ = 0;
+  for (int env = 0; env < num_envs_; ++env) {
+    for (int n = 0; n < closed_[static_cast<size_t>(env)]; ++n) completed_[static_cast<size_t>(num_completed_++)] = slot(env, n);
+  }
+}
+
+}  // namespace mpyr::rl
