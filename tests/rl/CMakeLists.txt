@@ -1,3 +1,4 @@
 # tests/rl/: rollout storage, SMDP GAE, PPO loss gradients, config parsing, and PPO learning a
 # pendulum balance task on the engine.
 mpyr_add_test(rl_rollout_test SOURCES rollout_storage_test.cpp gae_test.cpp LIBS mpyr_rl)
+mpyr_add_test(rl_ppo_loss_test SOURCES ppo_loss_test.cpp LIBS mpyr_rl)
