@@ -83,9 +83,9 @@ void RunningNormalizer::set_state(double count, std::span<const double> mean,
 }
 
 void RunningNormalizer::refresh_affine() {
-  const std::vector<double> var = variance();
   for (size_t d = 0; d < mean_.size(); ++d) {
-    const double inv_std = 1.0 / std::sqrt(var[d] + epsilon_);
+    const double var = count_ > 0.0 ? m2_[d] / count_ : 1.0;
+    const double inv_std = 1.0 / std::sqrt(var + epsilon_);
     scale_[d] = static_cast<float>(inv_std);
     shift_[d] = static_cast<float>(-mean_[d] * inv_std);
   }

@@ -232,7 +232,13 @@ int run_bench_nn(mpyr::cli::Args& args) {
   const bool use_torch = !args.flag("no-torch");
   const std::string python = args.get_string("python", "/usr/bin/python3");
   const std::string script = find_peer_script(args.get_string("torch-script", ""));
+  const std::string gemm = args.get_string("gemm", std::string(mpyr::nn::gemm_backend().name));
   args.finish();
+  if (!mpyr::nn::set_gemm_backend(gemm)) {
+    std::string names;
+    for (const auto& backend : mpyr::nn::gemm_backends()) names += " " + std::string(backend.name);
+    throw mpyr::cli::UsageError("--gemm: unknown backend '" + gemm + "', this build has" + names);
+  }
 
   std::vector<const Network*> networks;
   for (const std::string& name : nets) {
@@ -350,7 +356,7 @@ const mpyr::cli::Registrar registrar(
     {"bench nn",
      "[--json] [--threads 1,2] [--batches 512,1024,4096] [--nets actor,decoder,compact] "
      "[--modes forward|forward_backward|both] [--rounds 3] [--min-time 0.2] [--no-torch] "
-     "[--python /usr/bin/python3] [--torch-script PATH]",
+     "[--python /usr/bin/python3] [--torch-script PATH] [--gemm BACKEND]",
      "time nn MLP forward/backward against the best raw GEMM and PyTorch in the same run",
      run_bench_nn});
 

@@ -11,3 +11,6 @@ mpyr_add_test(nn_tests
     test_normalizer.cpp
     test_optim.cpp
   LIBS mpyr_nn)
+
+# Its own executable: it replaces global operator new to count allocations.
+mpyr_add_test(nn_no_allocation_tests SOURCES test_no_allocation.cpp LIBS mpyr_nn)
