@@ -1,0 +1,224 @@
+// PPO rollout collection at decision times and the update epochs (paper appendix: SMDP GAE,
+// clipped ratio, value loss, entropy; hyper-parameters in ppo_config.hpp).
+#include "rl/ppo.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+
+#include "nn/gaussian.hpp"
+#include "nn/grad_clip.hpp"
+#include "nn/random.hpp"
+#include "rl/gae.hpp"
+
+namespace mpyr::rl {
+namespace {
+
+std::vector<int> layer_sizes(int input, const std::vector<int>& hidden, int output) {
+  std::vector<int> sizes = {input};
+  sizes.insert(sizes.end(), hidden.begin(), hidden.end());
+  sizes.push_back(output);
+  return sizes;
+}
+
+// Random streams of one run, keyed by purpose and counters so no draw depends on another.
+constexpr uint64_t kActorInit = 1, kCriticInit = 2, kActionNoise = 3, kShuffle = 4;
+
+uint64_t stream_key(uint64_t purpose, uint64_t a, uint64_t b) {
+  return nn::mix64(nn::mix64(nn::mix64(purpose) ^ a) ^ b);
+}
+
+}  // namespace
+
+Ppo::Ppo(int obs_dim, int action_dim, int num_envs, PpoConfig config)
+    : config_(std::move(config)),
+      obs_dim_(obs_dim),
+      action_dim_(action_dim),
+      num_envs_(num_envs),
+      actor_({layer_sizes(obs_dim, config_.actor_hidden, action_dim), nn::Activation::SiLU,
+              nn::Activation::Identity}),
+      critic_({layer_sizes(obs_dim, config_.critic_hidden, 1), nn::Activation::SiLU, nn::Activation::Identity}),
+      actor_adam_(static_cast<int64_t>(actor_.parameters().size())),
+      critic_adam_(static_cast<int64_t>(critic_.parameters().size())),
+      normalizer_(obs_dim, 1e-5, config_.obs_clip),
+      log_std_(static_cast<size_t>(action_dim), static_cast<float>(config_.log_std)),
+      storage_(num_envs, config_.horizon, obs_dim, action_dim, config_.gamma) {
+  actor_.init(stream_key(kActorInit, config_.seed, 0));
+  critic_.init(stream_key(kCriticInit, config_.seed, 0));
+  const int max_decisions = num_envs * storage_.slots_per_env();
+  const int max_minibatch = std::min(config_.minibatch_size, max_decisions);
+  actor_.reserve(std::max(num_envs, max_minibatch));
+  critic_.reserve(std::max(num_envs, max_minibatch));
+  acting_envs_.resize(static_cast<size_t>(num_envs));
+  gathered_raw_ = nn::Tensor<float>(num_envs, obs_dim);
+  gathered_obs_ = nn::Tensor<float>(num_envs, obs_dim);
+  noise_ = nn::Tensor<float>(num_envs, action_dim);
+  sampled_ = nn::Tensor<float>(num_envs, action_dim);
+  gathered_log_prob_.resize(static_cast<size_t>(num_envs));
+  batch_obs_ = nn::Tensor<float>(num_envs, obs_dim);
+  batch_actions_ = nn::Tensor<float>(num_envs, action_dim);
+  for (auto* v : {&batch_log_prob_, &batch_value_, &truncation_value_, &next_value_}) v->assign(static_cast<size_t>(num_envs), 0.0f);
+  order_.resize(static_cast<size_t>(max_decisions));
+  flat_advantage_.resize(static_cast<size_t>(max_decisions));
+  mb_obs_ = nn::Tensor<float>(max_minibatch, obs_dim);
+  mb_actions_ = nn::Tensor<float>(max_minibatch, action_dim);
+  d_mean_ = nn::Tensor<float>(max_minibatch, action_dim);
+  for (auto* v : {&mb_old_log_prob_, &mb_old_value_, &mb_return_, &mb_advantage_, &mb_log_prob_, &mb_entropy_,
+                  &d_log_prob_, &d_value_, &d_entropy_})
+    v->assign(static_cast<size_t>(max_minibatch), 0.0f);
+}
+
+void Ppo::gather_normalized(const float* batch_obs, const std::vector<int>& envs, int count, bool update_stats) {
+  for (int i = 0; i < count; ++i)
+    std::memcpy(gathered_raw_.row(i), batch_obs + static_cast<size_t>(envs[static_cast<size_t>(i)]) * obs_dim_,
+                sizeof(float) * obs_dim_);
+  if (update_stats && count > 0) normalizer_.update(gathered_raw_.data(), count);
+  normalizer_.normalize(gathered_raw_.data(), gathered_obs_.data(), count);
+}
+
+void Ppo::collect_rollout(VecEnv& env) {
+  if (env.num_envs() != num_envs_ || env.obs_dim() != obs_dim_ || env.action_dim() != action_dim_)
+    throw std::invalid_argument("Ppo::collect_rollout: env shape differs from the one Ppo was built for");
+  if (!started_) {
+    current_ = env.reset(config_.seed);
+    started_ = true;
+  }
+  storage_.begin_rollout();
+  rollout_reward_sum_ = 0.0;
+  for (int t = 0; t < config_.horizon; ++t) {
+    // The policy is queried only for envs at a decision time.
+    int acting = 0;
+    for (int e = 0; e < num_envs_; ++e)
+      if (current_.decision_mask[static_cast<size_t>(e)]) acting_envs_[static_cast<size_t>(acting++)] = e;
+    gather_normalized(current_.observations.data(), acting_envs_, acting, true);
+    if (acting > 0) {
+      const float* mean = actor_.forward(gathered_obs_.data(), acting);
+      nn::Random noise_stream(config_.seed,
+                              stream_key(kActionNoise, static_cast<uint64_t>(iteration_), static_cast<uint64_t>(t)));
+      nn::fill_standard_normal(noise_.data(), static_cast<int64_t>(acting) * action_dim_, noise_stream);
+      const nn::DiagGaussian<float> policy{mean, log_std_.data(), true, acting, action_dim_};
+      nn::gaussian_sample(policy, noise_.data(), sampled_.data());
+      nn::gaussian_log_prob(policy, sampled_.data(), gathered_log_prob_.data());
+      const float* value = critic_.forward(gathered_obs_.data(), acting);
+      for (int i = 0; i < acting; ++i) {
+        const int e = acting_envs_[static_cast<size_t>(i)];
+        std::memcpy(batch_obs_.row(e), gathered_obs_.row(i), sizeof(float) * obs_dim_);
+        std::memcpy(batch_actions_.row(e), sampled_.row(i), sizeof(float) * action_dim_);
+        batch_log_prob_[static_cast<size_t>(e)] = gathered_log_prob_[static_cast<size_t>(i)];
+        batch_value_[static_cast<size_t>(e)] = value[i];
+      }
+    }
+    storage_.begin_decisions(current_.decision_mask.data(), batch_obs_.data(), batch_actions_.data(),
+                             batch_log_prob_.data(), batch_value_.data());
+    current_ = env.step(batch_actions_.data());
+
+    // Truncated episodes bootstrap from the value of their last observation.
+    int truncated = 0;
+    for (int e = 0; e < num_envs_; ++e)
+      if (current_.truncated[static_cast<size_t>(e)]) acting_envs_[static_cast<size_t>(truncated++)] = e;
+    if (truncated > 0) {
+      gather_normalized(current_.final_observations.data(), acting_envs_, truncated, false);
+      const float* value = critic_.forward(gathered_obs_.data(), truncated);
+      for (int i = 0; i < truncated; ++i) truncation_value_[static_cast<size_t>(acting_envs_[static_cast<size_t>(i)])] = value[i];
+    }
+    storage_.add_step(current_.rewards.data(), current_.terminated.data(), current_.truncated.data(),
+                      truncation_value_.data());
+    for (int e = 0; e < num_envs_; ++e) rollout_reward_sum_ += current_.rewards[static_cast<size_t>(e)];
+  }
+  // Decisions that end at the rollout boundary bootstrap from V(o_T); running ones carry over.
+  int deciding = 0;
+  for (int e = 0; e < num_envs_; ++e)
+    if (current_.decision_mask[static_cast<size_t>(e)]) acting_envs_[static_cast<size_t>(deciding++)] = e;
+  if (deciding > 0) {
+    gather_normalized(current_.observations.data(), acting_envs_, deciding, false);
+    const float* value = critic_.forward(gathered_obs_.data(), deciding);
+    for (int i = 0; i < deciding; ++i) next_value_[static_cast<size_t>(acting_envs_[static_cast<size_t>(i)])] = value[i];
+  }
+  storage_.end_rollout(current_.decision_mask.data(), next_value_.data());
+}
+
+PpoUpdateStats Ppo::update() {
+  PpoUpdateStats stats;
+  stats.env_steps = static_cast<int64_t>(config_.horizon) * num_envs_;
+  stats.mean_reward = rollout_reward_sum_ / static_cast<double>(stats.env_steps);
+  compute_advantages(storage_, config_.lambda);
+  const auto completed = storage_.completed();
+  const int count = static_cast<int>(completed.size());
+  stats.decisions = count;
+  if (count == 0) {
+    ++iteration_;
+    return stats;
+  }
+  for (int i = 0; i < count; ++i) flat_advantage_[static_cast<size_t>(i)] = storage_.advantages()[static_cast<size_t>(completed[static_cast<size_t>(i)])];
+  if (config_.normalize_advantage) normalize_advantages(flat_advantage_.data(), count);
+
+  const int minibatches = std::max(1, (count + config_.minibatch_size - 1) / config_.minibatch_size);
+  const double actor_lr = config_.actor_lr.value(iteration_);
+  const double critic_lr = config_.critic_lr.value(iteration_);
+  for (int i = 0; i < count; ++i) order_[static_cast<size_t>(i)] = i;
+  for (int epoch = 0; epoch < config_.epochs; ++epoch) {
+    // Fisher-Yates with a stream keyed by (iteration, epoch): same seed, same minibatches.
+    nn::Random shuffle(config_.seed, stream_key(kShuffle, static_cast<uint64_t>(iteration_), static_cast<uint64_t>(epoch)));
+    for (int i = count - 1; i > 0; --i)
+      std::swap(order_[static_cast<size_t>(i)], order_[shuffle.next_u64() % static_cast<uint64_t>(i + 1)]);
+    for (int mb = 0; mb < minibatches; ++mb) {
+      // Minibatch sizes differ by at most one when count is not a multiple of their number.
+      const int begin = static_cast<int>(static_cast<int64_t>(count) * mb / minibatches);
+      const int end = static_cast<int>(static_cast<int64_t>(count) * (mb + 1) / minibatches);
+      const int batch = end - begin;
+      for (int i = 0; i < batch; ++i) {
+        const int flat = order_[static_cast<size_t>(begin + i)];
+        const int slot = completed[static_cast<size_t>(flat)];
+        const size_t s = static_cast<size_t>(slot), b = static_cast<size_t>(i);
+        std::memcpy(mb_obs_.row(i), storage_.observation(slot), sizeof(float) * obs_dim_);
+        std::memcpy(mb_actions_.row(i), storage_.action(slot), sizeof(float) * action_dim_);
+        mb_old_log_prob_[b] = storage_.log_probs()[s];
+        mb_old_value_[b] = storage_.values()[s];
+        mb_return_[b] = storage_.returns()[s];
+        mb_advantage_[b] = flat_advantage_[static_cast<size_t>(flat)];
+      }
+      const float* mean = actor_.forward(mb_obs_.data(), batch);
+      const nn::DiagGaussian<float> policy{mean, log_std_.data(), true, batch, action_dim_};
+      nn::gaussian_log_prob(policy, mb_actions_.data(), mb_log_prob_.data());
+      nn::gaussian_entropy(policy, mb_entropy_.data());
+      const float* value = critic_.forward(mb_obs_.data(), batch);
+      const PpoLossTerms terms =
+          ppo_loss<float>(config_.loss, batch, mb_log_prob_.data(), mb_old_log_prob_.data(), mb_advantage_.data(),
+                          value, mb_old_value_.data(), mb_return_.data(), mb_entropy_.data(), d_log_prob_.data(),
+                          d_value_.data(), d_entropy_.data());
+      std::fill(d_mean_.data(), d_mean_.data() + static_cast<size_t>(batch) * action_dim_, 0.0f);
+      nn::gaussian_log_prob_backward(policy, mb_actions_.data(), d_log_prob_.data(), {d_mean_.data(), nullptr});
+      // The entropy depends only on the fixed log-std, so d_entropy reaches no parameter.
+      actor_.backward(d_mean_.data(), nullptr, false);
+      critic_.backward(d_value_.data(), nullptr, false);
+      const double norm = nn::clip_grad_norm<float>({actor_.gradients(), critic_.gradients()}, config_.max_grad_norm);
+      actor_adam_.step(actor_.parameters(), actor_.gradients(), actor_lr);
+      critic_adam_.step(critic_.parameters(), critic_.gradients(), critic_lr);
+
+      const double w = 1.0 / (config_.epochs * minibatches);
+      stats.loss.policy += w * terms.policy;
+      stats.loss.value += w * terms.value;
+      stats.loss.entropy += w * terms.entropy;
+      stats.loss.total += w * terms.total;
+      stats.loss.clip_fraction += w * terms.clip_fraction;
+      stats.loss.approx_kl += w * terms.approx_kl;
+      stats.grad_norm += w * norm;
+      ++stats.minibatches;
+    }
+  }
+  ++iteration_;
+  return stats;
+}
+
+void Ppo::act_deterministic(const float* raw_obs, int batch, float* actions) {
+  int done = 0;
+  while (done < batch) {
+    const int count = std::min(num_envs_, batch - done);
+    normalizer_.normalize(raw_obs + static_cast<size_t>(done) * obs_dim_, gathered_obs_.data(), count);
+    const float* mean = actor_.forward(gathered_obs_.data(), count);
+    std::memcpy(actions + static_cast<size_t>(done) * action_dim_, mean, sizeof(float) * count * action_dim_);
+    done += count;
+  }
+}
+
+}  // namespace mpyr::rl

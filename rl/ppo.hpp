@@ -1,0 +1,89 @@
+// PPO over semi-Markov decisions, CleanRL-shaped: collect_rollout() steps the batched env and
+// fills the rollout storage at decision times only; update() runs SMDP GAE and the clipped-ratio
+// epochs over shuffled minibatches of decisions with Adam and global grad-norm clipping.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "nn/adam.hpp"
+#include "nn/mlp.hpp"
+#include "nn/normalizer.hpp"
+#include "nn/tensor.hpp"
+#include "rl/ppo_config.hpp"
+#include "rl/ppo_loss.hpp"
+#include "rl/rollout_storage.hpp"
+#include "rl/vec_env.hpp"
+
+namespace mpyr::rl {
+
+struct PpoUpdateStats {
+  int64_t env_steps = 0;       // control steps collected in this iteration, all envs
+  int64_t decisions = 0;       // completed decisions trained on
+  int minibatches = 0;         // optimizer steps
+  PpoLossTerms loss;           // means over the minibatches of the update
+  double grad_norm = 0.0;      // mean global norm before clipping
+  double mean_reward = 0.0;    // mean per-step reward of the rollout
+};
+
+// Actor: MLP (SiLU) from the normalised observation to the Gaussian mean; the log-std is the
+// fixed config.log_std for every action dimension. Critic: a separate MLP (SiLU) to one value.
+// Observations are normalised with running statistics updated from every decision's raw
+// observation before it is used, clipped to [-obs_clip, obs_clip]; the storage keeps the
+// normalised rows, so the first epoch's ratios are exactly 1.
+class Ppo {
+ public:
+  Ppo(int obs_dim, int action_dim, int num_envs, PpoConfig config);
+
+  // Resets env on the first call (with config.seed), then continues where the last rollout
+  // stopped, running decisions included.
+  void collect_rollout(VecEnv& env);
+  PpoUpdateStats update();
+  PpoUpdateStats iterate(VecEnv& env) {
+    collect_rollout(env);
+    return update();
+  }
+
+  // The policy's mean action for raw observations [batch, obs_dim] (statistics not updated).
+  void act_deterministic(const float* raw_obs, int batch, float* actions);
+
+  const PpoConfig& config() const { return config_; }
+  int64_t iterations() const { return iteration_; }
+  nn::Mlp<float>& actor() { return actor_; }
+  nn::Mlp<float>& critic() { return critic_; }
+  const nn::RunningNormalizer& normalizer() const { return normalizer_; }
+  const RolloutStorage& storage() const { return storage_; }
+
+ private:
+  // Normalised observation rows of the listed envs from a [num_envs, obs_dim] batch, into
+  // gathered_obs_; optionally updates the statistics with the raw rows first.
+  void gather_normalized(const float* batch_obs, const std::vector<int>& envs, int count, bool update_stats);
+
+  PpoConfig config_;
+  int obs_dim_, action_dim_, num_envs_;
+  nn::Mlp<float> actor_, critic_;
+  nn::Adam<float> actor_adam_, critic_adam_;
+  nn::RunningNormalizer normalizer_;
+  std::vector<float> log_std_;
+  RolloutStorage storage_;
+
+  bool started_ = false;
+  VecEnvStep current_;
+  int64_t iteration_ = 0;
+  double rollout_reward_sum_ = 0.0;
+
+  // Rollout buffers: per env [num_envs, ...] and gathered over the envs that act at a step.
+  std::vector<int> acting_envs_;
+  nn::Tensor<float> gathered_raw_, gathered_obs_, noise_, sampled_;
+  std::vector<float> gathered_log_prob_;
+  nn::Tensor<float> batch_obs_, batch_actions_;
+  std::vector<float> batch_log_prob_, batch_value_, truncation_value_, next_value_;
+  // Update buffers, sized for the largest minibatch.
+  std::vector<int32_t> order_;
+  std::vector<float> flat_advantage_;
+  nn::Tensor<float> mb_obs_, mb_actions_, d_mean_;
+  std::vector<float> mb_old_log_prob_, mb_old_value_, mb_return_, mb_advantage_, mb_log_prob_, mb_entropy_,
+      d_log_prob_, d_value_, d_entropy_;
+};
+
+}  // namespace mpyr::rl

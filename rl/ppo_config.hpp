@@ -1,0 +1,49 @@
+// PPO hyper-parameters with defaults from the paper's appendix and PHC's published setup, and a
+// key = value config file reader whose errors name the file, line and key.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "nn/schedule.hpp"
+#include "rl/ppo_loss.hpp"
+
+namespace mpyr::rl {
+
+struct PpoConfig {
+  double gamma = 0.99;             // per simulator step (appendix)
+  double lambda = 0.95;            // GAE (appendix)
+  int horizon = 32;                // rollout steps per env (appendix, PHC)
+  int epochs = 6;                  // PPO epochs per update (appendix, PHC mini-epochs)
+  int minibatch_size = 16384;      // decisions per minibatch (PHC; the paper's downstream runs use 1024)
+  PpoLossConfig loss;              // clip 0.2 (appendix), value and entropy coefficients (PHC)
+  nn::Schedule actor_lr = nn::Schedule::constant(2e-5);   // per update step; PHC and appendix table
+  nn::Schedule critic_lr = nn::Schedule::constant(2e-5);
+  double max_grad_norm = 50.0;     // global over actor and critic (appendix)
+  float obs_clip = 5.0f;           // normalised observations clipped to [-5, 5] (appendix)
+  double log_std = -2.9;           // fixed policy log-std (PHC teacher; -1.0 for latent interfaces)
+  std::vector<int> actor_hidden = {2048, 1024, 512};   // appendix; SiLU
+  std::vector<int> critic_hidden = {2048, 1024, 512};
+  bool normalize_advantage = true;
+  uint64_t seed = 0;
+};
+
+// Thrown for unreadable or invalid config text; what() is "<file>:<line>: <key>: <problem>".
+struct ConfigError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Lines "key = value"; '#' starts a comment; blank lines are skipped. Keys are the field names
+// above (loss fields without the "loss." prefix: clip_ratio, clip_value, value_clip, value_coef,
+// entropy_coef); learning rates take nn::parse_schedule's syntax ("2e-5", "linear:3e-4:0:1000");
+// hidden sizes are comma-separated ("256,256"). Unset keys keep their defaults; unknown keys,
+// repeated keys and bad values are errors. Values are range-checked.
+PpoConfig parse_ppo_config(const std::string& text, const std::string& name_for_messages,
+                           PpoConfig defaults = {});
+PpoConfig load_ppo_config(const std::string& path, PpoConfig defaults = {});
+// The config in the same syntax, every key written (round-trips through parse_ppo_config).
+std::string to_string(const PpoConfig& config);
+
+}  // namespace mpyr::rl

@@ -1,0 +1,114 @@
+// PPO learns to balance the engine pendulum with mixed decision durations (1, 2 and 3 control
+// steps across envs), seeded; two runs with the same seed end with bit-identical parameters.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <vector>
+
+#include "rl/pendulum_balance.hpp"
+#include "rl/ppo.hpp"
+
+namespace mpyr::rl {
+namespace {
+
+PpoConfig test_config(uint64_t seed) {
+  PpoConfig config;
+  config.seed = seed;
+  config.minibatch_size = 512;
+  config.actor_hidden = {64, 64};
+  config.critic_hidden = {64, 64};
+  config.actor_lr = nn::Schedule::constant(3e-4);
+  config.critic_lr = nn::Schedule::constant(1e-3);
+  config.log_std = -0.7;
+  return config;
+}
+
+PendulumBalanceConfig env_config() {
+  PendulumBalanceConfig config;
+  config.num_envs = 64;
+  config.durations = {1, 2, 3};
+  return config;
+}
+
+// Mean over envs of the first episode's return with the policy's mean action, from fresh
+// initial states (a seed the training never used).
+double evaluate(Ppo& ppo, double* success_rate) {
+  PendulumBalance env(env_config());
+  VecEnvStep step = env.reset(987654321);
+  const int n = env.num_envs();
+  std::vector<float> actions(static_cast<size_t>(n));
+  std::vector<double> returns(static_cast<size_t>(n), 0.0);
+  std::vector<uint8_t> done(static_cast<size_t>(n), 0), survived(static_cast<size_t>(n), 0);
+  for (int t = 0; t < env.config().max_episode_steps; ++t) {
+    ppo.act_deterministic(step.observations.data(), n, actions.data());
+    step = env.step(actions.data());
+    for (size_t e = 0; e < static_cast<size_t>(n); ++e) {
+      if (done[e]) continue;
+      returns[e] += step.rewards[e];
+      if (step.terminated[e] || step.truncated[e]) done[e] = 1, survived[e] = step.truncated[e];
+    }
+  }
+  double mean = 0.0, successes = 0.0;
+  for (size_t e = 0; e < static_cast<size_t>(n); ++e) mean += returns[e] / n, successes += survived[e];
+  *success_rate = successes / n;
+  return mean;
+}
+
+struct RunResult {
+  std::vector<float> actor, critic;
+  double eval_return = 0.0, eval_success = 0.0, initial_return = 0.0;
+  int64_t env_steps = 0;
+};
+
+RunResult train(uint64_t seed, int iterations, bool verbose) {
+  PendulumBalance env(env_config());
+  Ppo ppo(env.obs_dim(), env.action_dim(), env.num_envs(), test_config(seed));
+  RunResult result;
+  double unused = 0.0;
+  result.initial_return = evaluate(ppo, &unused);
+  for (int i = 0; i < iterations; ++i) {
+    const PpoUpdateStats stats = ppo.iterate(env);
+    result.env_steps += stats.env_steps;
+    if (verbose && (i % 10 == 9 || i == iterations - 1)) {
+      std::printf("iter %3d  steps %7lld  decisions %5lld  episode return %7.2f (%lld episodes)  "
+                  "policy %.4f value %.4f kl %.4f clip %.3f grad %.3f\n",
+                  i + 1, static_cast<long long>(result.env_steps), static_cast<long long>(stats.decisions),
+                  env.mean_episode_return(), static_cast<long long>(env.episodes()), stats.loss.policy,
+                  stats.loss.value, stats.loss.approx_kl, stats.loss.clip_fraction, stats.grad_norm);
+      env.clear_episode_stats();
+    }
+  }
+  result.eval_return = evaluate(ppo, &result.eval_success);
+  result.actor.assign(ppo.actor().parameters().begin(), ppo.actor().parameters().end());
+  result.critic.assign(ppo.critic().parameters().begin(), ppo.critic().parameters().end());
+  return result;
+}
+
+// Random initial policy: the pole falls within about 40 control steps. The trained policy must
+// balance to the 200-step limit from (nearly) every start: return >= 180 of at most 200.
+TEST(PpoLearning, BalancesThePendulumWithMixedDecisionDurations) {
+  const int iterations = 60;  // 60 x 32 steps x 64 envs = 122,880 control steps
+  const auto start = std::chrono::steady_clock::now();
+  const RunResult run = train(1, iterations, true);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("initial eval return %.2f; after %lld control steps (%.1f s): eval return %.2f, success %.3f\n",
+              run.initial_return, static_cast<long long>(run.env_steps), seconds, run.eval_return, run.eval_success);
+  EXPECT_LT(run.initial_return, 100.0);
+  EXPECT_GE(run.eval_return, 180.0);
+  EXPECT_GE(run.eval_success, 0.95);
+}
+
+TEST(PpoLearning, SameSeedGivesBitIdenticalParameters) {
+  const RunResult a = train(7, 4, false);
+  const RunResult b = train(7, 4, false);
+  const RunResult c = train(8, 4, false);
+  ASSERT_EQ(a.actor.size(), b.actor.size());
+  EXPECT_EQ(std::memcmp(a.actor.data(), b.actor.data(), a.actor.size() * sizeof(float)), 0);
+  EXPECT_EQ(std::memcmp(a.critic.data(), b.critic.data(), a.critic.size() * sizeof(float)), 0);
+  EXPECT_NE(std::memcmp(a.actor.data(), c.actor.data(), a.actor.size() * sizeof(float)), 0);
+}
+
+}  // namespace
+}  // namespace mpyr::rl
