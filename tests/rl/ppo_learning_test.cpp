@@ -7,6 +7,7 @@
 #include <cstring>
 #include <vector>
 
+#include "nn/gaussian.hpp"
 #include "rl/pendulum_balance.hpp"
 #include "rl/ppo.hpp"
 
@@ -108,6 +109,34 @@ TEST(PpoLearning, SameSeedGivesBitIdenticalParameters) {
   EXPECT_EQ(std::memcmp(a.actor.data(), b.actor.data(), a.actor.size() * sizeof(float)), 0);
   EXPECT_EQ(std::memcmp(a.critic.data(), b.critic.data(), a.critic.size() * sizeof(float)), 0);
   EXPECT_NE(std::memcmp(a.actor.data(), c.actor.data(), a.actor.size() * sizeof(float)), 0);
+}
+
+// The storage keeps the normalised observation each decision was taken from, so before any
+// update the actor reproduces the stored log-probabilities (ratio 1 in the first minibatch), and
+// only decision times are stored: about (1 + 1/2 + 1/3) / 3 of the env-steps here.
+TEST(PpoLearning, StoredDecisionsReproduceTheBehaviourLogProbs) {
+  PendulumBalance env(env_config());
+  Ppo ppo(env.obs_dim(), env.action_dim(), env.num_envs(), test_config(3));
+  ppo.collect_rollout(env);
+  const RolloutStorage& storage = ppo.storage();
+  const auto completed = storage.completed();
+  const int count = static_cast<int>(completed.size());
+  const int64_t steps = int64_t{64} * 32;
+  EXPECT_GT(count, steps * 0.55);
+  EXPECT_LT(count, steps * 0.70);
+  std::vector<float> obs(static_cast<size_t>(count) * 3), actions(static_cast<size_t>(count)), log_prob(static_cast<size_t>(count));
+  for (int i = 0; i < count; ++i) {
+    std::memcpy(&obs[static_cast<size_t>(i) * 3], storage.observation(completed[static_cast<size_t>(i)]), 3 * sizeof(float));
+    actions[static_cast<size_t>(i)] = storage.action(completed[static_cast<size_t>(i)])[0];
+  }
+  const float log_std = static_cast<float>(ppo.config().log_std);
+  const float* mean = ppo.actor().forward(obs.data(), count);
+  nn::gaussian_log_prob<float>({mean, &log_std, true, count, 1}, actions.data(), log_prob.data());
+  for (int i = 0; i < count; ++i)
+    ASSERT_NEAR(log_prob[static_cast<size_t>(i)], storage.log_probs()[static_cast<size_t>(completed[static_cast<size_t>(i)])], 1e-4) << i;
+  const PpoUpdateStats stats = ppo.update();
+  EXPECT_EQ(stats.decisions, count);
+  EXPECT_EQ(stats.minibatches, 6 * ((count + 511) / 512));
 }
 
 }  // namespace
