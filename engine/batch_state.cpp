@@ -6,13 +6,15 @@
 namespace mpyr::engine {
 
 template <class Real>
-BatchState<Real>::BatchState(const Model& model, int envs, int lane_width)
-    : num_envs(envs), nq(model.nq), nv(model.nv), nu(model.nu()) {
+BatchState<Real>::BatchState(const Model& model, int envs, int lane_width, int slots)
+    : num_envs(envs), nq(model.nq), nv(model.nv), nu(model.nu()), contact_slots(slots) {
   stride = (envs + lane_width - 1) / lane_width * lane_width;
   qpos.assign(static_cast<size_t>(nq) * stride, Real(0));
   qvel.assign(static_cast<size_t>(nv) * stride, Real(0));
   target.assign(static_cast<size_t>(nu) * stride, Real(0));
   applied_force.assign(static_cast<size_t>(nv) * stride, Real(0));
+  contact_id.assign(static_cast<size_t>(contact_slots) * stride, Real(-1));
+  contact_impulse.assign(3 * static_cast<size_t>(contact_slots) * stride, Real(0));
   flagged.assign(stride, 0);
   contact_count.assign(stride, 0);
   contact_overflow.assign(stride, 0);
@@ -28,6 +30,10 @@ void BatchState<Real>::reset_env(const Model& model, int env) {
   for (int a = 0; a < nu; ++a) {
     const int joint = model.actuator_joint[a];
     u(a, env) = static_cast<Real>(model.qpos0[model.joint_qpos_adr[joint]]);
+  }
+  for (int k = 0; k < contact_slots; ++k) {
+    contact_id[static_cast<size_t>(k) * stride + env] = Real(-1);
+    for (int r = 0; r < 3; ++r) contact_impulse[static_cast<size_t>(3 * k + r) * stride + env] = Real(0);
   }
   flagged[env] = 0;
   contact_count[env] = 0;

@@ -20,6 +20,11 @@ struct BatchState {
   AlignedVector<Real> qvel;    // nv * stride
   AlignedVector<Real> target;  // nu * stride: PD position targets (rad)
   AlignedVector<Real> applied_force;  // nv * stride: extra generalized forces (N, N m)
+  // Contact warm start: each slot's candidate id (-1: none) and its solved impulses (normal,
+  // tangent, tangent) from the previous step, matched by id at the next step.
+  int contact_slots = 0;
+  AlignedVector<Real> contact_id;       // contact_slots * stride
+  AlignedVector<Real> contact_impulse;  // 3 * contact_slots * stride
   // Diagnostics written by step(), per environment.
   std::vector<std::uint8_t> flagged;       // 1 once the env turned non-finite or too fast
   std::vector<std::int32_t> contact_count; // active contacts in the last step
@@ -27,7 +32,7 @@ struct BatchState {
   std::vector<std::uint64_t> steps;        // physics steps taken since the last reset
 
   BatchState() = default;
-  BatchState(const Model& model, int num_envs, int lane_width);
+  BatchState(const Model& model, int num_envs, int lane_width, int contact_slots = 16);
 
   Real& q(int coord, int env) { return qpos[static_cast<size_t>(coord) * stride + env]; }
   Real& v(int coord, int env) { return qvel[static_cast<size_t>(coord) * stride + env]; }

@@ -89,7 +89,7 @@ inline double lane_max_value(const FloatPack& x) { return stdx::hmax(x); }
 // Writes `candidate` into each lane's next free slot, or over its shallowest contact when full.
 template <class L>
 void insert_candidate(ContactSet<L>& set, const ContactCandidate<L>& candidate, const L& distance, const MaskOf<L>& active,
-                      const L& body_a, const L& body_b, const L& friction) {
+                      const L& body_a, const L& body_b, const L& friction, const L& id) {
   if (!any_of(active)) return;
   const int capacity = static_cast<int>(set.slots.size());
   const L full_count = splat<L>(capacity);
@@ -113,6 +113,7 @@ void insert_candidate(ContactSet<L>& set, const ContactCandidate<L>& candidate, 
     if (!any_of(m)) continue;
     ContactSlot<L>& s = set.slots[k];
     s.active = select(m, splat<L>(1.0), s.active);
+    s.id = select(m, id, s.id);
     s.body_a = select(m, body_a, s.body_a);
     s.body_b = select(m, body_b, s.body_b);
     s.position = select(m, candidate.position, s.position);
@@ -125,11 +126,16 @@ void insert_candidate(ContactSet<L>& set, const ContactCandidate<L>& candidate, 
   set.overflow += select(active && full, one, zero);
 }
 
+// Candidate ids: pair index * kCandidatesPerPair + the candidate's index within the pair.
+constexpr int kCandidatesPerPair = 8;
+
 template <class L>
-void insert(ContactSet<L>& set, const CollisionPair& pair, const Model& model, const ContactCandidate<L>& c) {
+void insert(ContactSet<L>& set, const CollisionPair& pair, int pair_index, int candidate, const Model& model,
+            const ContactCandidate<L>& c) {
   const L distance = c.distance - splat<L>(pair.margin);
   insert_candidate(set, c, distance, distance < splat<L>(0.0), splat<L>(model.geom_body[pair.geom_a]),
-                   splat<L>(model.geom_body[pair.geom_b]), splat<L>(pair.friction));
+                   splat<L>(model.geom_body[pair.geom_b]), splat<L>(pair.friction),
+                   splat<L>(pair_index * kCandidatesPerPair + candidate));
 }
 
 template <class L>
@@ -186,12 +192,13 @@ GeomShape shape_of(const Model& model, const GeomPoses<FloatPack>& poses, int g,
 
 // FCL pairs run per lane in double; each lane's candidates are inserted with a one-lane mask.
 template <class L>
-void collide_fcl_lanes(const Model& model, const CollisionPair& pair, const GeomPoses<L>& poses,
+void collide_fcl_lanes(const Model& model, const CollisionPair& pair, int pair_index, const GeomPoses<L>& poses,
                        const MaskOf<L>& reach, ContactSet<L>& set) {
   for (int lane = 0; lane < lane_width<L>; ++lane) {
     if (!mask_get(reach, lane)) continue;
     const auto found = collide_fcl(shape_of(model, poses, pair.geom_a, lane), shape_of(model, poses, pair.geom_b, lane), 4);
-    for (const auto& c : found) {
+    for (size_t index = 0; index < found.size(); ++index) {
+      const auto& c = found[index];
       ContactCandidate<L> lc;
       L lane_id = splat<L>(0.0);
       lane_set(lane_id, lane, 1.0);
@@ -201,7 +208,8 @@ void collide_fcl_lanes(const Model& model, const CollisionPair& pair, const Geom
       const L distance = lc.distance - splat<L>(pair.margin);
       const auto active = (lane_id > splat<L>(0.5)) && (distance < splat<L>(0.0));
       insert_candidate(set, lc, distance, active, splat<L>(model.geom_body[pair.geom_a]),
-                       splat<L>(model.geom_body[pair.geom_b]), splat<L>(pair.friction));
+                       splat<L>(model.geom_body[pair.geom_b]), splat<L>(pair.friction),
+                       splat<L>(pair_index * kCandidatesPerPair + static_cast<int>(index)));
     }
   }
 }
@@ -216,6 +224,7 @@ void detect_contacts(const Model& model, const CollisionPlan& plan, const GeomPo
   contacts.overflow = zero;
   for (auto& s : contacts.slots) {
     s.active = zero;
+    s.id = splat<L>(-1.0);
     s.body_a = zero;
     s.body_b = zero;
     s.position = {zero, zero, zero};
@@ -223,31 +232,38 @@ void detect_contacts(const Model& model, const CollisionPlan& plan, const GeomPo
     s.distance = zero;
     s.friction = zero;
   }
-  for (const CollisionPair& pair : plan.pairs) {
+  for (int p = 0; p < static_cast<int>(plan.pairs.size()); ++p) {
+    const CollisionPair& pair = plan.pairs[p];
     const auto reach = within_reach(model, plan, poses, pair);
     if (!any_of(reach)) continue;
     const int a = pair.geom_a, b = pair.geom_b;
     switch (pair.kernel) {
       case PairKernel::PlaneSphere:
-        insert(contacts, pair, model, collide_plane_sphere(plane_of(poses, a), sphere_of(model, poses, b)));
+        insert(contacts, pair, p, 0, model, collide_plane_sphere(plane_of(poses, a), sphere_of(model, poses, b)));
         break;
-      case PairKernel::PlaneCapsule:
-        for (const auto& c : collide_plane_capsule(plane_of(poses, a), capsule_of(model, poses, b))) insert(contacts, pair, model, c);
+      case PairKernel::PlaneCapsule: {
+        const auto found = collide_plane_capsule(plane_of(poses, a), capsule_of(model, poses, b));
+        for (int k = 0; k < static_cast<int>(found.size()); ++k) insert(contacts, pair, p, k, model, found[k]);
         break;
-      case PairKernel::PlaneBox:
-        for (const auto& c : collide_plane_box(plane_of(poses, a), box_of(model, poses, b))) insert(contacts, pair, model, c);
+      }
+      case PairKernel::PlaneBox: {
+        const auto found = collide_plane_box(plane_of(poses, a), box_of(model, poses, b));
+        for (int k = 0; k < static_cast<int>(found.size()); ++k) insert(contacts, pair, p, k, model, found[k]);
         break;
+      }
       case PairKernel::SphereSphere:
-        insert(contacts, pair, model, collide_sphere_sphere(sphere_of(model, poses, a), sphere_of(model, poses, b)));
+        insert(contacts, pair, p, 0, model, collide_sphere_sphere(sphere_of(model, poses, a), sphere_of(model, poses, b)));
         break;
       case PairKernel::SphereCapsule:
-        insert(contacts, pair, model, collide_sphere_capsule(sphere_of(model, poses, a), capsule_of(model, poses, b)));
+        insert(contacts, pair, p, 0, model,
+               collide_sphere_capsule(sphere_of(model, poses, a), capsule_of(model, poses, b)));
         break;
       case PairKernel::CapsuleCapsule:
-        insert(contacts, pair, model, collide_capsule_capsule(capsule_of(model, poses, a), capsule_of(model, poses, b)));
+        insert(contacts, pair, p, 0, model,
+               collide_capsule_capsule(capsule_of(model, poses, a), capsule_of(model, poses, b)));
         break;
       case PairKernel::Fcl:
-        collide_fcl_lanes(model, pair, poses, reach, contacts);
+        collide_fcl_lanes(model, pair, p, poses, reach, contacts);
         break;
     }
   }

@@ -12,6 +12,7 @@ namespace mpyr::engine {
 template <class L>
 struct ContactSlot {
   L active;          // 1 where the slot holds a contact, else 0
+  L id;              // which candidate of which pair (stable across steps): matches warm starts
   L body_a, body_b;  // body ids (small integers held exactly in the lane type); the normal points
                      // from body_a's geom to body_b's geom
   Vec3<L> position;  // world

@@ -75,12 +75,15 @@ void tangent_frame(const Vec3<L>& n, Vec3<L>& t1, Vec3<L>& t2) {
 template <class L>
 void solve_contacts(const Model& model, const TreeLayout& layout, const StepConfig& config,
                     const Kinematics<L>& kin, const ContactSet<L>& contacts, const L* factor, const L* qvel,
-                    const L* qacc, L* constraint_force, L* contact_force_normal, ContactScratch<L>& s) {
+                    const L* qacc, const L* warm_id, const L* warm_impulse, L* constraint_force, L* impulse,
+                    L* contact_force_normal, ContactScratch<L>& s) {
   const int nv = model.nv;
   const int nc = contacts.max_count;
   const int rows = 3 * nc;
   const L zero = splat<L>(0.0), one = splat<L>(1.0);
-  for (int k = 0; k < static_cast<int>(contacts.slots.size()); ++k) contact_force_normal[k] = zero;
+  const int slots = static_cast<int>(contacts.slots.size());
+  for (int k = 0; k < slots; ++k) contact_force_normal[k] = zero;
+  for (int r = 0; r < 3 * slots; ++r) impulse[r] = zero;
   for (int j = 0; j < nv; ++j) constraint_force[j] = zero;
   if (nc == 0) return;
 
@@ -196,6 +199,14 @@ void solve_contacts(const Model& model, const TreeLayout& layout, const StepConf
       s.inverse_diagonal[row] = select(c.active > splat<L>(0.5), one / select(denom > zero, denom, one), zero);
       s.impulse[row] = zero;
     }
+    // Warm start: the impulses of the previous step's slot with the same candidate id.
+    if (config.warm_start) {
+      const auto active = c.active > splat<L>(0.5);
+      for (int m = 0; m < slots; ++m) {
+        const auto same = active && (warm_id[m] == c.id);
+        for (int r = 0; r < 3; ++r) s.impulse[3 * k + r] = select(same, warm_impulse[3 * m + r], s.impulse[3 * k + r]);
+      }
+    }
   }
 
   // Projected Gauss-Seidel, contact by contact: normal row, tangent rows, cone projection.
@@ -233,16 +244,19 @@ void solve_contacts(const Model& model, const TreeLayout& layout, const StepConf
     for (int j : s.slot_dofs[r / 3]) constraint_force[j] += jr[j] * f;
   }
   for (int k = 0; k < nc; ++k) contact_force_normal[k] = s.impulse[3 * k];
+  for (int r = 0; r < rows; ++r) impulse[r] = s.impulse[r];
 }
 
 template struct ContactScratch<double>;
 template struct ContactScratch<FloatPack>;
 template void solve_contacts<double>(const Model&, const TreeLayout&, const StepConfig&, const Kinematics<double>&,
                                      const ContactSet<double>&, const double*, const double*, const double*,
-                                     double*, double*, ContactScratch<double>&);
+                                     const double*, const double*, double*, double*, double*,
+                                     ContactScratch<double>&);
 template void solve_contacts<FloatPack>(const Model&, const TreeLayout&, const StepConfig&,
                                         const Kinematics<FloatPack>&, const ContactSet<FloatPack>&,
-                                        const FloatPack*, const FloatPack*, const FloatPack*, FloatPack*,
-                                        FloatPack*, ContactScratch<FloatPack>&);
+                                        const FloatPack*, const FloatPack*, const FloatPack*, const FloatPack*,
+                                        const FloatPack*, FloatPack*, FloatPack*, FloatPack*,
+                                        ContactScratch<FloatPack>&);
 
 }  // namespace mpyr::engine

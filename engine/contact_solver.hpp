@@ -25,11 +25,14 @@ struct ContactScratch {
 };
 
 // factor: L^T D L of the augmented mass matrix; qacc: the unconstrained acceleration.
-// Outputs: constraint_force (nv) = J^T lambda, the generalized contact force; contact_force_normal
-// per slot, the solved normal force (N), for diagnostics.
+// warm_id / warm_impulse: the previous step's slot ids and impulses (3 per slot); a contact whose
+// id was active then starts from its old impulses, so resting contacts converge over steps.
+// Outputs: constraint_force (nv) = J^T lambda, the generalized contact force; impulse (3 per
+// slot) for the next warm start; contact_force_normal per slot, the normal force (N).
 template <class L>
 void solve_contacts(const Model& model, const TreeLayout& layout, const StepConfig& config,
                     const Kinematics<L>& kin, const ContactSet<L>& contacts, const L* factor, const L* qvel,
-                    const L* qacc, L* constraint_force, L* contact_force_normal, ContactScratch<L>& scratch);
+                    const L* qacc, const L* warm_id, const L* warm_impulse, L* constraint_force, L* impulse,
+                    L* contact_force_normal, ContactScratch<L>& scratch);
 
 }  // namespace mpyr::engine

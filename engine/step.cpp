@@ -4,6 +4,9 @@
 
 #include <omp.h>
 
+#include <stdexcept>
+#include <string>
+
 #include "engine/bias_forces.hpp"
 #include "engine/factorization.hpp"
 #include "engine/integration.hpp"
@@ -24,6 +27,9 @@ StepWorkspace<L>::StepWorkspace(const Model& model, const TreeLayout& layout, co
   qacc.resize(model.nv);
   contact_normal_force.resize(config.max_contacts);
   constraint_force.resize(model.nv);
+  warm_id.resize(config.max_contacts);
+  warm_impulse.resize(3 * config.max_contacts);
+  solved_impulse.resize(3 * config.max_contacts);
   implicit_lower.resize(layout.nnz());
   implicit_upper.resize(layout.nnz());
   bias_derivative.resize(model);
@@ -45,6 +51,12 @@ void step_block(const Model& model, const TreeLayout& layout, const CollisionPla
   for (int i = 0; i < model.nq; ++i) ws.qpos[i] = load<L>(at(state.qpos, i));
   for (int i = 0; i < model.nv; ++i) ws.qvel[i] = load<L>(at(state.qvel, i));
   for (int i = 0; i < model.nu(); ++i) ws.target[i] = load<L>(at(state.target, i));
+  if (state.contact_slots != config.max_contacts) {
+    throw std::invalid_argument("step: batch state has " + std::to_string(state.contact_slots) +
+                                " contact slots, the config expects " + std::to_string(config.max_contacts));
+  }
+  for (int k = 0; k < config.max_contacts; ++k) ws.warm_id[k] = load<L>(at(state.contact_id, k));
+  for (int r = 0; r < 3 * config.max_contacts; ++r) ws.warm_impulse[r] = load<L>(at(state.contact_impulse, r));
 
   forward_kinematics(model, layout, ws.qpos.data(), ws.kin);
   body_velocities(model, ws.kin, ws.qvel.data(), ws.vel);
@@ -76,7 +88,8 @@ void step_block(const Model& model, const TreeLayout& layout, const CollisionPla
   for (int i = 0; i < model.nv; ++i) ws.qacc[i] = ws.force[i];
   solve_ldl(layout, ws.mass_matrix.data(), ws.qacc.data());
   solve_contacts(model, layout, config, ws.kin, ws.contacts, ws.mass_matrix.data(), ws.qvel.data(), ws.qacc.data(),
-                 ws.constraint_force.data(), ws.contact_normal_force.data(), ws.contact_scratch);
+                 ws.warm_id.data(), ws.warm_impulse.data(), ws.constraint_force.data(), ws.solved_impulse.data(),
+                 ws.contact_normal_force.data(), ws.contact_scratch);
   const bool constrained = ws.contacts.max_count > 0;
   if (config.implicit_coriolis) {
     for (int i = 0; i < model.nv; ++i) ws.qacc[i] = ws.force[i] + ws.constraint_force[i];
@@ -106,6 +119,14 @@ void step_block(const Model& model, const TreeLayout& layout, const CollisionPla
   L was_flagged = splat<L>(0.0);
   for (int lane = 0; lane < lane_width<L>; ++lane) lane_set(was_flagged, lane, state.flagged[first_env + lane]);
   const auto advance = healthy && (was_flagged < splat<L>(0.5));
+  for (int k = 0; k < config.max_contacts; ++k) {
+    const ContactSlot<L>& slot = ws.contacts.slots[k];
+    const bool used = k < ws.contacts.max_count;
+    store(used ? select(slot.active > splat<L>(0.5), slot.id, splat<L>(-1.0)) : splat<L>(-1.0), at(state.contact_id, k));
+    for (int r = 0; r < 3; ++r) {
+      store(used ? ws.solved_impulse[3 * k + r] : splat<L>(0.0), at(state.contact_impulse, 3 * k + r));
+    }
+  }
   for (int i = 0; i < model.nq; ++i) store(select(advance, next_qpos[i], ws.qpos[i]), at(state.qpos, i));
   for (int i = 0; i < model.nv; ++i) store(select(advance, next_qvel[i], ws.qvel[i]), at(state.qvel, i));
   for (int lane = 0; lane < lane_width<L>; ++lane) {

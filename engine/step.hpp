@@ -21,6 +21,7 @@ struct StepWorkspace {
   std::vector<L> qpos, qvel, target, mass_matrix, bias, force, qacc, contact_normal_force;
   std::vector<L> next_qpos, next_qvel;  // integrated state, kept apart until the lane is checked
   std::vector<L> constraint_force;      // J^T lambda
+  std::vector<L> warm_id, warm_impulse, solved_impulse;  // contact warm start in and out
   std::vector<L> implicit_lower, implicit_upper;  // M + h D, tree-sparse nonsymmetric (LU in place)
   BiasDerivativeScratch<L> bias_derivative;
   Kinematics<L> kin;
@@ -52,7 +53,9 @@ class Simulator {
   const TreeLayout& layout() const { return layout_; }
   const CollisionPlan& collision_plan() const { return plan_; }
 
-  BatchState<Real> make_state(int num_envs) const { return BatchState<Real>(model_, num_envs, kLaneWidth); }
+  BatchState<Real> make_state(int num_envs) const {
+    return BatchState<Real>(model_, num_envs, kLaneWidth, config_.max_contacts);
+  }
   void step(BatchState<Real>& state);
   // Resets the listed environments to the reference configuration; others are untouched.
   void reset(BatchState<Real>& state, const std::vector<int>& envs) const;

@@ -14,6 +14,7 @@ struct StepConfig {
   bool self_collision = true;
   int max_contacts = 16;           // contact slots per environment
   int solver_iterations = 16;      // projected Gauss-Seidel sweeps, fixed (lockstep, deterministic)
+  bool warm_start = true;          // start each contact from its impulses of the previous step
   // Soft constraints in MuJoCo's parameterisation: reference acceleration -b v - k d r with
   // b = 2 / (d tc), k = 1 / (d^2 tc^2 zeta^2), regulariser R = (1 - d) / d * A_ii.
   double contact_timeconst = 0.02;  // s, >= 2 timesteps
