@@ -9,6 +9,7 @@
 #include "nn/gaussian.hpp"
 #include "nn/grad_clip.hpp"
 #include "nn/random.hpp"
+#include "nn/state_io.hpp"
 #include "rl/gae.hpp"
 
 namespace mpyr::rl {
@@ -219,6 +220,27 @@ void Ppo::act_deterministic(const float* raw_obs, int batch, float* actions) {
     std::memcpy(actions + static_cast<size_t>(done) * action_dim_, mean, sizeof(float) * count * action_dim_);
     done += count;
   }
+}
+
+void Ppo::save_learner(nn::Checkpoint& checkpoint) const {
+  nn::save_mlp(checkpoint, "ppo.actor", actor_);
+  nn::save_mlp(checkpoint, "ppo.critic", critic_);
+  nn::save_adam(checkpoint, "ppo.actor_adam", actor_adam_);
+  nn::save_adam(checkpoint, "ppo.critic_adam", critic_adam_);
+  nn::save_normalizer(checkpoint, "ppo.obs_norm", normalizer_);
+  const double iteration = static_cast<double>(iteration_);
+  checkpoint.put("ppo.iteration", {1}, std::span<const double>(&iteration, 1));
+}
+
+void Ppo::load_learner(const nn::Checkpoint& checkpoint) {
+  nn::load_mlp(checkpoint, "ppo.actor", actor_);
+  nn::load_mlp(checkpoint, "ppo.critic", critic_);
+  nn::load_adam(checkpoint, "ppo.actor_adam", actor_adam_);
+  nn::load_adam(checkpoint, "ppo.critic_adam", critic_adam_);
+  nn::load_normalizer(checkpoint, "ppo.obs_norm", normalizer_);
+  double iteration = 0.0;
+  checkpoint.get("ppo.iteration", {1}, std::span<double>(&iteration, 1));
+  iteration_ = static_cast<int64_t>(iteration);
 }
 
 }  // namespace mpyr::rl

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "nn/adam.hpp"
+#include "nn/checkpoint.hpp"
 #include "nn/mlp.hpp"
 #include "nn/normalizer.hpp"
 #include "nn/tensor.hpp"
@@ -46,6 +47,14 @@ class Ppo {
 
   // The policy's mean action for raw observations [batch, obs_dim] (statistics not updated).
   void act_deterministic(const float* raw_obs, int batch, float* actions);
+
+  // Learner state as named tensors: ppo.actor.*, ppo.critic.* (nn/state_io layout), their Adam
+  // moments, the observation statistics and ppo.iteration. The env, the rollout storage (with
+  // its carried decisions) and the env's current observation are not included, so a resumed
+  // run matches an uninterrupted one only if the env state is restored too (not done yet).
+  void save_learner(nn::Checkpoint& checkpoint) const;
+  // Throws nn::CheckpointError naming the tensor when one is missing or has another shape.
+  void load_learner(const nn::Checkpoint& checkpoint);
 
   const PpoConfig& config() const { return config_; }
   int64_t iterations() const { return iteration_; }

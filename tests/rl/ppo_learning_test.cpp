@@ -5,6 +5,8 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <span>
+#include <string>
 #include <vector>
 
 #include "nn/gaussian.hpp"
@@ -137,6 +139,40 @@ TEST(PpoLearning, StoredDecisionsReproduceTheBehaviourLogProbs) {
   const PpoUpdateStats stats = ppo.update();
   EXPECT_EQ(stats.decisions, count);
   EXPECT_EQ(stats.minibatches, 6 * ((count + 511) / 512));
+}
+
+TEST(PpoLearning, LearnerStateRoundTripsThroughACheckpoint) {
+  PendulumBalance env(env_config());
+  Ppo trained(env.obs_dim(), env.action_dim(), env.num_envs(), test_config(4));
+  for (int i = 0; i < 3; ++i) trained.iterate(env);
+  nn::Checkpoint checkpoint;
+  trained.save_learner(checkpoint);
+  const std::string path = testing::TempDir() + "ppo_learner_test.ckpt";
+  checkpoint.save(path);
+  Ppo restored(env.obs_dim(), env.action_dim(), env.num_envs(), test_config(5));
+  restored.load_learner(nn::Checkpoint::load(path));
+  std::remove(path.c_str());
+  EXPECT_EQ(restored.iterations(), 3);
+  auto same = [](std::span<const float> a, std::span<const float> b) {
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+  };
+  EXPECT_TRUE(same(trained.actor().parameters(), restored.actor().parameters()));
+  EXPECT_TRUE(same(trained.critic().parameters(), restored.critic().parameters()));
+  const std::vector<float> obs = {0.1f, 0.99f, -0.3f, -0.2f, 0.98f, 0.5f};
+  float a[2], b[2];
+  trained.act_deterministic(obs.data(), 2, a);
+  restored.act_deterministic(obs.data(), 2, b);
+  EXPECT_EQ(std::memcmp(a, b, sizeof(a)), 0);  // normaliser statistics restored too
+  // A critic of another shape is rejected with the tensor's name.
+  PpoConfig other = test_config(4);
+  other.critic_hidden = {32};
+  Ppo mismatched(env.obs_dim(), env.action_dim(), env.num_envs(), other);
+  try {
+    mismatched.load_learner(checkpoint);
+    FAIL() << "no error for a critic of another shape";
+  } catch (const nn::CheckpointError& error) {
+    EXPECT_NE(std::string(error.what()).find("ppo.critic"), std::string::npos) << error.what();
+  }
 }
 
 }  // namespace
