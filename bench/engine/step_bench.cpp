@@ -533,7 +533,8 @@ void BM_StageContactSolve(benchmark::State& bench) {
   solve_ldl(block.sim.layout(), ws.mass_matrix.data(), unconstrained.data());
   for (auto _ : bench) {
     solve_contacts(block.sim.model(), block.sim.layout(), block.sim.config(), ws.kin, ws.contacts,
-                   ws.mass_matrix.data(), ws.qvel.data(), unconstrained.data(), ws.constraint_force.data(),
+                   ws.mass_matrix.data(), ws.qvel.data(), unconstrained.data(), ws.warm_id.data(),
+                   ws.warm_impulse.data(), ws.constraint_force.data(), ws.solved_impulse.data(),
                    ws.contact_normal_force.data(), ws.contact_scratch);
     benchmark::ClobberMemory();
   }
