@@ -502,13 +502,13 @@ TEST(PhysicsSanity, BoxDroppedOnFloorSettlesNormalForceEqualsWeight) {
 
 // A body at rest on a flat floor with no tangential load must stay put: static friction holds it.
 // Soft contacts let it sink slightly (the regularised constraint), never slide. Bound: under
-// 1 mm of travel and 0.01 rad of yaw over 10 s (0.1 mm/s, 1e-3 rad/s).
-// Fails at the time of writing: with the fixed 16 projected Gauss-Seidel sweeps and no warm start
-// the unconverged normal impulses of the four corner contacts (a rank-deficient, regularised
-// system) leave a tangential bias that the friction rows only balance at a nonzero slip velocity:
-// the box creeps at 4.9e-4 m/s and spins at 1.2e-3 rad/s, steadily. With 100 sweeps the creep
-// falls to 2e-7 m/s. MuJoCo 2.2.2 on the same model creeps too with PGS at 16 iterations
-// (8.8e-5 m/s, 7.7e-4 rad/s, elliptic cone) but not with its default Newton solver (1e-19 m/s).
+// 1 mm of travel over 10 s and |qvel| under 1e-3 (m/s, rad/s).
+// History: before the contact warm start (commit ea0c24d) this failed. With 16 projected
+// Gauss-Seidel sweeps started from zero, the unconverged normal impulses of the four corner
+// contacts (a rank-deficient, regularised system) left a tangential bias that the friction rows
+// balanced only at a nonzero slip: the box crept at 4.9e-4 m/s and spun at 1.2e-3 rad/s (with 100
+// sweeps, 2e-7 m/s; MuJoCo 2.2.2's PGS at 16 iterations creeps too, its Newton solver does not).
+// Measured with the warm start: 7.7e-13 m over 10 s.
 TEST(PhysicsSanity, BoxAtRestOnFloorDoesNotCreep) {
   const Model model = load_mjcf_string(kBoxXml, "box.xml");
   std::vector<double> qpos = model.qpos0;
