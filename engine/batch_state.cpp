@@ -47,7 +47,7 @@ void BatchState<Real>::reset_all(const Model& model) {
 }
 
 namespace {
-constexpr std::uint64_t kFnvOffset = 1469598103934665603ull;
+constexpr std::uint64_t kFnvOffset = 14695981039346656037ull;
 constexpr std::uint64_t kFnvPrime = 1099511628211ull;
 inline std::uint64_t fnv_bytes(std::uint64_t h, const void* data, size_t n) {
   const auto* p = static_cast<const unsigned char*>(data);

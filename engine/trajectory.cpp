@@ -14,7 +14,7 @@ namespace {
 constexpr char kMagic[8] = {'M', 'P', 'Y', 'R', 'T', 'R', 'A', 'J'};
 
 std::uint64_t fnv1a(const std::string& bytes) {
-  std::uint64_t h = 1469598103934665603ull;
+  std::uint64_t h = 14695981039346656037ull;
   for (unsigned char c : bytes) {
     h ^= c;
     h *= 1099511628211ull;
