@@ -121,4 +121,21 @@ Vec3 quat_to_euler(const EulerAxes& axes, const Quat& q_in) {
   return angles;
 }
 
+Vec3 quat_to_rotation_vector(const Quat& q_in) {
+  // Shortest arc: q and -q are one rotation, pick w >= 0 so the angle is at most pi.
+  const Quat q = q_in[0] < 0 ? Quat{-q_in[0], -q_in[1], -q_in[2], -q_in[3]} : q_in;
+  const double s = std::sqrt(q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  // atan2 keeps full precision for small angles, where acos(w) would not.
+  const double angle = 2.0 * std::atan2(s, q[0]);
+  const double factor = s < 1e-12 ? 2.0 : angle / s;
+  return {factor * q[1], factor * q[2], factor * q[3]};
+}
+
+Quat quat_slerp(const Quat& a, const Quat& b_in, double t) {
+  Quat b = b_in;
+  if (a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3] < 0) b = {-b[0], -b[1], -b[2], -b[3]};
+  const Vec3 delta = quat_to_rotation_vector(quat_multiply(quat_conjugate(a), b));
+  return quat_normalized(quat_multiply(a, quat_from_rotation_vector({t * delta[0], t * delta[1], t * delta[2]})));
+}
+
 }  // namespace mpyr::humanoid

@@ -24,6 +24,10 @@ Quat quat_from_axis_rotation(int axis, double angle_rad);
 Quat quat_from_rotation_vector(const Vec3& rotation_vector);
 // Geodesic angle (rad, in [0, pi]) between two rotations; q and -q are the same rotation.
 double quat_angle_between(const Quat& a, const Quat& b);
+// Rotation vector (axis * angle, angle in [0, pi]) of q; inverse of quat_from_rotation_vector.
+Vec3 quat_to_rotation_vector(const Quat& q);
+// Shortest-arc spherical interpolation, t in [0, 1] (a at 0, b at 1).
+Quat quat_slerp(const Quat& a, const Quat& b, double t);
 
 // Rotation of a proper orthonormal row-major matrix (Shepperd's method, stable for every angle).
 Quat quat_from_matrix(const std::array<double, 9>& m);
