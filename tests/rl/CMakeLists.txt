@@ -4,3 +4,4 @@ mpyr_add_test(rl_rollout_test SOURCES rollout_storage_test.cpp gae_test.cpp LIBS
 mpyr_add_test(rl_ppo_loss_test SOURCES ppo_loss_test.cpp LIBS mpyr_rl)
 mpyr_add_test(rl_ppo_learning_test SOURCES ppo_learning_test.cpp LIBS mpyr_rl)
 mpyr_add_test(rl_ppo_config_test SOURCES ppo_config_test.cpp LIBS mpyr_rl)
+mpyr_add_test(rl_humanoid_env_test SOURCES humanoid_env_test.cpp LIBS mpyr_rl)

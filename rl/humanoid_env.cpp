@@ -1,0 +1,103 @@
+// HumanoidEnv: actions to PD targets, lockstep physics, task scoring and automatic resets.
+#include "rl/humanoid_env.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+
+namespace mpyr::rl {
+
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+}  // namespace
+
+HumanoidEnv::HumanoidEnv(const engine::Model& model, HumanoidEnvConfig config, std::shared_ptr<HumanoidTask> task)
+    : config_(std::move(config)), task_(std::move(task)), simulator_(model, config_.physics),
+      state_(simulator_.make_state(config_.num_envs)),
+      actions_(PdActionMap::from_model(simulator_.model(), config_.action_scale)) {
+  const size_t n = config_.num_envs;
+  observations_.assign(n * task_->obs_dim(), 0.0f);
+  final_observations_.assign(n * task_->obs_dim(), 0.0f);
+  rewards_.assign(n, 0.0f);
+  terminated_.assign(n, 0);
+  truncated_.assign(n, 0);
+  decision_mask_.assign(n, 1);
+  ended_.assign(n, 0);
+  episode_step_.assign(n, 0);
+  episode_index_.assign(n, 0);
+  episode_return_.assign(n, 0.0);
+}
+
+VecEnvStep HumanoidEnv::view() const {
+  return {observations_, rewards_, terminated_, truncated_, final_observations_, decision_mask_};
+}
+
+VecEnvStep HumanoidEnv::reset(uint64_t seed) {
+  seed_ = seed;
+  const int n = config_.num_envs;
+  std::vector<int> all(n);
+  for (int e = 0; e < n; ++e) all[e] = e;
+  simulator_.reset(state_, all);
+  std::fill(ended_.begin(), ended_.end(), 1);
+  std::fill(episode_step_.begin(), episode_step_.end(), 0);
+  std::fill(episode_index_.begin(), episode_index_.end(), 0);
+  std::fill(episode_return_.begin(), episode_return_.end(), 0.0);
+  std::fill(rewards_.begin(), rewards_.end(), 0.0f);
+  std::fill(terminated_.begin(), terminated_.end(), 0);
+  std::fill(truncated_.begin(), truncated_.end(), 0);
+  std::fill(decision_mask_.begin(), decision_mask_.end(), 1);
+  const auto start = std::chrono::steady_clock::now();
+  task_->begin_episodes(ended_.data(), episode_index_.data(), state_);
+  task_->observe(state_, episode_step_.data(), nullptr, observations_.data());
+  task_seconds_ += seconds_since(start);
+  return view();
+}
+
+VecEnvStep HumanoidEnv::step(const float* actions) {
+  const int n = config_.num_envs;
+  const int nu = actions_.size();
+  for (int e = 0; e < n; ++e) {
+    for (int u = 0; u < nu; ++u) state_.u(u, e) = static_cast<float>(actions_.target(u, actions[static_cast<size_t>(e) * nu + u]));
+  }
+  auto start = std::chrono::steady_clock::now();
+  for (int s = 0; s < config_.substeps; ++s) simulator_.step(state_);
+  physics_seconds_ += seconds_since(start);
+
+  start = std::chrono::steady_clock::now();
+  for (int e = 0; e < n; ++e) episode_step_[e] += 1;
+  task_->score(state_, episode_step_.data(), rewards_.data(), terminated_.data());
+  task_->observe(state_, episode_step_.data(), nullptr, observations_.data());
+  bool any_ended = false;
+  const size_t dim = task_->obs_dim();
+  for (int e = 0; e < n; ++e) {
+    const bool flagged = state_.flagged[e] != 0;
+    if (flagged) terminated_[e] = 1;
+    truncated_[e] = !terminated_[e] && episode_step_[e] >= config_.max_episode_steps;
+    episode_return_[e] += rewards_[e];
+    ended_[e] = terminated_[e] || truncated_[e];
+    if (!ended_[e]) continue;
+    any_ended = true;
+    std::memcpy(final_observations_.data() + e * dim, observations_.data() + e * dim, dim * sizeof(float));
+    stats_.episodes += 1;
+    stats_.terminated += terminated_[e] && !flagged;
+    stats_.truncated += truncated_[e];
+    stats_.flagged += flagged;
+    stats_.length_sum += episode_step_[e];
+    stats_.return_sum += episode_return_[e];
+    simulator_.reset(state_, {e});
+    episode_step_[e] = 0;
+    episode_index_[e] += 1;
+    episode_return_[e] = 0.0;
+  }
+  if (any_ended) {
+    task_->begin_episodes(ended_.data(), episode_index_.data(), state_);
+    task_->observe(state_, episode_step_.data(), ended_.data(), observations_.data());
+  }
+  task_seconds_ += seconds_since(start);
+  std::fill(decision_mask_.begin(), decision_mask_.end(), 1);
+  return view();
+}
+
+}  // namespace mpyr::rl

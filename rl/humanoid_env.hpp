@@ -1,0 +1,83 @@
+// HumanoidEnv: the batched SMPL-humanoid environment every humanoid task runs in. One control step
+// (30 Hz) = PD targets from the actions, then `substeps` physics steps of 1/120 s for all envs in
+// lockstep; a task plug-in supplies observations, rewards, terminations and episode starts
+// (e.g. reference-state initialisation), all batched. Episodes end on task termination, on a
+// flagged (diverged) lane, or by truncation at max_episode_steps; ended envs restart at once.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "engine/step.hpp"
+#include "rl/pd_action.hpp"
+#include "rl/vec_env.hpp"
+
+namespace mpyr::rl {
+
+class HumanoidTask {
+ public:
+  virtual ~HumanoidTask() = default;
+  virtual int obs_dim() const = 0;
+  // Puts every env with start[e] != 0 at the beginning of episode episode_index[e]: its state
+  // (qpos, qvel, PD targets) in `state`, and whatever the task tracks per env.
+  virtual void begin_episodes(const uint8_t* start, const int64_t* episode_index, engine::BatchState<float>& state) = 0;
+  // Observations of the envs with mask[e] != 0 (every env when mask is null), rows of obs_dim().
+  virtual void observe(const engine::BatchState<float>& state, const int32_t* episode_step, const uint8_t* mask,
+                       float* observations) = 0;
+  // Reward and termination of the control step just taken, every env.
+  virtual void score(const engine::BatchState<float>& state, const int32_t* episode_step, float* rewards,
+                     uint8_t* terminated) = 0;
+};
+
+struct HumanoidEnvConfig {
+  int num_envs = 256;
+  int substeps = 4;             // physics steps per control step
+  int max_episode_steps = 300;  // control steps, then truncation
+  double action_scale = 1.0;    // multiplies the PHC action scales
+  engine::StepConfig physics;
+};
+
+class HumanoidEnv final : public VecEnv {
+ public:
+  HumanoidEnv(const engine::Model& model, HumanoidEnvConfig config, std::shared_ptr<HumanoidTask> task);
+  int num_envs() const override { return config_.num_envs; }
+  int obs_dim() const override { return task_->obs_dim(); }
+  int action_dim() const override { return actions_.size(); }
+  VecEnvStep reset(uint64_t seed) override;
+  VecEnvStep step(const float* actions) override;
+
+  const engine::Simulator<float>& simulator() const { return simulator_; }
+  const engine::BatchState<float>& state() const { return state_; }
+  const HumanoidEnvConfig& config() const { return config_; }
+  // Episode statistics since the last clear: completed episodes, mean length and return, and how
+  // many ended by termination, truncation or a flagged lane.
+  struct EpisodeStats {
+    int64_t episodes = 0, terminated = 0, truncated = 0, flagged = 0;
+    double length_sum = 0.0, return_sum = 0.0;
+  };
+  const EpisodeStats& episode_stats() const { return stats_; }
+  void clear_episode_stats() { stats_ = {}; }
+  // Wall time spent in physics and in the task since construction (s).
+  double physics_seconds() const { return physics_seconds_; }
+  double task_seconds() const { return task_seconds_; }
+
+ private:
+  VecEnvStep view() const;
+
+  HumanoidEnvConfig config_;
+  std::shared_ptr<HumanoidTask> task_;
+  engine::Simulator<float> simulator_;
+  engine::BatchState<float> state_;
+  PdActionMap actions_;
+  uint64_t seed_ = 0;
+  std::vector<float> observations_, final_observations_, rewards_;
+  std::vector<uint8_t> terminated_, truncated_, decision_mask_, ended_;
+  std::vector<int32_t> episode_step_;
+  std::vector<int64_t> episode_index_;
+  std::vector<double> episode_return_;
+  EpisodeStats stats_;
+  double physics_seconds_ = 0.0, task_seconds_ = 0.0;
+};
+
+}  // namespace mpyr::rl
