@@ -234,7 +234,7 @@ bool feeds_axis_rate(const Model& m, int j, int d) {
 
 // bias_derivative.cpp: D = d(bias)/d(qvel) column by column, then (M + h D) = LU and one solve.
 void count_implicit_coriolis(const Model& m, const TreeLayout& t, Count& n) {
-  double f = 0;
+  double f = (m.nbody() - 1) * kInertiaTimesMotion;  // body momenta I v
   for (int j = 0; j < m.nv; ++j) {
     const int bj = m.dof_body[j], end = t.body_subtree_end[bj];
     int dof_end = j + 1;
@@ -244,8 +244,8 @@ void count_implicit_coriolis(const Model& m, const TreeLayout& t, Count& n) {
         if (d == j) f += kMotionAdd;
         else if (feeds_axis_rate(m, j, d)) f += kCrossMotion + kScaleMotion + kMotionAdd;
       }
-      // I da + Sj x* (I v) + v x* (I Sj)
-      f += 3 * kInertiaTimesMotion + 2 * kCrossForce + 2 * kForceAdd;
+      // I da + Sj x* (I v) + v x* (I Sj), with I v computed once per body (below)
+      f += 2 * kInertiaTimesMotion + 2 * kCrossForce + 2 * kForceAdd;
       if (m.body_dof_count[c] > 0) dof_end = std::max(dof_end, m.body_dof_start[c] + m.body_dof_count[c]);
     }
     f += (end - 1 - bj) * kForceAdd;
@@ -303,7 +303,9 @@ void count_contacts(const Model& m, const TreeLayout& t, const StepConfig& c, co
     f += 4.0 * static_cast<double>(d.size()) + 6 + (r % 3 == 0 ? 3 : 0);  // rhs, regulariser, 1/A_ii
     f += 2.0 * static_cast<double>(d.size());  // J^T lambda
   }
-  f += c.solver_iterations * (rows * (2.0 * rows + 4) + 8.0 * nc);  // PGS sweeps with cone projection
+  // PGS sweeps: per row the residual in four partial sums (2 rows + 2 + 3) and the update (2); per
+  // slot the cone projection. Warm starting only selects, so it adds no flops.
+  f += c.solver_iterations * (rows * (2.0 * rows + 7) + 8.0 * nc);
   n.contacts += f;
 }
 
