@@ -74,12 +74,18 @@ SmplPose smpl_forward_kinematics(const SmplSkeleton& skeleton, const Vec3& root_
 }
 
 double lowest_foot_height(const SmplSkeleton& skeleton, const SmplPose& pose) {
+  return std::min(lowest_foot_height(skeleton, pose, 0), lowest_foot_height(skeleton, pose, 1));
+}
+
+double lowest_foot_height(const SmplSkeleton& skeleton, const SmplPose& pose, int side) {
+  const int ankle = side == 0 ? 3 : 7, toe = side == 0 ? 4 : 8;
   double lowest = 1e300;
   const auto world_z = [&](int joint, const Vec3& local) {
     const auto j = static_cast<std::size_t>(joint);
     return pose.position[j][2] + quat_rotate(pose.rotation[j], local)[2];
   };
   for (const FootShape& shape : skeleton.foot_shapes) {
+    if (shape.joint != ankle && shape.joint != toe) continue;
     const auto rotate = [&](const Vec3& v) { return quat_rotate(shape.quat, v); };
     if (shape.type == engine::GeomType::Box) {
       for (int corner = 0; corner < 8; ++corner) {
@@ -97,7 +103,7 @@ double lowest_foot_height(const SmplSkeleton& skeleton, const SmplPose& pose) {
     }
   }
   if (skeleton.foot_shapes.empty())
-    for (const int foot : {3, 4, 7, 8}) lowest = std::min(lowest, pose.position[static_cast<std::size_t>(foot)][2]);
+    for (const int foot : {ankle, toe}) lowest = std::min(lowest, pose.position[static_cast<std::size_t>(foot)][2]);
   return lowest;
 }
 

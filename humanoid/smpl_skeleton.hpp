@@ -51,5 +51,7 @@ SmplPose smpl_forward_kinematics(const SmplSkeleton& skeleton, const Vec3& root_
 // Lowest world height (z) of any foot shape in `pose`; the lowest foot body origin when the model
 // has no foot shapes.
 double lowest_foot_height(const SmplSkeleton& skeleton, const SmplPose& pose);
+// The same over one foot: side 0 = left (L_Ankle, L_Toe), 1 = right (R_Ankle, R_Toe).
+double lowest_foot_height(const SmplSkeleton& skeleton, const SmplPose& pose, int side);
 
 }  // namespace mpyr::humanoid

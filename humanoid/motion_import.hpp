@@ -1,0 +1,38 @@
+// From imported motion to library clips: resampling a retargeted motion to a common frame rate,
+// hinge decomposition, AMASS poses onto the humanoid, and whole-file import of .bvh / .npz.
+#pragma once
+
+#include <string>
+
+#include "humanoid/motion_clip.hpp"
+#include "humanoid/npz.hpp"
+#include "humanoid/retarget.hpp"
+
+namespace mpyr::humanoid {
+
+constexpr double kDefaultMotionFps = 30.0;  // the policy rate of the PHC setup
+
+// The motion at times k / fps (k = 0, 1, ... while within the clip): root position lerped, root
+// and joint rotations slerped between the two nearest source frames, then decomposed into hinge
+// angles (unwrapped). Interpolating rotations before decomposing keeps the result exact for any
+// rate ratio, where lerping Euler angles would not be near a wrap.
+RetargetedMotion resample_motion(const RetargetedMotion& motion, double fps);
+MotionClip clip_from_motion(const RetargetedMotion& motion_at_fps, const std::string& name);
+
+// AMASS SMPL(-H/-X) poses onto the humanoid: the humanoid's body frames are SMPL's native axes
+// (identity rest rotations below the Pelvis), so pose j is joint j's local rotation directly and
+// `global_orient` the Pelvis orientation in the Z-up AMASS world. Hand joints 22, 23 that SMPL-H and
+// SMPL-X do not have keep their rest. Grounded like a BVH clip (lowest foot point on z = 0).
+RetargetedMotion amass_to_motion(const AmassMotion& amass, const SmplSkeleton& smpl, Grounding ground = Grounding::Lowest);
+
+struct ImportOptions {
+  double fps = kDefaultMotionFps;
+  RetargetConfig config = cmu_retarget_config();  // BVH only
+  bool pin_feet = true;                            // foot_contact.hpp: stance feet onto the floor
+};
+
+// Loads a .bvh or .npz file (by extension), retargets, pins stance feet, resamples and decomposes.
+// The clip name is the file name without directory and extension.
+MotionClip import_motion_file(const std::string& path, const SmplSkeleton& smpl, const ImportOptions& options);
+
+}  // namespace mpyr::humanoid
