@@ -101,3 +101,83 @@ VecEnvStep HumanoidEnv::step(const float* actions) {
 }
 
 }  // namespace mpyr::rl
+
+namespace mpyr::rl {
+
+namespace {
+template <class T>
+std::vector<double> as_doubles(const T& values) {
+  return std::vector<double>(values.begin(), values.end());
+}
+template <class T>
+void from_doubles(const std::vector<double>& in, T& values) {
+  for (size_t i = 0; i < in.size(); ++i) values[i] = static_cast<typename T::value_type>(in[i]);
+}
+}  // namespace
+
+void HumanoidEnv::save(nn::Checkpoint& c, const std::string& prefix) const {
+  const engine::BatchState<float>& s = state_;
+  auto put_floats = [&](const std::string& name, std::span<const float> data) {
+    c.put(prefix + name, {static_cast<int64_t>(data.size())}, data);
+  };
+  auto put_doubles = [&](const std::string& name, const std::vector<double>& data) {
+    c.put(prefix + name, {static_cast<int64_t>(data.size())}, std::span<const double>(data));
+  };
+  put_floats(".qpos", s.qpos);
+  put_floats(".qvel", s.qvel);
+  put_floats(".target", s.target);
+  put_floats(".applied_force", s.applied_force);
+  put_floats(".contact_id", s.contact_id);
+  put_floats(".contact_impulse", s.contact_impulse);
+  put_doubles(".flagged", as_doubles(s.flagged));
+  put_doubles(".contact_count", as_doubles(s.contact_count));
+  put_doubles(".contact_overflow", as_doubles(s.contact_overflow));
+  put_doubles(".physics_steps", as_doubles(s.steps));
+  put_floats(".observations", observations_);
+  put_floats(".final_observations", final_observations_);
+  put_floats(".rewards", rewards_);
+  put_doubles(".terminated", as_doubles(terminated_));
+  put_doubles(".truncated", as_doubles(truncated_));
+  put_doubles(".decision_mask", as_doubles(decision_mask_));
+  put_doubles(".episode_step", as_doubles(episode_step_));
+  put_doubles(".episode_index", as_doubles(episode_index_));
+  put_doubles(".episode_return", episode_return_);
+  const std::vector<double> meta = {static_cast<double>(seed_)};
+  put_doubles(".seed", meta);
+  task_->save(c, prefix + ".task");
+}
+
+void HumanoidEnv::load(const nn::Checkpoint& c, const std::string& prefix) {
+  engine::BatchState<float>& s = state_;
+  auto get_floats = [&](const std::string& name, std::span<float> data) {
+    c.get(prefix + name, {static_cast<int64_t>(data.size())}, data);
+  };
+  auto get_doubles = [&](const std::string& name, size_t size) {
+    std::vector<double> data(size);
+    c.get(prefix + name, {static_cast<int64_t>(size)}, std::span<double>(data));
+    return data;
+  };
+  get_floats(".qpos", s.qpos);
+  get_floats(".qvel", s.qvel);
+  get_floats(".target", s.target);
+  get_floats(".applied_force", s.applied_force);
+  get_floats(".contact_id", s.contact_id);
+  get_floats(".contact_impulse", s.contact_impulse);
+  from_doubles(get_doubles(".flagged", s.flagged.size()), s.flagged);
+  from_doubles(get_doubles(".contact_count", s.contact_count.size()), s.contact_count);
+  from_doubles(get_doubles(".contact_overflow", s.contact_overflow.size()), s.contact_overflow);
+  from_doubles(get_doubles(".physics_steps", s.steps.size()), s.steps);
+  get_floats(".observations", observations_);
+  get_floats(".final_observations", final_observations_);
+  get_floats(".rewards", rewards_);
+  from_doubles(get_doubles(".terminated", terminated_.size()), terminated_);
+  from_doubles(get_doubles(".truncated", truncated_.size()), truncated_);
+  from_doubles(get_doubles(".decision_mask", decision_mask_.size()), decision_mask_);
+  from_doubles(get_doubles(".episode_step", episode_step_.size()), episode_step_);
+  from_doubles(get_doubles(".episode_index", episode_index_.size()), episode_index_);
+  episode_return_ = get_doubles(".episode_return", episode_return_.size());
+  seed_ = static_cast<uint64_t>(get_doubles(".seed", 1)[0]);
+  task_->load(c, prefix + ".task");
+}
+
+}  // namespace mpyr::rl

@@ -7,9 +7,11 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "engine/step.hpp"
+#include "nn/checkpoint.hpp"
 #include "rl/pd_action.hpp"
 #include "rl/vec_env.hpp"
 
@@ -28,6 +30,9 @@ class HumanoidTask {
   // Reward and termination of the control step just taken, every env.
   virtual void score(const engine::BatchState<float>& state, const int32_t* episode_step, float* rewards,
                      uint8_t* terminated) = 0;
+  // Per-env task state for checkpoints (e.g. which clip an env tracks); none by default.
+  virtual void save(nn::Checkpoint&, const std::string& /*prefix*/) const {}
+  virtual void load(const nn::Checkpoint&, const std::string& /*prefix*/) {}
 };
 
 struct HumanoidEnvConfig {
@@ -46,6 +51,14 @@ class HumanoidEnv final : public VecEnv {
   int action_dim() const override { return actions_.size(); }
   VecEnvStep reset(uint64_t seed) override;
   VecEnvStep step(const float* actions) override;
+
+  // The observations etc. of the last reset() or step(), e.g. to resume PPO after load().
+  VecEnvStep current() const { return view(); }
+  // Everything a resumed run needs to continue bit-exactly from a rollout boundary: the batch
+  // state (warm starts included), episode counters and returns, the last step's outputs, the
+  // task's state. load() throws nn::CheckpointError naming the tensor on a mismatch.
+  void save(nn::Checkpoint& checkpoint, const std::string& prefix) const;
+  void load(const nn::Checkpoint& checkpoint, const std::string& prefix);
 
   const engine::Simulator<float>& simulator() const { return simulator_; }
   const engine::BatchState<float>& state() const { return state_; }

@@ -45,6 +45,14 @@ class Ppo {
     return update();
   }
 
+  // Continue from an env restored from a checkpoint (instead of resetting it on the first
+  // rollout): `current` is the env's last output. Valid at rollout boundaries where no decision
+  // is carried over (every decision of length 1, as for the tracking teacher).
+  void resume(const VecEnvStep& current) {
+    current_ = current;
+    started_ = true;
+  }
+
   // The policy's mean action for raw observations [batch, obs_dim] (statistics not updated).
   void act_deterministic(const float* raw_obs, int batch, float* actions);
 

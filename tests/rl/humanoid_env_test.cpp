@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -100,6 +101,50 @@ TEST(HumanoidEnv, PpoIteratesOnTheHumanoid) {
     EXPECT_TRUE(std::isfinite(stats.loss.value));
   }
   EXPECT_EQ(ppo.iterations(), 2);
+}
+
+// A run checkpointed after two iterations and resumed in fresh objects ends bit-identical to an
+// uninterrupted run of four: learner, environment and task state all round-trip.
+TEST(HumanoidEnv, ResumeFromCheckpointIsBitExact) {
+  const engine::Model model = humanoid();
+  HumanoidEnvConfig config;
+  config.num_envs = 16;
+  config.max_episode_steps = 12;  // several resets inside the run
+  PpoConfig ppo_config;
+  ppo_config.actor_hidden = {32};
+  ppo_config.critic_hidden = {32};
+  ppo_config.horizon = 8;
+  ppo_config.minibatch_size = 64;
+  ppo_config.epochs = 2;
+  auto make_env = [&] { return HumanoidEnv(model, config, std::make_shared<StandTask>(model, 4)); };
+
+  HumanoidEnv straight_env = make_env();
+  Ppo straight(straight_env.obs_dim(), straight_env.action_dim(), config.num_envs, ppo_config);
+  for (int i = 0; i < 4; ++i) straight.iterate(straight_env);
+
+  const std::string path = std::string(MPYR_BINARY_DIR) + "/rl_resume_test.ckpt";
+  {
+    HumanoidEnv env = make_env();
+    Ppo first(env.obs_dim(), env.action_dim(), config.num_envs, ppo_config);
+    for (int i = 0; i < 2; ++i) first.iterate(env);
+    nn::Checkpoint checkpoint;
+    first.save_learner(checkpoint);
+    env.save(checkpoint, "env");
+    checkpoint.save(path);
+  }
+  HumanoidEnv resumed_env = make_env();
+  Ppo resumed(resumed_env.obs_dim(), resumed_env.action_dim(), config.num_envs, ppo_config);
+  const nn::Checkpoint loaded = nn::Checkpoint::load(path);
+  resumed.load_learner(loaded);
+  resumed_env.load(loaded, "env");
+  resumed.resume(resumed_env.current());
+  for (int i = 0; i < 2; ++i) resumed.iterate(resumed_env);
+
+  const auto a = straight.actor().parameters(), b = resumed.actor().parameters();
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_TRUE(std::equal(a.begin(), a.end(), b.begin()));
+  EXPECT_EQ(engine::batch_state_hash(straight_env.state()), engine::batch_state_hash(resumed_env.state()));
+  EXPECT_EQ(straight_env.episode_stats().episodes > 0, true);
 }
 
 }  // namespace
