@@ -1,0 +1,57 @@
+// `mpyr train stand`: PPO on the humanoid's simplest task (stay upright from a perturbed rest
+// pose) through the same run directory, logging and resume machinery as the tracking teacher.
+#include <cstdio>
+#include <memory>
+
+#include "apps/cli.hpp"
+#include "apps/engine_setup.hpp"
+#include "apps/training_run.hpp"
+#include "rl/stand_task.hpp"
+
+namespace mpyr::apps {
+namespace {
+
+int train_stand(cli::Args& args) {
+  TrainingRunOptions run;
+  run.directory = args.get_string("out", "");
+  const auto resume_dir = args.get_optional("resume");
+  if (resume_dir) {
+    run.directory = *resume_dir;
+    run.resume = true;
+  }
+  run.iterations = args.get_int("iterations", 50, 1, 100000000);
+  run.checkpoint_every = args.get_int("checkpoint-every", 10, 1, 100000000);
+  run.label = "train stand";
+  const int envs = static_cast<int>(args.get_int("envs", 256, 1, 1 << 20));
+  const auto config_file = args.get_optional("config");
+  const EngineOptions engine = parse_engine_options(args);
+  args.finish();
+  if (run.directory.empty()) throw cli::UsageError("train stand: give --out DIR (new run) or --resume DIR");
+
+  rl::PpoConfig config;
+  config.actor_hidden = {256, 256};
+  config.critic_hidden = {256, 256};
+  config.minibatch_size = 2048;
+  config.seed = engine.seed;
+  if (config_file) config = rl::load_ppo_config(*config_file, config);
+  config = prepare_run_directory(run, config);
+
+  const engine::Model model = load_model(engine);
+  rl::HumanoidEnvConfig env_config;
+  env_config.num_envs = envs;
+  env_config.physics = engine.config;
+  rl::HumanoidEnv env(model, env_config, std::make_shared<rl::StandTask>(model, config.seed));
+  rl::Ppo ppo(env.obs_dim(), env.action_dim(), envs, config);
+  run_training(env, ppo, run);
+  std::printf("run %s: %lld iterations, log %s/log.jsonl, checkpoint %s/checkpoint.ckpt\n", run.directory.c_str(),
+              static_cast<long long>(ppo.iterations()), run.directory.c_str(), run.directory.c_str());
+  return 0;
+}
+
+const cli::Registrar registrar({"train stand",
+                                "--out DIR | --resume DIR [--iterations N] [--envs N] [--config FILE] "
+                                "[--checkpoint-every K] [--threads T] [--seed K]",
+                                "PPO on the stand-upright task (exercises the training machinery)", train_stand});
+
+}  // namespace
+}  // namespace mpyr::apps

@@ -1,0 +1,113 @@
+// Training loop, logging and checkpointing.
+#include "apps/training_run.hpp"
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "apps/progress.hpp"
+
+namespace mpyr::apps {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+volatile std::sig_atomic_t g_interrupted = 0;
+void on_interrupt(int) { g_interrupted = 1; }
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+void save_checkpoint(const fs::path& directory, const rl::HumanoidEnv& env, const rl::Ppo& ppo) {
+  nn::Checkpoint checkpoint;
+  ppo.save_learner(checkpoint);
+  env.save(checkpoint, "env");
+  checkpoint.save(directory / "checkpoint.ckpt");  // atomic: temp file, fsync, rename
+}
+
+}  // namespace
+
+rl::PpoConfig prepare_run_directory(const TrainingRunOptions& options, const rl::PpoConfig& config) {
+  const fs::path dir(options.directory);
+  const fs::path config_path = dir / "config.txt";
+  if (options.resume) {
+    if (!fs::exists(config_path)) {
+      throw std::runtime_error(options.directory + ": not a run directory to resume (no config.txt)");
+    }
+    return rl::load_ppo_config(config_path.string());
+  }
+  if (fs::exists(config_path)) {
+    throw std::runtime_error(options.directory + ": holds a run already; use --resume to continue it or another --out");
+  }
+  fs::create_directories(dir);
+  std::ofstream(config_path) << rl::to_string(config);
+  return config;
+}
+
+long run_training(rl::HumanoidEnv& env, rl::Ppo& ppo, const TrainingRunOptions& options) {
+  const fs::path dir(options.directory);
+  if (options.resume) {
+    const nn::Checkpoint checkpoint = nn::Checkpoint::load(dir / "checkpoint.ckpt");
+    ppo.load_learner(checkpoint);
+    env.load(checkpoint, "env");
+    ppo.resume(env.current());
+    std::fprintf(stderr, "%s: resumed %s at iteration %lld\n", options.label.c_str(), options.directory.c_str(),
+                 static_cast<long long>(ppo.iterations()));
+  }
+  g_interrupted = 0;
+  auto previous_handler = std::signal(SIGINT, on_interrupt);
+  std::ofstream log(dir / "log.jsonl", std::ios::app);
+  if (!log) throw std::runtime_error((dir / "log.jsonl").string() + ": cannot open for appending");
+
+  const long start_iteration = ppo.iterations();
+  ProgressBar progress(options.label, options.iterations - start_iteration);
+  long done = 0;
+  while (ppo.iterations() < options.iterations && !g_interrupted) {
+    env.clear_episode_stats();
+    const double physics_before = env.physics_seconds(), task_before = env.task_seconds();
+    auto t0 = std::chrono::steady_clock::now();
+    ppo.collect_rollout(env);
+    const double rollout_seconds = seconds_since(t0);
+    t0 = std::chrono::steady_clock::now();
+    const rl::PpoUpdateStats stats = ppo.update();
+    const double update_seconds = seconds_since(t0);
+    const double physics = env.physics_seconds() - physics_before, task = env.task_seconds() - task_before;
+    const double inference = rollout_seconds - physics - task;
+    const auto& episodes = env.episode_stats();
+    const double steps = static_cast<double>(stats.env_steps);
+    char line[1024];
+    std::snprintf(line, sizeof(line),
+                  "{\"iteration\": %lld, \"env_steps\": %.0f, \"samples_per_s\": %.1f, \"simulation_s\": %.4f, "
+                  "\"task_s\": %.4f, \"inference_s\": %.4f, \"update_s\": %.4f, \"mean_reward\": %.6f, "
+                  "\"episodes\": %lld, \"mean_episode_length\": %.3f, \"mean_episode_return\": %.4f, "
+                  "\"terminated\": %lld, \"truncated\": %lld, \"flagged\": %lld, \"policy_loss\": %.6g, "
+                  "\"value_loss\": %.6g, \"entropy\": %.6g, \"approx_kl\": %.6g, \"clip_fraction\": %.4f, "
+                  "\"grad_norm\": %.6g}\n",
+                  static_cast<long long>(ppo.iterations()), steps, steps / (rollout_seconds + update_seconds), physics,
+                  task, inference, update_seconds, stats.mean_reward, static_cast<long long>(episodes.episodes),
+                  episodes.episodes ? episodes.length_sum / episodes.episodes : 0.0,
+                  episodes.episodes ? episodes.return_sum / episodes.episodes : 0.0,
+                  static_cast<long long>(episodes.terminated), static_cast<long long>(episodes.truncated),
+                  static_cast<long long>(episodes.flagged), stats.loss.policy, stats.loss.value, stats.loss.entropy,
+                  stats.loss.approx_kl, stats.loss.clip_fraction, stats.grad_norm);
+    log << line << std::flush;
+    ++done;
+    progress.update(done);
+    if (ppo.iterations() % options.checkpoint_every == 0) save_checkpoint(dir, env, ppo);
+  }
+  save_checkpoint(dir, env, ppo);
+  progress.finish();
+  std::signal(SIGINT, previous_handler);
+  if (g_interrupted) {
+    std::fprintf(stderr, "%s: interrupted at iteration %lld; checkpoint written, continue with --resume\n",
+                 options.label.c_str(), static_cast<long long>(ppo.iterations()));
+  }
+  return done;
+}
+
+}  // namespace mpyr::apps

@@ -1,0 +1,30 @@
+// A training run directory and its loop: PPO iterations on a HumanoidEnv with a progress line,
+// a JSONL log (one object per iteration: samples/s split into simulation, inference and update,
+// rewards, episode statistics, losses), and atomic checkpoints that `--resume` continues from
+// bit-exactly. Layout: <dir>/config.txt, <dir>/log.jsonl, <dir>/checkpoint.ckpt.
+#pragma once
+
+#include <string>
+
+#include "rl/humanoid_env.hpp"
+#include "rl/ppo.hpp"
+
+namespace mpyr::apps {
+
+struct TrainingRunOptions {
+  std::string directory;
+  bool resume = false;
+  long iterations = 100;       // total, counting those of the run being resumed
+  long checkpoint_every = 10;  // iterations
+  std::string label = "train";
+};
+
+// Runs until `iterations` PPO iterations are done (or SIGINT, after which the current iteration
+// finishes and a checkpoint is written). Returns the number of iterations done in this call.
+long run_training(rl::HumanoidEnv& env, rl::Ppo& ppo, const TrainingRunOptions& options);
+
+// Prepares the directory: a new run writes config.txt (refusing to overwrite an existing run);
+// a resumed run reads the config back from it, so that both halves use the same settings.
+rl::PpoConfig prepare_run_directory(const TrainingRunOptions& options, const rl::PpoConfig& config);
+
+}  // namespace mpyr::apps
