@@ -73,7 +73,12 @@ std::vector<double> pin_stance_feet(RetargetedMotion& motion, const SmplSkeleton
       shift[static_cast<std::size_t>(f)] = (1 - t) * at(next - 1) + t * at(next);
     }
   }
-  for (int f = 0; f < n; ++f) motion.root_position[static_cast<std::size_t>(f)][2] += shift[static_cast<std::size_t>(f)];
+  // An interpolated shift must not push a fast, low foot (a kick, a shuffle) through the floor.
+  for (int f = 0; f < n; ++f) {
+    const auto uf = static_cast<std::size_t>(f);
+    shift[uf] = std::max(shift[uf], -lowest_foot_height(smpl, poses[uf]));
+    motion.root_position[uf][2] += shift[uf];
+  }
   return shift;
 }
 

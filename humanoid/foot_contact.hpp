@@ -21,7 +21,8 @@ std::vector<std::array<bool, 2>> detect_foot_contacts(const RetargetedMotion& mo
 
 // Lowers (or raises) the root of each frame with a contact so that frame's lowest foot point is on
 // z = 0; frames without contact (flight) take the shift interpolated linearly between the nearest
-// contact frames, so the root trajectory stays continuous. Returns the per-frame shifts (m).
+// contact frames, so the root trajectory stays continuous, but never so low that a foot goes
+// below the floor. Returns the per-frame shifts (m).
 std::vector<double> pin_stance_feet(RetargetedMotion& motion, const SmplSkeleton& smpl, const FootContactOptions& options = {});
 
 }  // namespace mpyr::humanoid

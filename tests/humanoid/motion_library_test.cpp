@@ -12,6 +12,7 @@
 #include "humanoid/motion_file_error.hpp"
 #include "humanoid/motion_import.hpp"
 #include "humanoid/motion_library.hpp"
+#include "humanoid/motion_quality.hpp"
 #include "humanoid/motion_set_file.hpp"
 #include "motion_fixtures.hpp"
 
@@ -183,6 +184,20 @@ TEST(MotionImport, ResamplesToTheCommonRateWithoutExtrapolating) {
   const MotionClip clip = clip_from_motion(at30, "07_01");
   EXPECT_DOUBLE_EQ(clip.fps, 30.0);
   EXPECT_EQ(clip.hinge_angle.size(), static_cast<std::size_t>(clip.frame_count) * kHingeCount);
+}
+
+// The shipped default set loads, holds every bundled clip, and passes the plausibility checks
+// that hold today (the stance-foot height check is motion_plausibility_long_test.cpp).
+TEST(BundledMotionSet, LoadsWithoutPenetrationAndWithHumanoidBones) {
+  const MotionLibrary library(load_motion_set(std::string(MPYR_SOURCE_DIR) + "/data/motions/cmu.motionset"), humanoid_model());
+  ASSERT_EQ(library.clip_count(), static_cast<int>(testing::bundled_clip_names().size()));
+  for (int c = 0; c < library.clip_count(); ++c) {
+    EXPECT_DOUBLE_EQ(library.clip(c).fps, 30.0);
+    const ClipQuality q = clip_quality(library, c, humanoid_model());
+    EXPECT_GE(q.lowest_point, -0.02) << q.name << ": " << q.lowest_body << " at frame " << q.lowest_frame;
+    EXPECT_LT(q.bone_length_error_max, 1e-9) << q.name;
+    EXPECT_GT(q.contact_fraction, 0.2) << q.name;  // every clip stands on the floor somewhere
+  }
 }
 
 }  // namespace

@@ -1,0 +1,85 @@
+// `mpyr motion stats SET [--json]`: the clips of a motion-set file with their quality report
+// (contacts, skating, penetration, joint ranges, bone lengths) as a table or one JSON object.
+#include <charconv>
+#include <cstdio>
+#include <numbers>
+#include <string>
+
+#include "apps/cli.hpp"
+#include "apps/engine_setup.hpp"
+#include "engine/mjcf_loader.hpp"
+#include "humanoid/motion_quality.hpp"
+#include "humanoid/motion_set_file.hpp"
+
+namespace mpyr::apps {
+namespace {
+
+std::string number(double value) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
+}
+
+std::string quoted(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) {
+      char esc[8];
+      std::snprintf(esc, sizeof esc, "\\u%04x", c);
+      out += esc;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+int motion_stats_main(cli::Args& args) {
+  const bool json = args.flag("json");
+  const std::string model_path = args.get_string("model", default_model_path());
+  args.finish(1, 1);
+  const std::string path = args.positional()[0];
+  const engine::Model model = engine::load_mjcf(model_path);
+  const humanoid::MotionLibrary library(humanoid::load_motion_set(path), model);
+  constexpr double deg = 180.0 / std::numbers::pi;
+  if (json) {
+    std::printf("{\"motion_set\":%s,\"clips\":[", quoted(path).c_str());
+  } else {
+    std::printf("motion set %s: %d clips\n", path.c_str(), library.clip_count());
+    std::printf("%-10s %6s %7s %6s | %7s %8s %8s | %8s %8s | %8s %-8s | %8s %8s %-12s | %8s\n", "clip", "frames", "sec", "fps", "contact",
+                "c_h_max", "c<=2cm", "skate", "skate95", "lowest", "body", "range%", "rng_max", "worst", "bone_err");
+    std::printf("%-10s %6s %7s %6s | %7s %8s %8s | %8s %8s | %8s %-8s | %8s %8s %-12s | %8s\n", "", "", "s", "Hz", "%", "cm", "%", "m/s",
+                "m/s", "cm", "", "%", "deg", "hinge", "mm");
+  }
+  for (int c = 0; c < library.clip_count(); ++c) {
+    const humanoid::ClipQuality q = humanoid::clip_quality(library, c, model);
+    const humanoid::MotionClip& clip = library.clip(c);
+    if (json) {
+      std::printf("%s{\"name\":%s,\"source\":%s,\"frames\":%d,\"duration_s\":%s,\"fps\":%s,\"weight\":%s,"
+                  "\"contact_fraction\":%s,\"contact_height_max_m\":%s,\"contact_height_p95_m\":%s,\"contact_within_2cm\":%s,"
+                  "\"skate_mean_mps\":%s,\"skate_p95_mps\":%s,\"lowest_point_m\":%s,\"lowest_frame\":%d,\"lowest_body\":%s,"
+                  "\"range_violation_fraction\":%s,\"range_violation_max_rad\":%s,\"range_violation_worst\":%s,"
+                  "\"bone_length_error_max_m\":%s}",
+                  c ? "," : "", quoted(q.name).c_str(), quoted(clip.source).c_str(), q.frames, number(q.duration).c_str(),
+                  number(clip.fps).c_str(), number(clip.weight).c_str(), number(q.contact_fraction).c_str(),
+                  number(q.contact_height_max).c_str(), number(q.contact_height_p95).c_str(), number(q.contact_within_2cm).c_str(),
+                  number(q.skate_mean).c_str(), number(q.skate_p95).c_str(), number(q.lowest_point).c_str(), q.lowest_frame, quoted(q.lowest_body).c_str(),
+                  number(q.range_violation_fraction).c_str(), number(q.range_violation_max).c_str(),
+                  quoted(q.range_violation_worst).c_str(), number(q.bone_length_error_max).c_str());
+    } else {
+      std::printf("%-10s %6d %7.2f %6.1f | %7.1f %8.2f %8.1f | %8.3f %8.3f | %8.2f %-8s | %8.2f %8.1f %-12s | %8.4f\n", q.name.c_str(),
+                  q.frames, q.duration, clip.fps, 100 * q.contact_fraction, 100 * q.contact_height_max, 100 * q.contact_within_2cm,
+                  q.skate_mean, q.skate_p95, 100 * q.lowest_point, q.lowest_body.c_str(), 100 * q.range_violation_fraction, deg * q.range_violation_max,
+                  q.range_violation_worst.empty() ? "-" : q.range_violation_worst.c_str(), 1000 * q.bone_length_error_max);
+    }
+  }
+  if (json) std::printf("]}\n");
+  return 0;
+}
+
+const cli::Registrar registrar({"motion stats", "SET [--json] [--model FILE]",
+                                "clips of a motion-set file with their quality report", motion_stats_main});
+
+}  // namespace
+}  // namespace mpyr::apps
