@@ -44,7 +44,9 @@ double process_cpu_seconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-int substeps_per_control(double dt) { return std::max(1, static_cast<int>(std::lround(kControlPeriod / dt))); }
+int substeps_per_control(double dt) {
+  return std::max(1, static_cast<int>(std::lround(kControlPeriod / dt)));
+}
 
 // ---- tiny JSON writer: flat enough that a string builder is clearer than a library ----
 std::string json_string(const std::string& text) {
@@ -85,7 +87,8 @@ Machine read_machine() {
   bool first_model = true, first_mhz = true, first_flags = true;
   auto value_of = [](const std::string& l) {
     const size_t colon = l.find(':');
-    return colon == std::string::npos ? std::string() : l.substr(l.find_first_not_of(" \t", colon + 1));
+    return colon == std::string::npos ? std::string()
+                                      : l.substr(l.find_first_not_of(" \t", colon + 1));
   };
   while (std::getline(cpuinfo, line)) {
     if (line.rfind("processor", 0) == 0) ++machine.logical_cpus;
@@ -120,22 +123,26 @@ struct MujocoSizes {
 };
 
 // Loads the MJCF and turns its motors into position servos with the PD gains of the joints' `user`
-// fields: force = kp (ctrl - q), damping kd as joint damping (which MuJoCo's Euler integrator treats
-// implicitly), force range +-user[3]. The default <size> would give every mjData ~8 MB of touched
-// memory (njmax = nconmax = 700); the smaller sizes are ample for one humanoid (the bench reports the
-// maximum use) and let hundreds of envs fit in memory. Overflow would raise a warning and flag the env.
-std::unique_ptr<mjModel, MjModelDeleter> load_mujoco_peer(const EngineOptions& options, const MujocoSizes& sizes) {
+// fields: force = kp (ctrl - q), damping kd as joint damping (which MuJoCo's Euler integrator
+// treats implicitly), force range +-user[3]. The default <size> would give every mjData ~8 MB of
+// touched memory (njmax = nconmax = 700); the smaller sizes are ample for one humanoid (the bench
+// reports the maximum use) and let hundreds of envs fit in memory. Overflow would raise a warning
+// and flag the env.
+std::unique_ptr<mjModel, MjModelDeleter> load_mujoco_peer(const EngineOptions& options,
+                                                          const MujocoSizes& sizes) {
   char error[1000] = "";
   mjModel* raw = mj_loadXML(options.model_path.c_str(), nullptr, error, sizeof error);
   if (!raw) throw std::runtime_error("MuJoCo could not load " + options.model_path + ": " + error);
   std::unique_ptr<mjModel, MjModelDeleter> m(raw);
   if (m->nuser_jnt < 4)
-    throw std::runtime_error(options.model_path + ": joints need user = kp kd _ torque_limit (nuser_jnt " +
+    throw std::runtime_error(options.model_path +
+                             ": joints need user = kp kd _ torque_limit (nuser_jnt " +
                              std::to_string(m->nuser_jnt) + " < 4) for the MuJoCo peer");
   const double gain = options.config.gain_scale;
   for (int a = 0; a < m->nu; ++a) {
     if (m->actuator_trntype[a] != mjTRN_JOINT)
-      throw std::runtime_error(options.model_path + ": actuator " + std::to_string(a) + " does not drive a joint");
+      throw std::runtime_error(options.model_path + ": actuator " + std::to_string(a) +
+                               " does not drive a joint");
     const int j = m->actuator_trnid[2 * a];
     const mjtNum* user = m->jnt_user + j * m->nuser_jnt;
     const double kp = user[0] * gain, kd = user[1] * gain, limit = user[3];
@@ -209,8 +216,10 @@ class MujocoPeer {
     for (int a = 0; a < m_->nu; ++a) {
       const int j = m_->actuator_trnid[2 * a];
       const double rest = m_->qpos0[m_->jnt_qposadr[j]];
-      double target = rest + scenario_std_ * engine::random_normal(options_.seed, env.env_id, draw, a);
-      if (m_->jnt_limited[j]) target = std::clamp(target, m_->jnt_range[2 * j], m_->jnt_range[2 * j + 1]);
+      double target =
+          rest + scenario_std_ * engine::random_normal(options_.seed, env.env_id, draw, a);
+      if (m_->jnt_limited[j])
+        target = std::clamp(target, m_->jnt_range[2 * j], m_->jnt_range[2 * j + 1]);
       d->ctrl[a] = target;
     }
     for (int s = 0; s < substeps; ++s) mj_step(m_, d);
@@ -224,7 +233,7 @@ class MujocoPeer {
     const double elapsed = env.control_step * kControlPeriod;
     static const char* const kWarningNames[mjNWARNING] = {
         "mjWARN_INERTIA", "mjWARN_CONTACTFULL", "mjWARN_CNSTRFULL", "mjWARN_VGEOMFULL",
-        "mjWARN_BADQPOS", "mjWARN_BADQVEL", "mjWARN_BADQACC", "mjWARN_BADCTRL"};
+        "mjWARN_BADQPOS", "mjWARN_BADQVEL",     "mjWARN_BADQACC",   "mjWARN_BADCTRL"};
     for (int w = 0; w < mjNWARNING; ++w) {
       if (d->warning[w].number > 0) return fail(env, kWarningNames[w], elapsed);
     }
@@ -234,11 +243,13 @@ class MujocoPeer {
       if (!std::isfinite(d->qvel[i])) return fail(env, "non-finite qvel", elapsed);
       const int j = m_->dof_jntid[i];
       const bool linear = m_->jnt_type[j] == mjJNT_FREE && i - m_->jnt_dofadr[j] < 3;
-      const double bound = linear ? options_.config.max_linear_speed : options_.config.max_angular_speed;
+      const double bound =
+          linear ? options_.config.max_linear_speed : options_.config.max_angular_speed;
       if (std::fabs(d->qvel[i]) > bound) {
         char reason[120];
         std::snprintf(reason, sizeof reason, "%s speed %.3g %s on dof %d above the bound %.3g",
-                      linear ? "root linear" : "angular", std::fabs(d->qvel[i]), linear ? "m/s" : "rad/s", i, bound);
+                      linear ? "root linear" : "angular", std::fabs(d->qvel[i]),
+                      linear ? "m/s" : "rad/s", i, bound);
         return fail(env, reason, elapsed);
       }
     }
@@ -270,8 +281,8 @@ struct DtTrial {
 
 // Runs `envs` environments for `seconds` of simulated time at `dt` on `threads` threads, each
 // thread owning a contiguous slice; stops early once any env fails (the dt is rejected anyway).
-DtTrial probe_dt(const mjModel* base, const EngineOptions& options, double dt, int envs, double seconds,
-                 int threads) {
+DtTrial probe_dt(const mjModel* base, const EngineOptions& options, double dt, int envs,
+                 double seconds, int threads) {
   DtTrial trial;
   trial.dt = dt;
   trial.substeps = substeps_per_control(dt);
@@ -294,7 +305,8 @@ DtTrial probe_dt(const mjModel* base, const EngineOptions& options, double dt, i
     }
   };
   std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t) pool.emplace_back(work, envs * t / threads, envs * (t + 1) / threads);
+  for (int t = 0; t < threads; ++t)
+    pool.emplace_back(work, envs * t / threads, envs * (t + 1) / threads);
   for (auto& thread : pool) thread.join();
   trial.wall_s = seconds_since(start);
   trial.first_failure_time_s = INFINITY;
@@ -340,7 +352,8 @@ int run_bench(cli::Args& args, const EngineOptions& options) {
   const int batch = static_cast<int>(args.get_int("batch", 4096, 1, 1 << 20));
   const double seconds = args.get_double("seconds", 5.0, 0.01, 1e5);
   const int rounds = static_cast<int>(args.get_int("rounds", 5, 1, 1000));
-  const int mujoco_envs = static_cast<int>(args.get_int("mujoco-envs", std::min(batch, 256), 1, 1 << 16));
+  const int mujoco_envs =
+      static_cast<int>(args.get_int("mujoco-envs", std::min(batch, 256), 1, 1 << 16));
   const int probe_envs = static_cast<int>(args.get_int("probe-envs", 64, 1, 1 << 16));
   const double probe_seconds = args.get_double("probe-seconds", 2.0, 0.0, 1e4);
   const double warmup = args.get_double("warmup", 0.0, 0.0, 1e4);
@@ -365,7 +378,8 @@ int run_bench(cli::Args& args, const EngineOptions& options) {
     }
   }
   const bool mujoco_stable = mujoco_dt > 0.0;
-  if (!mujoco_stable) mujoco_dt = kCandidateDts[std::size(kCandidateDts) - 1];  // timed anyway, flagged
+  if (!mujoco_stable)
+    mujoco_dt = kCandidateDts[std::size(kCandidateDts) - 1];  // timed anyway, flagged
   std::unique_ptr<mjModel, MjModelDeleter> m(mj_copyModel(nullptr, base.get()));
   m->opt.timestep = mujoco_dt;
   const MujocoPeer peer(m.get(), options);
@@ -478,9 +492,11 @@ int run_bench(cli::Args& args, const EngineOptions& options) {
   r.mujoco_rate = r.mujoco_env_steps / r.mujoco_wall;
   r.ours_cpu_rate = r.ours_env_steps / r.ours_cpu;
   r.mujoco_cpu_rate = r.mujoco_env_steps / r.mujoco_cpu;
-  const double cpu_ratio = (r.ours_cpu_rate / ours_substeps) / (r.mujoco_cpu_rate / mujoco_substeps);
+  const double cpu_ratio =
+      (r.ours_cpu_rate / ours_substeps) / (r.mujoco_cpu_rate / mujoco_substeps);
   r.ours_mean_contacts = contact_sum / std::max<long>(1, contact_samples);
-  const double mujoco_mean_contacts = mujoco_contact_sum / std::max<long>(1, mujoco_contact_samples);
+  const double mujoco_mean_contacts =
+      mujoco_contact_sum / std::max<long>(1, mujoco_contact_samples);
   const double ours_sim_seconds = ours_batch_steps * ours_dt;
   double mujoco_sim_seconds = 0.0;
   for (long c : mujoco_controls) mujoco_sim_seconds += c * kControlPeriod;
@@ -498,7 +514,8 @@ int run_bench(cli::Args& args, const EngineOptions& options) {
     r.maxuse_efc = std::max(r.maxuse_efc, env.data->maxuse_efc);
     r.maxuse_stack = std::max(r.maxuse_stack, env.data->maxuse_stack);
   }
-  const double ours_control = r.ours_rate / ours_substeps, mujoco_control = r.mujoco_rate / mujoco_substeps;
+  const double ours_control = r.ours_rate / ours_substeps,
+               mujoco_control = r.mujoco_rate / mujoco_substeps;
   const double ratio = ours_control / mujoco_control;
   std::vector<double> ratios;
   for (const Round& rr : r.rounds) ratios.push_back(rr.ratio);
@@ -538,32 +555,38 @@ int run_bench(cli::Args& args, const EngineOptions& options) {
     field("mujoco_first_failure", r.mujoco_flagged ? json_string(r.mujoco_first_failure) : "null");
     field("mujoco_version", json_string(mj_versionString()));
     field("mujoco_integrator", json_string(m->opt.integrator == mjINT_EULER ? "Euler" : "other"));
-    field("mujoco_sizes", "{\"njmax\": " + std::to_string(sizes.njmax) + ", \"nconmax\": " +
-                              std::to_string(sizes.nconmax) + ", \"nstack\": " + std::to_string(sizes.nstack) +
-                              ", \"maxuse_efc\": " + std::to_string(r.maxuse_efc) + ", \"maxuse_con\": " +
-                              std::to_string(r.maxuse_con) + ", \"maxuse_stack\": " + std::to_string(r.maxuse_stack) +
-                              "}");
+    field("mujoco_sizes", "{\"njmax\": " + std::to_string(sizes.njmax) +
+                              ", \"nconmax\": " + std::to_string(sizes.nconmax) +
+                              ", \"nstack\": " + std::to_string(sizes.nstack) +
+                              ", \"maxuse_efc\": " + std::to_string(r.maxuse_efc) +
+                              ", \"maxuse_con\": " + std::to_string(r.maxuse_con) +
+                              ", \"maxuse_stack\": " + std::to_string(r.maxuse_stack) + "}");
     std::string search = "[";
     for (size_t i = 0; i < trials.size(); ++i) {
       const DtTrial& t = trials[i];
-      search += std::string(i ? ", " : "") + "{\"dt\": " + json_number(t.dt) + ", \"substeps_per_control\": " +
-                std::to_string(t.substeps) + ", \"survived\": " + (t.survived ? "true" : "false") +
-                ", \"failed_envs\": " + std::to_string(t.failed_envs) + ", \"first_failure_sim_time_s\": " +
-                (t.survived ? "null" : json_number(t.first_failure_time_s)) + ", \"reason\": " + json_string(t.reason) +
+      search += std::string(i ? ", " : "") + "{\"dt\": " + json_number(t.dt) +
+                ", \"substeps_per_control\": " + std::to_string(t.substeps) +
+                ", \"survived\": " + (t.survived ? "true" : "false") +
+                ", \"failed_envs\": " + std::to_string(t.failed_envs) +
+                ", \"first_failure_sim_time_s\": " +
+                (t.survived ? "null" : json_number(t.first_failure_time_s)) +
+                ", \"reason\": " + json_string(t.reason) +
                 ", \"wall_s\": " + json_number(t.wall_s) + "}";
     }
     search += "]";
     field("mujoco_dt_search", search);
-    field("mujoco_dt_probe", "{\"envs\": " + std::to_string(probe_envs) + ", \"sim_seconds\": " +
-                                 json_number(probe_seconds) + ", \"note\": " +
-                                 json_string("largest dt first; a dt is rejected at the first env with a MuJoCo "
-                                             "warning, a non-finite qpos/qvel or a speed above the bounds") +
-                                 "}");
+    field("mujoco_dt_probe",
+          "{\"envs\": " + std::to_string(probe_envs) +
+              ", \"sim_seconds\": " + json_number(probe_seconds) + ", \"note\": " +
+              json_string("largest dt first; a dt is rejected at the first env with a MuJoCo "
+                          "warning, a non-finite qpos/qvel or a speed above the bounds") +
+              "}");
     field("control_step_ratio", json_number(ratio));
     field("control_step_ratio_cpu", json_number(cpu_ratio));
     std::string per_round = "[";
     for (size_t i = 0; i < r.rounds.size(); ++i)
-      per_round += std::string(i ? ", " : "") + "{\"ours_env_steps_per_s\": " + json_number(r.rounds[i].ours_rate) +
+      per_round += std::string(i ? ", " : "") +
+                   "{\"ours_env_steps_per_s\": " + json_number(r.rounds[i].ours_rate) +
                    ", \"mujoco_env_steps_per_s\": " + json_number(r.rounds[i].mujoco_rate) +
                    ", \"ours_env_steps_per_cpu_s\": " + json_number(r.rounds[i].ours_cpu_rate) +
                    ", \"mujoco_env_steps_per_cpu_s\": " + json_number(r.rounds[i].mujoco_cpu_rate) +
@@ -585,35 +608,42 @@ int run_bench(cli::Args& args, const EngineOptions& options) {
     field("contacts", options.config.contacts ? "true" : "false");
     field("self_collision", options.config.self_collision ? "true" : "false");
     field("model", json_string(options.model_path));
-    field("machine", "{\"cpu_model\": " + json_string(machine.cpu_model) + ", \"cpu_mhz\": " +
-                         json_number(machine.cpu_mhz) + ", \"logical_cpus\": " + std::to_string(machine.logical_cpus) +
-                         ", \"avx512f\": " + (machine.avx512f ? "true" : "false") + "}",
+    field("machine",
+          "{\"cpu_model\": " + json_string(machine.cpu_model) +
+              ", \"cpu_mhz\": " + json_number(machine.cpu_mhz) +
+              ", \"logical_cpus\": " + std::to_string(machine.logical_cpus) +
+              ", \"avx512f\": " + (machine.avx512f ? "true" : "false") + "}",
           true);
     o += "}\n";
     std::fputs(o.c_str(), stdout);
   } else {
     std::printf("machine: %s, %d logical CPUs, %.0f MHz (cpuinfo)\n", machine.cpu_model.c_str(),
                 machine.logical_cpus, machine.cpu_mhz);
-    std::printf("batch %d, %d thread(s), %s, %.1f s per engine in %d interleaved rounds\n\n", batch, threads,
-                options.precision.c_str(), seconds, rounds);
+    std::printf("batch %d, %d thread(s), %s, %.1f s per engine in %d interleaved rounds\n\n", batch,
+                threads, options.precision.c_str(), seconds, rounds);
     std::printf("MuJoCo dt search (%d envs x %.1f s simulated each):\n", probe_envs, probe_seconds);
     for (const DtTrial& t : trials)
-      std::printf("  dt 1/%-4.0f %-9s %3d envs failed  %s\n", 1.0 / t.dt, t.survived ? "survived" : "rejected",
-                  t.failed_envs, t.reason.c_str());
-    std::printf("\n%-8s %10s %9s %14s %14s %16s %10s %8s\n", "engine", "dt", "substeps", "env-steps/s",
-                "per CPU s", "control steps/s", "CPU share", "flagged");
-    std::printf("%-8s   1/%-6.0f %9d %14.0f %14.0f %16.0f %10.2f %8d\n", "ours", 1.0 / ours_dt, ours_substeps,
-                r.ours_rate, r.ours_cpu_rate, ours_control, r.ours_cpu / (r.ours_wall * threads), r.ours_flagged);
-    std::printf("%-8s   1/%-6.0f %9d %14.0f %14.0f %16.0f %10.2f %8d%s\n", "MuJoCo", 1.0 / mujoco_dt,
-                mujoco_substeps, r.mujoco_rate, r.mujoco_cpu_rate, mujoco_control,
+      std::printf("  dt 1/%-4.0f %-9s %3d envs failed  %s\n", 1.0 / t.dt,
+                  t.survived ? "survived" : "rejected", t.failed_envs, t.reason.c_str());
+    std::printf("\n%-8s %10s %9s %14s %14s %16s %10s %8s\n", "engine", "dt", "substeps",
+                "env-steps/s", "per CPU s", "control steps/s", "CPU share", "flagged");
+    std::printf("%-8s   1/%-6.0f %9d %14.0f %14.0f %16.0f %10.2f %8d\n", "ours", 1.0 / ours_dt,
+                ours_substeps, r.ours_rate, r.ours_cpu_rate, ours_control,
+                r.ours_cpu / (r.ours_wall * threads), r.ours_flagged);
+    std::printf("%-8s   1/%-6.0f %9d %14.0f %14.0f %16.0f %10.2f %8d%s\n", "MuJoCo",
+                1.0 / mujoco_dt, mujoco_substeps, r.mujoco_rate, r.mujoco_cpu_rate, mujoco_control,
                 r.mujoco_cpu / (r.mujoco_wall * threads), r.mujoco_flagged,
                 mujoco_stable ? "" : "  (no stable dt found)");
-    std::printf("\ncontrol_step_ratio %.2f wall, %.2f CPU time (rounds, wall: median %.2f, min %.2f, max %.2f)\n",
-                ratio, cpu_ratio, ratio_median, ratios.front(), ratios.back());
-    std::printf("ours: %.2f active contacts per env on average, %ld contact overflows, %.2f s simulated per env\n",
-                r.ours_mean_contacts, r.ours_overflow, ours_sim_seconds);
-    std::printf("MuJoCo: %d envs, %.2f contacts per env on average, %.2f s simulated per env\n", r.mujoco_envs,
-                mujoco_mean_contacts, mujoco_sim_seconds);
+    std::printf(
+        "\ncontrol_step_ratio %.2f wall, %.2f CPU time (rounds, wall: median %.2f, min %.2f, max "
+        "%.2f)\n",
+        ratio, cpu_ratio, ratio_median, ratios.front(), ratios.back());
+    std::printf(
+        "ours: %.2f active contacts per env on average, %ld contact overflows, %.2f s simulated "
+        "per env\n",
+        r.ours_mean_contacts, r.ours_overflow, ours_sim_seconds);
+    std::printf("MuJoCo: %d envs, %.2f contacts per env on average, %.2f s simulated per env\n",
+                r.mujoco_envs, mujoco_mean_contacts, mujoco_sim_seconds);
   }
   return 0;
 }
@@ -625,16 +655,19 @@ void ignore_mujoco_warning(const char*) {}
 int bench_physics_main(cli::Args& args) {
   const EngineOptions options = parse_engine_options(args);
   mju_user_warning = ignore_mujoco_warning;
-  return options.precision == "double" ? run_bench<double>(args, options) : run_bench<float>(args, options);
+  return options.precision == "double" ? run_bench<double>(args, options)
+                                       : run_bench<float>(args, options);
 }
 
-const cli::Registrar registrar({"bench physics",
-                                "[--json] [--batch B] [--threads T] [--seconds S] [--precision float|double] "
-                                "[--rounds R] [--warmup SIM_S] [--mujoco-envs E] [--probe-envs N] [--probe-seconds S] [--seed K] "
-                                "[--model FILE] [--gain-scale G] [--dt H] [--no-contacts] [--no-self-collision]",
-                                "env-steps/s of our engine vs MuJoCo 2.2.2 on the random-PD-target scenario, "
-                                "in the same run",
-                                bench_physics_main});
+const cli::Registrar registrar(
+    {"bench physics",
+     "[--json] [--batch B] [--threads T] [--seconds S] [--precision float|double] "
+     "[--rounds R] [--warmup SIM_S] [--mujoco-envs E] [--probe-envs N] [--probe-seconds S] [--seed "
+     "K] "
+     "[--model FILE] [--gain-scale G] [--dt H] [--no-contacts] [--no-self-collision]",
+     "env-steps/s of our engine vs MuJoCo 2.2.2 on the random-PD-target scenario, "
+     "in the same run",
+     bench_physics_main});
 
 }  // namespace
 }  // namespace mpyr::apps

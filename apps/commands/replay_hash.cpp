@@ -39,11 +39,12 @@ int replay_hash_main(cli::Args& args) {
                                        : run_replay_hash<float>(args, options);
 }
 
-const cli::Registrar registrar({"replay-hash",
-                                "--envs N --steps S [--threads T] [--precision float|double] [--seed K] "
-                                "[--model FILE] [--gain-scale G] [--dt H] [--no-contacts] [--no-self-collision]",
-                                "run the stability scenario for S steps and print the final state hash (16 hex digits)",
-                                replay_hash_main});
+const cli::Registrar registrar(
+    {"replay-hash",
+     "--envs N --steps S [--threads T] [--precision float|double] [--seed K] "
+     "[--model FILE] [--gain-scale G] [--dt H] [--no-contacts] [--no-self-collision]",
+     "run the stability scenario for S steps and print the final state hash (16 hex digits)",
+     replay_hash_main});
 
 }  // namespace
 }  // namespace mpyr::apps

@@ -34,7 +34,9 @@ namespace {
 // the repository root, and MPYR_MODEL overrides for installed or moved trees.
 std::string model_path() {
   if (const char* path = std::getenv("MPYR_MODEL")) return path;
-  return (std::filesystem::path(__FILE__).parent_path() / ".." / ".." / "assets" / "smpl_humanoid.xml").string();
+  return (std::filesystem::path(__FILE__).parent_path() / ".." / ".." / "assets" /
+          "smpl_humanoid.xml")
+      .string();
 }
 
 constexpr int kWarmupSteps = 240;  // 2 s at 1/120: feet on the ground, limbs moving
@@ -52,25 +54,33 @@ constexpr int kWarmupSteps = 240;  // 2 s at 1/120: feet on the ground, limbs mo
 // is per lane, i.e. per env-step, including rows of contact slots a lane does not use.
 namespace flops {
 constexpr double kVecAdd = 3, kScaleVec = 3, kDot = 5, kCross = 9, kMatVec = 15, kMatMat = 45;
-constexpr double kRotate = 30;          // rotate(): cross, 2*, w*t, cross, two adds
+constexpr double kRotate = 30;  // rotate(): cross, 2*, w*t, cross, two adds
 constexpr double kQuatMul = 28, kNormalizeQuat = 13, kToMatrix = 30;
 constexpr double kRotateInertia = 90;   // R A R^T, two 3x3 products
 constexpr double kSpatialInertia = 29;  // parallel-axis shift
 constexpr double kInertiaTimesMotion = 42, kInertiaAdd = 10;
-constexpr double kMotionAdd = 6, kScaleMotion = 6, kCrossMotion = 30, kCrossForce = 30, kForceAdd = 6;
+constexpr double kMotionAdd = 6, kScaleMotion = 6, kCrossMotion = 30, kCrossForce = 30,
+                 kForceAdd = 6;
 constexpr double kMotionDotForce = 11;
 constexpr double kIntegrateQuaternion = 56;  // plus one sin and one cos
 
 // Collision kernels (collision_primitives.hpp) per call, and the candidates each returns.
 double kernel_flops(PairKernel kernel) {
   switch (kernel) {
-    case PairKernel::PlaneSphere: return 21;
-    case PairKernel::PlaneCapsule: return 51;
-    case PairKernel::PlaneBox: return 114;
-    case PairKernel::SphereSphere: return 37;
-    case PairKernel::SphereCapsule: return 70;
-    case PairKernel::CapsuleCapsule: return 126;
-    case PairKernel::Fcl: return 0;  // scalar double library code, counted as calls instead
+    case PairKernel::PlaneSphere:
+      return 21;
+    case PairKernel::PlaneCapsule:
+      return 51;
+    case PairKernel::PlaneBox:
+      return 114;
+    case PairKernel::SphereSphere:
+      return 37;
+    case PairKernel::SphereCapsule:
+      return 70;
+    case PairKernel::CapsuleCapsule:
+      return 126;
+    case PairKernel::Fcl:
+      return 0;  // scalar double library code, counted as calls instead
   }
   return 0;
 }
@@ -89,8 +99,8 @@ struct Count {
   double slot_dofs = 0;        // sum over slots of |D_k|, the dofs the slot's rows touch
   double slot_path_terms = 0;  // sum over slots of P_k = sum over D_k of 2 (depth - 1)
   double total() const {
-    return kinematics + collision + mass_matrix + bias_forces + joint_forces + implicit_coriolis + factor_solve +
-           contacts + integrate;
+    return kinematics + collision + mass_matrix + bias_forces + joint_forces + implicit_coriolis +
+           factor_solve + contacts + integrate;
   }
   Count& operator+=(const Count& o) {
     kinematics += o.kinematics;
@@ -117,16 +127,21 @@ struct Count {
 void count_kinematics(const Model& m, Count& n) {
   double f = 0;
   for (int b = 1; b < m.nbody(); ++b) {
-    f += kVecAdd + kRotate + kQuatMul + kNormalizeQuat;  // parent pose composed, final normalisation
+    f +=
+        kVecAdd + kRotate + kQuatMul + kNormalizeQuat;  // parent pose composed, final normalisation
     for (int j = m.body_joint_start[b]; j < m.body_joint_start[b] + m.body_joint_count[b]; ++j) {
       switch (m.joint_type[j]) {
-        case JointType::Free: f += kNormalizeQuat; break;
+        case JointType::Free:
+          f += kNormalizeQuat;
+          break;
         case JointType::Hinge:
           // anchor, world axis, axis_angle (q - q0, half angle, 3 products), compose, re-anchor
           f += (kRotate + kVecAdd) + kRotate + 5 + kQuatMul + (kRotate + kVecAdd);
           n.transcendental += 2;
           break;
-        case JointType::Ball: f += (kRotate + kVecAdd) + kNormalizeQuat + kQuatMul + (kRotate + kVecAdd); break;
+        case JointType::Ball:
+          f += (kRotate + kVecAdd) + kNormalizeQuat + kQuatMul + (kRotate + kVecAdd);
+          break;
       }
     }
   }
@@ -164,7 +179,8 @@ void count_dynamics(const Model& m, const TreeLayout& t, Count& n) {
   double crba = 0;
   for (int b = m.nbody() - 1; b > 0; --b)
     if (m.body_parent[b] > 0) crba += kInertiaAdd;
-  for (int i = 0; i < m.nv; ++i) crba += kInertiaTimesMotion + t.row_length[i] * kMotionDotForce + 1;
+  for (int i = 0; i < m.nv; ++i)
+    crba += kInertiaTimesMotion + t.row_length[i] * kMotionDotForce + 1;
   n.mass_matrix += crba;
   double rne = 0;
   for (int b = 1; b < m.nbody(); ++b) {
@@ -182,8 +198,8 @@ void count_joint_forces(const Model& m, const StepConfig& c, Count& n) {
   for (int a = 0; a < m.nu(); ++a) {
     const int j = m.actuator_joint[a];
     if (m.joint_type[j] != JointType::Hinge || (m.joint_kp[j] == 0 && m.joint_kd[j] == 0)) continue;
-    f += 6 + 4 + 4;                                // tau, h d + h^2 k, force and diagonal updates
-    if (m.joint_torque_limit[j] > 0) f += 3 + 1;   // predicted end-of-step torque, scale
+    f += 6 + 4 + 4;                               // tau, h d + h^2 k, force and diagonal updates
+    if (m.joint_torque_limit[j] > 0) f += 3 + 1;  // predicted end-of-step torque, scale
   }
   for (int j = 0; j < m.njoint(); ++j) {
     if (m.joint_type[j] != JointType::Hinge) continue;
@@ -241,12 +257,15 @@ void count_implicit_coriolis(const Model& m, const TreeLayout& t, Count& n) {
     for (int c = bj; c < end; ++c) {
       for (int d = m.body_dof_start[c]; d < m.body_dof_start[c] + m.body_dof_count[c]; ++d) {
         if (c == bj && d < j) continue;
-        if (d == j) f += kMotionAdd;
-        else if (feeds_axis_rate(m, j, d)) f += kCrossMotion + kScaleMotion + kMotionAdd;
+        if (d == j)
+          f += kMotionAdd;
+        else if (feeds_axis_rate(m, j, d))
+          f += kCrossMotion + kScaleMotion + kMotionAdd;
       }
       // I da + Sj x* (I v) + v x* (I Sj), with I v computed once per body (below)
       f += 2 * kInertiaTimesMotion + 2 * kCrossForce + 2 * kForceAdd;
-      if (m.body_dof_count[c] > 0) dof_end = std::max(dof_end, m.body_dof_start[c] + m.body_dof_count[c]);
+      if (m.body_dof_count[c] > 0)
+        dof_end = std::max(dof_end, m.body_dof_start[c] + m.body_dof_count[c]);
     }
     f += (end - 1 - bj) * kForceAdd;
     f += (dof_end - j) * (kMotionDotForce + 2);
@@ -260,7 +279,8 @@ void count_implicit_coriolis(const Model& m, const TreeLayout& t, Count& n) {
 // contact_solver.cpp on the block's actual slots: per slot the dofs that move its bodies in any
 // active lane (the solver's slot_dofs), rows = 3 per slot up to the block's largest count.
 template <class L>
-void count_contacts(const Model& m, const TreeLayout& t, const StepConfig& c, const ContactSet<L>& set, Count& n) {
+void count_contacts(const Model& m, const TreeLayout& t, const StepConfig& c,
+                    const ContactSet<L>& set, Count& n) {
   const int nc = set.max_count, rows = 3 * nc, nv = m.nv;
   n.contact_slots += nc;
   n.contact_slots_squared += static_cast<double>(nc) * nc;
@@ -273,7 +293,8 @@ void count_contacts(const Model& m, const TreeLayout& t, const StepConfig& c, co
     std::vector<std::uint32_t> bits(t.dof_words, 0u);
     for (int lane = 0; lane < lane_width<L>; ++lane) {
       if (lane_get(slot.active, lane) < 0.5f) continue;
-      const int a = static_cast<int>(lane_get(slot.body_a, lane)), b = static_cast<int>(lane_get(slot.body_b, lane));
+      const int a = static_cast<int>(lane_get(slot.body_a, lane)),
+                b = static_cast<int>(lane_get(slot.body_b, lane));
       for (int w = 0; w < t.dof_words; ++w)
         bits[w] |= t.body_dof_bits[static_cast<size_t>(a) * t.dof_words + w] |
                    t.body_dof_bits[static_cast<size_t>(b) * t.dof_words + w];
@@ -300,8 +321,9 @@ void count_contacts(const Model& m, const TreeLayout& t, const StepConfig& c, co
     for (int k : d) f += 2.0 * (t.row_length[k] - 1);  // W^T = D^-1/2 L^-T J^T, on the slot's dofs
     f += static_cast<double>(d.size());
     f += (r + 1) * 2.0 * static_cast<double>(d.size());  // Delassus W W^T, lower triangle
-    f += 4.0 * static_cast<double>(d.size()) + 6 + (r % 3 == 0 ? 3 : 0);  // rhs, regulariser, 1/A_ii
-    f += 2.0 * static_cast<double>(d.size());  // J^T lambda
+    f +=
+        4.0 * static_cast<double>(d.size()) + 6 + (r % 3 == 0 ? 3 : 0);  // rhs, regulariser, 1/A_ii
+    f += 2.0 * static_cast<double>(d.size());                            // J^T lambda
   }
   // PGS sweeps: per row the residual in four partial sums (2 rows + 2 + 3) and the update (2); per
   // slot the cone projection. Warm starting only selects, so it adds no flops.
@@ -312,7 +334,8 @@ void count_contacts(const Model& m, const TreeLayout& t, const StepConfig& c, co
 // collision.cpp: geom poses, reach tests over the plan, analytic kernels for pairs any lane
 // reaches (the whole pair is skipped otherwise), and the insertion arithmetic per candidate.
 template <class L>
-void count_collision(const Model& m, const CollisionPlan& plan, const GeomPoses<L>& poses, Count& n) {
+void count_collision(const Model& m, const CollisionPlan& plan, const GeomPoses<L>& poses,
+                     Count& n) {
   double f = m.ngeom() * (kMatVec + kVecAdd + kToMatrix + kMatMat);
   for (const CollisionPair& pair : plan.pairs) {
     const bool plane = m.geom_type[pair.geom_a] == GeomType::Plane;
@@ -321,12 +344,14 @@ void count_collision(const Model& m, const CollisionPlan& plan, const GeomPoses<
     for (int lane = 0; lane < lane_width<L>; ++lane) {
       const Vec3<L>& pb = poses.position[pair.geom_b];
       const Vec3<L>& pa = poses.position[pair.geom_a];
-      const double dx = lane_get(pb.x, lane) - lane_get(pa.x, lane), dy = lane_get(pb.y, lane) - lane_get(pa.y, lane),
+      const double dx = lane_get(pb.x, lane) - lane_get(pa.x, lane),
+                   dy = lane_get(pb.y, lane) - lane_get(pa.y, lane),
                    dz = lane_get(pb.z, lane) - lane_get(pa.z, lane);
       bool reach;
       if (plane) {
         const Mat3<L>& r = poses.rotation[pair.geom_a];
-        const double height = dx * lane_get(r.m[2], lane) + dy * lane_get(r.m[5], lane) + dz * lane_get(r.m[8], lane);
+        const double height =
+            dx * lane_get(r.m[2], lane) + dy * lane_get(r.m[5], lane) + dz * lane_get(r.m[8], lane);
         reach = height < plan.geom_bounding_radius[pair.geom_b] + pair.margin;
       } else {
         reach = dx * dx + dy * dy + dz * dz < pair.reach * pair.reach;
@@ -356,7 +381,9 @@ void count_integrate(const Model& m, Count& n) {
         f += kIntegrateQuaternion;
         n.transcendental += 2;
         break;
-      case JointType::Hinge: f += 2; break;
+      case JointType::Hinge:
+        f += 2;
+        break;
     }
   }
   n.integrate += f + m.nq + m.nv;
@@ -364,8 +391,8 @@ void count_integrate(const Model& m, Count& n) {
 
 // Operations per env-step of the block step_block just advanced (its workspace holds the contacts).
 template <class L>
-Count count_step(const Model& m, const TreeLayout& t, const CollisionPlan& plan, const StepConfig& c,
-                 const StepWorkspace<L>& ws) {
+Count count_step(const Model& m, const TreeLayout& t, const CollisionPlan& plan,
+                 const StepConfig& c, const StepWorkspace<L>& ws) {
   Count n;
   count_kinematics(m, n);
   if (c.contacts) count_collision(m, plan, ws.geoms, n);
@@ -394,7 +421,8 @@ struct Block {
   StepWorkspace<L> ws;
 
   explicit Block(bool contacts)
-      : sim(load_mjcf(model_path()), config(contacts)), state(sim.make_state(lane_width<L>)),
+      : sim(load_mjcf(model_path()), config(contacts)),
+        state(sim.make_state(lane_width<L>)),
         ws(sim.model(), sim.layout(), sim.config()) {
     for (int s = 0; s < kWarmupSteps; ++s) step();
   }
@@ -440,13 +468,14 @@ void BM_StepBlock(benchmark::State& bench) {
   flops::Count count;
   for (int s = 0; s < kCountSteps; ++s) {
     block.step();
-    count += flops::count_step(block.sim.model(), block.sim.layout(), block.sim.collision_plan(), block.sim.config(),
-                               block.ws);
+    count += flops::count_step(block.sim.model(), block.sim.layout(), block.sim.collision_plan(),
+                               block.sim.config(), block.ws);
   }
   const double per_step = count.total() / kCountSteps;
   bench.counters["flops_per_env_step"] = per_step;
-  bench.counters["FLOPS"] = benchmark::Counter(per_step * static_cast<double>(bench.iterations()) * lane_width<L>,
-                                               benchmark::Counter::kIsRate);
+  bench.counters["FLOPS"] =
+      benchmark::Counter(per_step * static_cast<double>(bench.iterations()) * lane_width<L>,
+                         benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_StepBlock<FloatPack>)->ArgName("contacts")->Arg(1)->Arg(0);
 BENCHMARK(BM_StepBlock<double>)->ArgName("contacts")->Arg(1)->Arg(0);
@@ -495,7 +524,8 @@ void BM_StageBiasForces(benchmark::State& bench) {
   Block<L> block(true);
   auto& ws = block.ws;
   for (auto _ : bench) {
-    bias_forces(block.sim.model(), ws.kin, ws.vel, ws.qvel.data(), ws.body_force.data(), ws.bias.data());
+    bias_forces(block.sim.model(), ws.kin, ws.vel, ws.qvel.data(), ws.body_force.data(),
+                ws.bias.data());
     benchmark::ClobberMemory();
   }
   report(bench, block);
@@ -515,8 +545,8 @@ void BM_StageJointForcesAndFactor(benchmark::State& bench) {
   for (auto _ : bench) {
     ws.mass_matrix = unfactored;
     ws.force = force0;
-    joint_forces(model, block.sim.layout(), block.sim.config(), ws.qpos.data(), ws.qvel.data(), ws.target.data(),
-                 ws.force.data(), ws.mass_matrix.data());
+    joint_forces(model, block.sim.layout(), block.sim.config(), ws.qpos.data(), ws.qvel.data(),
+                 ws.target.data(), ws.force.data(), ws.mass_matrix.data());
     factorize_ldl(block.sim.layout(), ws.mass_matrix.data());
     ws.qacc = ws.force;
     solve_ldl(block.sim.layout(), ws.mass_matrix.data(), ws.qacc.data());
@@ -554,13 +584,14 @@ void BM_StageImplicitCoriolis(benchmark::State& bench) {
   mass_matrix(model, layout, ws.kin, ws.composite.data(), augmented.data());
   std::vector<L> force(ws.bias.size());
   for (size_t i = 0; i < force.size(); ++i) force[i] = -ws.bias[i];
-  joint_forces(model, layout, block.sim.config(), ws.qpos.data(), ws.qvel.data(), ws.target.data(), force.data(),
-               augmented.data());
+  joint_forces(model, layout, block.sim.config(), ws.qpos.data(), ws.qvel.data(), ws.target.data(),
+               force.data(), augmented.data());
   for (auto _ : bench) {
     ws.implicit_lower = augmented;
     ws.implicit_upper = augmented;
-    add_bias_velocity_derivative(model, layout, ws.kin, ws.vel, ws.qvel.data(), block.sim.config().timestep,
-                                 ws.implicit_lower.data(), ws.implicit_upper.data(), ws.bias_derivative);
+    add_bias_velocity_derivative(model, layout, ws.kin, ws.vel, ws.qvel.data(),
+                                 block.sim.config().timestep, ws.implicit_lower.data(),
+                                 ws.implicit_upper.data(), ws.bias_derivative);
     factorize_lu(layout, ws.implicit_lower.data(), ws.implicit_upper.data());
     ws.qacc = force;
     solve_lu(layout, ws.implicit_lower.data(), ws.implicit_upper.data(), ws.qacc.data());
@@ -611,7 +642,8 @@ void BM_FlopCensus(benchmark::State& bench) {
       for (int s = 0; s < kSteps; ++s) {
         update_pd_targets(sim.model(), scenario, timed);
         for (int first = 0; first < kEnvs; first += lane_width<L>)
-          step_block<L>(sim.model(), sim.layout(), sim.collision_plan(), sim.config(), timed, first, ws);
+          step_block<L>(sim.model(), sim.layout(), sim.collision_plan(), sim.config(), timed, first,
+                        ws);
       }
       timed_cpu = thread_cpu_seconds() - start;
       timed_hash = batch_state_hash(timed);
@@ -620,9 +652,12 @@ void BM_FlopCensus(benchmark::State& bench) {
     for (int s = 0; s < kSteps; ++s) {
       update_pd_targets(sim.model(), scenario, state);
       for (int first = 0; first < kEnvs; first += lane_width<L>) {
-        step_block<L>(sim.model(), sim.layout(), sim.collision_plan(), sim.config(), state, first, ws);
-        count += flops::count_step(sim.model(), sim.layout(), sim.collision_plan(), sim.config(), ws);
-        for (int lane = 0; lane < lane_width<L>; ++lane) lane_contacts += lane_get(ws.contacts.count, lane);
+        step_block<L>(sim.model(), sim.layout(), sim.collision_plan(), sim.config(), state, first,
+                      ws);
+        count +=
+            flops::count_step(sim.model(), sim.layout(), sim.collision_plan(), sim.config(), ws);
+        for (int lane = 0; lane < lane_width<L>; ++lane)
+          lane_contacts += lane_get(ws.contacts.count, lane);
         block_steps += 1;
       }
     }
@@ -651,12 +686,13 @@ void BM_FlopCensus(benchmark::State& bench) {
   for (int e = 0; e < kEnvs; ++e) flagged += state.flagged[e];
   bench.counters["flagged"] = flagged;
   // The two passes must have done the same work for the ratio to mean anything.
-  if (batch_state_hash(state) != timed_hash) bench.SkipWithError("timed and counted passes diverged");
+  if (batch_state_hash(state) != timed_hash)
+    bench.SkipWithError("timed and counted passes diverged");
 }
 BENCHMARK(BM_FlopCensus)->Iterations(1)->Unit(benchmark::kMillisecond);
 
-#define MPYR_STAGE_BENCH(name)        \
-  BENCHMARK(name<FloatPack>);         \
+#define MPYR_STAGE_BENCH(name) \
+  BENCHMARK(name<FloatPack>);  \
   BENCHMARK(name<double>)
 MPYR_STAGE_BENCH(BM_StageKinematics);
 MPYR_STAGE_BENCH(BM_StageCollision);
