@@ -24,7 +24,7 @@ enable_testing()
 include(CTest)
 
 # Layers, lowest first. A layer only links the layers listed before it.
-foreach(layer engine nn humanoid rl pyramid apps)
+foreach(layer engine nn humanoid viz rl pyramid apps)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

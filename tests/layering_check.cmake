@@ -1,12 +1,13 @@
 # Checks that no layer includes a layer above it (DESIGN.md: lower never includes higher).
 # Run by CTest as `cmake -DSOURCE_DIR=... -P tests/layering_check.cmake`.
-set(forbidden_engine nn humanoid rl pyramid apps)
-set(forbidden_nn engine humanoid rl pyramid apps)
-set(forbidden_humanoid nn rl pyramid apps)
+set(forbidden_engine nn humanoid viz rl pyramid apps)
+set(forbidden_nn engine humanoid viz rl pyramid apps)
+set(forbidden_humanoid nn viz rl pyramid apps)
+set(forbidden_viz nn rl pyramid apps)
 set(forbidden_rl pyramid apps)
 set(forbidden_pyramid apps)
 set(violations "")
-foreach(layer engine nn humanoid rl pyramid)
+foreach(layer engine nn humanoid viz rl pyramid)
   file(GLOB_RECURSE sources "${SOURCE_DIR}/${layer}/*.hpp" "${SOURCE_DIR}/${layer}/*.cpp")
   foreach(source ${sources})
     file(STRINGS "${source}" includes REGEX "^[ \t]*#[ \t]*include[ \t]*\"")
