@@ -83,7 +83,7 @@ void LevelPass::run(const float* proprio, std::span<const LevelRequest> requests
         phase_slot[request.phase[env]] = 1.0f;
       }
     }
-    const float* decoded = decoder.network->forward(gathered.data(), rows);
+    const float* decoded = decoder.network->infer(gathered.data(), rows);
 
 #pragma omp parallel for schedule(static) if (rows > 256)
     for (int row = 0; row < rows; ++row) {

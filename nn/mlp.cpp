@@ -71,16 +71,27 @@ void Mlp<T>::reserve(int max_batch) {
 
 template <class T>
 const T* Mlp<T>::forward(const T* input, int batch) {
+  return run_forward(input, batch, true);
+}
+
+template <class T>
+const T* Mlp<T>::infer(const T* input, int batch) {
+  return run_forward(input, batch, false);
+}
+
+template <class T>
+const T* Mlp<T>::run_forward(const T* input, int batch, bool keep_pre_activations) {
   if (batch < 0) throw std::invalid_argument("Mlp::forward: negative batch");
   reserve(batch);
   input_ = input;
   batch_ = batch;
+  backward_ready_ = keep_pre_activations;
   const T* x = input;
   for (int layer = 0; layer < num_layers(); ++layer) {
     const size_t l = static_cast<size_t>(layer);
     const Activation activation = layer_activation(layer);
     T* pre = pre_[l].data();
-    T* post = activation == Activation::Identity ? pre : post_[l].data();
+    T* post = activation == Activation::Identity || !keep_pre_activations ? pre : post_[l].data();
     linear_forward(x, weight(layer), bias(layer), batch, layer_in(layer), layer_out(layer),
                    activation, pre, post);
     x = post;
@@ -90,7 +101,8 @@ const T* Mlp<T>::forward(const T* input, int batch) {
 
 template <class T>
 void Mlp<T>::backward(const T* d_output, T* d_input, bool accumulate) {
-  if (input_ == nullptr) throw std::logic_error("Mlp::backward called before forward");
+  if (!backward_ready_)
+    throw std::logic_error("Mlp::backward needs a forward() first (infer() keeps no activations)");
   const int64_t out_count = static_cast<int64_t>(batch_) * output_size();
   // linear_backward turns d(post) into d(pre) in place, so the caller's array is copied first.
   T* d_current = grad_a_.data();

@@ -32,6 +32,9 @@ class Mlp {
   // input: [batch, input_size]; returns [batch, output_size], valid until the next forward.
   // input must stay alive and unchanged until backward.
   const T* forward(const T* input, int batch);
+  // Forward for inference (rollouts, frozen decoders): activations overwrite their
+  // pre-activations in place, one memory stream less per layer; backward is not allowed after it.
+  const T* infer(const T* input, int batch);
   // d_output: [batch, output_size] for the batch of the last forward. Adds the parameter
   // gradients into gradients() (accumulate = false overwrites them instead, sparing a
   // zero_grad pass); writes dL/d(input) to d_input unless it is null.
@@ -81,7 +84,10 @@ class Mlp {
   std::vector<Tensor<T>> post_;
   Tensor<T> grad_a_;  // ping-pong buffers for dL/d(activation) between layers
   Tensor<T> grad_b_;
+  const T* run_forward(const T* input, int batch, bool keep_pre_activations);
+
   const T* input_ = nullptr;
+  bool backward_ready_ = false;
   int batch_ = 0;
   int capacity_ = 0;
 };

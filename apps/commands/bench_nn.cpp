@@ -180,9 +180,15 @@ struct Workbench {
     scratch = mpyr::nn::Tensor<float>(std::max<int64_t>(batch, widest), widest, 0.0f);
   }
 
+  // Forward alone is inference (PyTorch's side runs it under no_grad); forward+backward is a
+  // training step that overwrites the gradients (PyTorch's side sets them to None first).
   void ours(int batch, bool backward) {
+    if (!backward) {
+      mlp.infer(input.data(), batch);
+      return;
+    }
     mlp.forward(input.data(), batch);
-    if (backward) mlp.backward(d_output.data(), nullptr, false);
+    mlp.backward(d_output.data(), nullptr, false);
   }
 
   // Exactly the GEMMs ours() issues, with no element-wise work: the backend's ceiling.

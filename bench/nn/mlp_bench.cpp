@@ -29,8 +29,12 @@ void run_mlp(benchmark::State& state, bool backward) {
   for (float& v : input) v = static_cast<float>(random.normal());
   for (float& v : d_output) v = static_cast<float>(random.normal());
   for (auto _ : state) {
-    benchmark::DoNotOptimize(mlp.forward(input.data(), batch));
-    if (backward) mlp.backward(d_output.data(), nullptr, false);
+    if (backward) {
+      benchmark::DoNotOptimize(mlp.forward(input.data(), batch));
+      mlp.backward(d_output.data(), nullptr, false);
+    } else {
+      benchmark::DoNotOptimize(mlp.infer(input.data(), batch));
+    }
     benchmark::ClobberMemory();
   }
   const double flops = mlp.forward_flops(batch) + (backward ? mlp.backward_flops(batch, false) : 0);

@@ -123,6 +123,20 @@ TEST(Mlp, IdenticalInputsGiveBitIdenticalOutputsAndGradients) {
   set_num_threads(1);
 }
 
+TEST(Mlp, InferMatchesForwardAndForbidsBackward) {
+  Mlp<float> mlp({{9, 33, 17, 4}, Activation::ELU, Activation::Tanh});
+  mlp.init(8);
+  std::vector<double> x = random_vector(50 * 9, 9);
+  std::vector<float> xf(x.begin(), x.end()), d(50 * 4, 1.0f);
+  const float* trained = mlp.forward(xf.data(), 50);
+  const std::vector<float> expected(trained, trained + 50 * 4);
+  const float* inferred = mlp.infer(xf.data(), 50);
+  EXPECT_EQ(0, std::memcmp(expected.data(), inferred, expected.size() * sizeof(float)));
+  EXPECT_THROW(mlp.backward(d.data()), std::logic_error);
+  Mlp<float> fresh({{9, 4}});
+  EXPECT_THROW(fresh.backward(d.data()), std::logic_error);
+}
+
 TEST(Mlp, WorkspaceIsReusedForSmallerBatches) {
   Mlp<float> mlp({{4, 8, 2}});
   mlp.init(1);
