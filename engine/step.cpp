@@ -152,7 +152,7 @@ void Simulator<Real>::step(BatchState<Real>& state) {
   while (static_cast<int>(workspaces_.size()) < threads) {
     workspaces_.push_back(std::make_unique<StepWorkspace<Lane>>(model_, layout_, config_));
   }
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (blocks > 1)
   for (int block = 0; block < blocks; ++block) {
     StepWorkspace<Lane>& ws = *workspaces_[omp_get_thread_num()];
     step_block<Lane>(model_, layout_, plan_, config_, state, block * kLaneWidth, ws);

@@ -67,14 +67,16 @@ VecEnvStep HumanoidEnv::step(const float* actions) {
 
   start = std::chrono::steady_clock::now();
   for (int e = 0; e < n; ++e) episode_step_[e] += 1;
-  task_->score(state_, episode_step_.data(), rewards_.data(), terminated_.data());
+  std::fill(terminated_.begin(), terminated_.end(), 0);
+  std::fill(truncated_.begin(), truncated_.end(), 0);
+  task_->score(state_, episode_step_.data(), rewards_.data(), terminated_.data(), truncated_.data());
   task_->observe(state_, episode_step_.data(), nullptr, observations_.data());
   bool any_ended = false;
   const size_t dim = task_->obs_dim();
   for (int e = 0; e < n; ++e) {
     const bool flagged = state_.flagged[e] != 0;
     if (flagged) terminated_[e] = 1;
-    truncated_[e] = !terminated_[e] && episode_step_[e] >= config_.max_episode_steps;
+    truncated_[e] = !terminated_[e] && (truncated_[e] || episode_step_[e] >= config_.max_episode_steps);
     episode_return_[e] += rewards_[e];
     ended_[e] = terminated_[e] || truncated_[e];
     if (!ended_[e]) continue;

@@ -27,9 +27,10 @@ class HumanoidTask {
   // Observations of the envs with mask[e] != 0 (every env when mask is null), rows of obs_dim().
   virtual void observe(const engine::BatchState<float>& state, const int32_t* episode_step, const uint8_t* mask,
                        float* observations) = 0;
-  // Reward and termination of the control step just taken, every env.
+  // Reward and termination of the control step just taken, every env; a task may also end an
+  // episode without failure (truncated, e.g. its reference clip ran out). Both arrive zeroed.
   virtual void score(const engine::BatchState<float>& state, const int32_t* episode_step, float* rewards,
-                     uint8_t* terminated) = 0;
+                     uint8_t* terminated, uint8_t* truncated) = 0;
   // Per-env task state for checkpoints (e.g. which clip an env tracks); none by default.
   virtual void save(nn::Checkpoint&, const std::string& /*prefix*/) const {}
   virtual void load(const nn::Checkpoint&, const std::string& /*prefix*/) {}

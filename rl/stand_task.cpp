@@ -34,7 +34,8 @@ void StandTask::observe(const engine::BatchState<float>& state, const int32_t*, 
   }
 }
 
-void StandTask::score(const engine::BatchState<float>& state, const int32_t*, float* rewards, uint8_t* terminated) {
+void StandTask::score(const engine::BatchState<float>& state, const int32_t*, float* rewards, uint8_t* terminated,
+                      uint8_t*) {
   for (int e = 0; e < state.num_envs; ++e) {
     const double dz = state.q(2, e) - rest_height_;
     rewards[e] = static_cast<float>(std::exp(-40.0 * dz * dz));

@@ -16,7 +16,7 @@ class StandTask final : public HumanoidTask {
   void observe(const engine::BatchState<float>& state, const int32_t* episode_step, const uint8_t* mask,
                float* observations) override;
   void score(const engine::BatchState<float>& state, const int32_t* episode_step, float* rewards,
-             uint8_t* terminated) override;
+             uint8_t* terminated, uint8_t* truncated) override;
 
  private:
   int nq_, nv_;

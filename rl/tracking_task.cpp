@@ -1,0 +1,119 @@
+// TrackingTask: reference-state initialisation, observations, reward and termination, batched.
+#include "rl/tracking_task.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+
+#include "humanoid/body_state.hpp"
+
+namespace mpyr::rl {
+
+TrackingTask::TrackingTask(const engine::Model& model, std::shared_ptr<const humanoid::MotionLibrary> motions,
+                           TrackingTaskConfig config)
+    : model_(model), layout_(humanoid::HingeLayout::build(model)), motions_(std::move(motions)),
+      config_(std::move(config)) {
+  if (!motions_ || motions_->clip_count() == 0) throw std::invalid_argument("TrackingTask: empty motion library");
+  for (int c : config_.fixed_clips) {
+    if (c < 0 || c >= motions_->clip_count()) throw std::invalid_argument("TrackingTask: fixed clip out of range");
+  }
+}
+
+double TrackingTask::time_of(int env, int episode_step) const {
+  return start_time_[static_cast<size_t>(env)] + episode_step * config_.control_dt;
+}
+
+void TrackingTask::sample_reference(const int32_t* episode_step, int step_offset) {
+  const size_t n = clip_.size();
+  times_.resize(n);
+  for (size_t e = 0; e < n; ++e) times_[e] = time_of(static_cast<int>(e), episode_step[e] + step_offset);
+  motions_->sample(clip_, times_, reference_);
+}
+
+void TrackingTask::begin_episodes(const uint8_t* start, const int64_t* episode_index, engine::BatchState<float>& state) {
+  const int n = state.num_envs;
+  if (static_cast<int>(clip_.size()) != n) {
+    clip_.assign(n, 0);
+    start_time_.assign(n, 0.0);
+  }
+  std::vector<int> envs;
+  std::vector<uint64_t> episodes;
+  for (int e = 0; e < n; ++e) {
+    if (!start[e]) continue;
+    envs.push_back(e);
+    episodes.push_back(static_cast<uint64_t>(episode_index[e]));
+  }
+  if (envs.empty()) return;
+  std::vector<int> clips(envs.size());
+  std::vector<double> times(envs.size());
+  if (config_.fixed_clips.empty()) {
+    motions_->sample_starts(config_.seed, envs, episodes, clips, times);
+  } else {
+    for (size_t i = 0; i < envs.size(); ++i) {
+      clips[i] = config_.fixed_clips[static_cast<size_t>(envs[i]) % config_.fixed_clips.size()];
+      times[i] = 0.0;
+    }
+  }
+  for (size_t i = 0; i < envs.size(); ++i) {
+    clip_[static_cast<size_t>(envs[i])] = clips[i];
+    start_time_[static_cast<size_t>(envs[i])] = times[i];
+  }
+  humanoid::MotionFrameBatch initial;
+  motions_->sample(clips, times, initial);
+  humanoid::set_reference_state(model_, layout_, initial, envs, state);
+  humanoid_fresh_ = false;
+}
+
+void TrackingTask::observe(const engine::BatchState<float>& state, const int32_t* episode_step, const uint8_t* mask,
+                           float* observations) {
+  const int n = state.num_envs;
+  // score() of this step already read the same state, unless episodes restarted since
+  if (!humanoid_fresh_) humanoid::body_state_from_engine(model_, layout_, state, humanoid_);
+  humanoid_fresh_ = false;
+  sample_reference(episode_step, 1);  // the reference at the next control step
+  proprioception_.resize(static_cast<size_t>(n) * humanoid::kProprioceptionSize);
+  reference_observation_.resize(static_cast<size_t>(n) * humanoid::kReferenceObservationSize);
+  humanoid::proprioception(humanoid_, proprioception_);
+  humanoid::reference_observation(humanoid_, reference_, reference_observation_);
+  const size_t dim = obs_dim();
+  for (int e = 0; e < n; ++e) {
+    if (mask && !mask[e]) continue;
+    float* row = observations + static_cast<size_t>(e) * dim;
+    std::memcpy(row, proprioception_.data() + static_cast<size_t>(e) * humanoid::kProprioceptionSize,
+                humanoid::kProprioceptionSize * sizeof(float));
+    std::memcpy(row + humanoid::kProprioceptionSize,
+                reference_observation_.data() + static_cast<size_t>(e) * humanoid::kReferenceObservationSize,
+                humanoid::kReferenceObservationSize * sizeof(float));
+  }
+}
+
+void TrackingTask::score(const engine::BatchState<float>& state, const int32_t* episode_step, float* rewards,
+                         uint8_t* terminated, uint8_t* truncated) {
+  const int n = state.num_envs;
+  humanoid::body_state_from_engine(model_, layout_, state, humanoid_);
+  humanoid_fresh_ = true;
+  sample_reference(episode_step, 0);
+  humanoid::tracking_reward(humanoid_, reference_, std::span<float>(rewards, n), std::span<uint8_t>(terminated, n),
+                            config_.reward);
+  for (int e = 0; e < n; ++e) {
+    // the clip ends: the next reference would lie past its last frame
+    truncated[e] = time_of(e, episode_step[e] + 1) > motions_->duration(clip_[static_cast<size_t>(e)]);
+  }
+}
+
+void TrackingTask::save(nn::Checkpoint& checkpoint, const std::string& prefix) const {
+  const std::vector<double> clips(clip_.begin(), clip_.end());
+  checkpoint.put(prefix + ".clip", {static_cast<int64_t>(clips.size())}, std::span<const double>(clips));
+  checkpoint.put(prefix + ".start_time", {static_cast<int64_t>(start_time_.size())}, std::span<const double>(start_time_));
+}
+
+void TrackingTask::load(const nn::Checkpoint& checkpoint, const std::string& prefix) {
+  const int64_t n = checkpoint.at(prefix + ".clip").shape.at(0);
+  std::vector<double> clips(static_cast<size_t>(n));
+  checkpoint.get(prefix + ".clip", {n}, std::span<double>(clips));
+  clip_.assign(clips.begin(), clips.end());
+  start_time_.resize(static_cast<size_t>(n));
+  checkpoint.get(prefix + ".start_time", {n}, std::span<double>(start_time_));
+}
+
+}  // namespace mpyr::rl

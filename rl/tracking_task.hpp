@@ -1,0 +1,61 @@
+// TrackingTask: the motion-tracking teacher's task (PHC-style, the paper's teacher) on HumanoidEnv.
+// Episodes start on a reference clip at a random time with the reference state (reference-state
+// initialisation); observations are proprioception s^p (358) followed by the reference
+// observation for the next control step (576); reward and the 0.25 m termination follow PHC
+// (humanoid/tracking.hpp). An episode is truncated when its clip runs out.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "humanoid/hinge_layout.hpp"
+#include "humanoid/motion_library.hpp"
+#include "humanoid/tracking.hpp"
+#include "rl/humanoid_env.hpp"
+
+namespace mpyr::rl {
+
+struct TrackingTaskConfig {
+  uint64_t seed = 1;
+  double control_dt = 1.0 / 30.0;  // s per control step (4 physics steps of 1/120 s)
+  humanoid::TrackingRewardConfig reward;
+  // Evaluation: env e tracks clip fixed_clips[e] from time 0 instead of a sampled start.
+  std::vector<int> fixed_clips;
+};
+
+class TrackingTask final : public HumanoidTask {
+ public:
+  TrackingTask(const engine::Model& model, std::shared_ptr<const humanoid::MotionLibrary> motions,
+               TrackingTaskConfig config);
+  int obs_dim() const override { return humanoid::kProprioceptionSize + humanoid::kReferenceObservationSize; }
+  void begin_episodes(const uint8_t* start, const int64_t* episode_index, engine::BatchState<float>& state) override;
+  void observe(const engine::BatchState<float>& state, const int32_t* episode_step, const uint8_t* mask,
+               float* observations) override;
+  void score(const engine::BatchState<float>& state, const int32_t* episode_step, float* rewards,
+             uint8_t* terminated, uint8_t* truncated) override;
+  void save(nn::Checkpoint& checkpoint, const std::string& prefix) const override;
+  void load(const nn::Checkpoint& checkpoint, const std::string& prefix) override;
+
+  // The reference and the simulated humanoid of the last score() call, for evaluation metrics.
+  const humanoid::MotionFrameBatch& last_reference() const { return reference_; }
+  const humanoid::MotionFrameBatch& last_humanoid() const { return humanoid_; }
+  int clip_of(int env) const { return clip_[static_cast<size_t>(env)]; }
+  double time_of(int env, int episode_step) const;
+
+ private:
+  void sample_reference(const int32_t* episode_step, int step_offset);
+
+  engine::Model model_;
+  humanoid::HingeLayout layout_;
+  std::shared_ptr<const humanoid::MotionLibrary> motions_;
+  TrackingTaskConfig config_;
+  std::vector<int> clip_;
+  std::vector<double> start_time_;
+  humanoid::MotionFrameBatch humanoid_, reference_;
+  bool humanoid_fresh_ = false;  // humanoid_ reflects the current state (set by score)
+  std::vector<int> all_clips_;
+  std::vector<double> times_;
+  std::vector<float> proprioception_, reference_observation_;
+};
+
+}  // namespace mpyr::rl
