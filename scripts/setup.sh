@@ -10,6 +10,7 @@ PACKAGES=(
   libpng-dev zlib1g-dev libzip-dev
   libopenblas-dev
   python3-torch libblis-dev libdnnl-dev
+  chromium
 )
 
 missing=()

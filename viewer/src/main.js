@@ -1,0 +1,191 @@
+// MotionPyramid trajectory viewer: builds the page (canvas, controls, channel plot, error box),
+// loads embedded trajectories or files from the picker / drag-and-drop, and plays them.
+import * as THREE from 'three';
+import { parseTrajectory } from './trajectory.js';
+import { Actor, makeStage } from './scene.js';
+import { ChannelPlot } from './plot.js';
+
+const SPACING = 1.5;  // m between side-by-side actors
+
+const css = `
+body { margin: 0; font: 13px system-ui, sans-serif; background: #f4f4f2; color: #222; }
+#mpyr-main { display: flex; flex-direction: column; height: 100vh; }
+#mpyr-canvas { flex: 1; min-height: 200px; width: 100%; display: block; }
+#mpyr-controls { display: flex; gap: 10px; align-items: center; padding: 6px 10px; background: #fff; border-top: 1px solid #ccc; flex-wrap: wrap; }
+#mpyr-slider { flex: 1; min-width: 200px; }
+#mpyr-plot { height: 110px; width: 100%; display: block; background: #fff; border-top: 1px solid #ddd; }
+#mpyr-error { display: none; padding: 10px 14px; background: #fde8e8; color: #8a1010; border-bottom: 1px solid #e0a0a0; white-space: pre-wrap; font-family: monospace; }
+#mpyr-drop { position: fixed; inset: 0; display: none; align-items: center; justify-content: center; background: rgba(40,80,160,.25); font-size: 24px; pointer-events: none; }
+#mpyr-info { color: #555; }
+`;
+
+function element(tag, attributes = {}, text = '') {
+  const e = document.createElement(tag);
+  Object.entries(attributes).forEach(([k, v]) => e.setAttribute(k, v));
+  if (text) e.textContent = text;
+  return e;
+}
+
+function buildPage() {
+  document.head.appendChild(element('style', {}, css));
+  const main = element('div', { id: 'mpyr-main' });
+  const error = element('div', { id: 'mpyr-error', role: 'alert' });
+  const canvas = element('canvas', { id: 'mpyr-canvas' });
+  const controls = element('div', { id: 'mpyr-controls' });
+  const play = element('button', { id: 'mpyr-play' }, 'Play');
+  const slider = element('input', { id: 'mpyr-slider', type: 'range', min: '0', max: '0', value: '0', step: '1' });
+  const time = element('span', { id: 'mpyr-time' }, 't = 0.00 s');
+  const speed = element('select', { id: 'mpyr-speed' });
+  for (const s of ['0.25', '0.5', '1', '2', '4']) speed.appendChild(element('option', s === '1' ? { value: s, selected: '' } : { value: s }, `${s}x`));
+  const layout = element('select', { id: 'mpyr-layout' });
+  layout.appendChild(element('option', { value: 'side' }, 'side by side'));
+  layout.appendChild(element('option', { value: 'overlay' }, 'overlaid'));
+  const followLabel = element('label', {}, ' follow root');
+  const follow = element('input', { id: 'mpyr-follow', type: 'checkbox', checked: '' });
+  followLabel.prepend(follow);
+  const open = element('input', { id: 'mpyr-file', type: 'file', multiple: '', accept: '.traj' });
+  const info = element('span', { id: 'mpyr-info' });
+  controls.append(play, slider, time, speed, layout, followLabel, open, info);
+  const plot = element('canvas', { id: 'mpyr-plot' });
+  main.append(error, canvas, controls, plot);
+  const drop = element('div', { id: 'mpyr-drop' }, 'Drop .traj files');
+  document.body.append(main, drop);
+  return { error, canvas, play, slider, time, speed, layout, follow, open, info, plot, drop };
+}
+
+function base64Bytes(text) {
+  const binary = atob(text.replace(/\s+/g, ''));
+  const bytes = new Uint8Array(binary.length);
+  for (let i = 0; i < binary.length; i++) bytes[i] = binary.charCodeAt(i);
+  return bytes;
+}
+
+function start() {
+  const ui = buildPage();
+  const state = { actors: [], trajectories: [], time: 0, playing: false, duration: 0, dt: 1 / 30, last: null };
+  window.__mpyr = state;  // for the browser tests and the console
+  state.status = 'loading';
+
+  const showError = (message) => {
+    ui.error.textContent = message;
+    ui.error.style.display = message ? 'block' : 'none';
+  };
+
+  let stage;
+  try {
+    stage = makeStage(ui.canvas);
+  } catch (e) {
+    showError(`This browser cannot draw WebGL, so the 3D view is unavailable: ${e.message}`);
+    state.status = 'error';
+    return;
+  }
+  const plot = new ChannelPlot(ui.plot);
+
+  const arrange = () => {
+    const side = ui.layout.value === 'side';
+    state.actors.forEach((a, i) => a.shift.set(0, side ? -i * SPACING : 0, 0));
+  };
+
+  const setTrajectories = (trajectories) => {
+    state.actors.forEach((a) => [...a.bodies, ...a.ghosts.flat(), ...a.objects].forEach((m) => stage.scene.remove(m)));
+    state.trajectories = trajectories;
+    state.actors = [];
+    for (const t of trajectories) for (let e = 0; e < t.envCount; e++) state.actors.push(new Actor(t, e, stage.scene));
+    arrange();
+    state.dt = Math.min(...trajectories.map((t) => t.frameDt || 1 / 30));
+    state.duration = Math.max(...trajectories.map((t) => (t.frameCount - 1) * (t.frameDt || 1 / 30)));
+    ui.slider.max = String(Math.round(state.duration / state.dt));
+    ui.slider.value = '0';
+    state.time = 0;
+    ui.info.textContent = trajectories.map((t) => `${t.name} (v${t.version}, ${t.envCount} envs, ${t.frameCount} frames${t.label ? ', ' + t.label : ''})`).join('; ');
+    plot.setTrajectories(trajectories);
+    state.status = 'ready';
+    render();
+  };
+
+  const load = (named) => {
+    // named: [{name, bytes}]. One bad file keeps what was shown and says why.
+    try {
+      setTrajectories(named.map(({ name, bytes }) => parseTrajectory(bytes, name)));
+      showError('');
+    } catch (e) {
+      showError(`Cannot open trajectory: ${e.message}`);
+      state.status = 'error';
+    }
+  };
+
+  function render() {
+    const w = ui.canvas.clientWidth, h = ui.canvas.clientHeight;
+    if (ui.canvas.width !== w || ui.canvas.height !== h) {
+      stage.renderer.setSize(w, h, false);
+      stage.camera.aspect = w / Math.max(1, h);
+      stage.camera.updateProjectionMatrix();
+    }
+    let frame = 0;
+    state.actors.forEach((a, i) => { const f = a.update(state.time); if (i === 0) frame = f; });
+    if (state.actors.length) {
+      const center = new THREE.Vector3();
+      state.actors.forEach((a) => center.add(a.rootPosition(ui.follow.checked ? state.time : 0)));
+      center.divideScalar(state.actors.length);
+      center.z = 0.85;
+      const spread = state.actors.length > 1 && ui.layout.value === 'side' ? SPACING * (state.actors.length - 1) : 0;
+      const distance = 3.6 + spread;
+      stage.camera.position.set(center.x + 0.5 * distance, center.y - 0.866 * distance, 0.85 + 0.18 * distance);
+      stage.camera.lookAt(center);
+      stage.sun.target.position.copy(center);
+      stage.sun.position.set(center.x + 3, center.y - 4, 8);
+    }
+    stage.renderer.render(stage.scene, stage.camera);
+    ui.time.textContent = `t = ${state.time.toFixed(2)} s  frame ${frame}`;
+    plot.draw(state.time);
+    state.frame = frame;
+  }
+  state.render = render;
+
+  ui.slider.addEventListener('input', () => { state.time = Number(ui.slider.value) * state.dt; render(); });
+  ui.play.addEventListener('click', () => {
+    state.playing = !state.playing;
+    ui.play.textContent = state.playing ? 'Pause' : 'Play';
+    state.last = null;
+    if (state.playing && state.time >= state.duration) state.time = 0;
+  });
+  ui.layout.addEventListener('change', () => { arrange(); render(); });
+  ui.follow.addEventListener('change', render);
+  window.addEventListener('resize', render);
+  const loadFiles = async (files) => load(await Promise.all([...files].map(async (f) => ({ name: f.name, bytes: new Uint8Array(await f.arrayBuffer()) }))));
+  ui.open.addEventListener('change', () => loadFiles(ui.open.files));
+  window.addEventListener('dragover', (e) => { e.preventDefault(); ui.drop.style.display = 'flex'; });
+  window.addEventListener('dragleave', () => { ui.drop.style.display = 'none'; });
+  window.addEventListener('drop', (e) => { e.preventDefault(); ui.drop.style.display = 'none'; loadFiles(e.dataTransfer.files); });
+
+  const tick = (now) => {
+    if (state.playing && state.actors.length) {
+      if (state.last !== null) {
+        state.time += ((now - state.last) / 1000) * Number(ui.speed.value);
+        if (state.time > state.duration) state.time = 0;
+        ui.slider.value = String(Math.round(state.time / state.dt));
+      }
+      state.last = now;
+      render();
+    }
+    requestAnimationFrame(tick);
+  };
+  requestAnimationFrame(tick);
+
+  const embedded = [...document.querySelectorAll('script[type="application/x-mpyr-trajectory"]')];
+  if (embedded.length) {
+    try {
+      load(embedded.map((s) => ({ name: s.dataset.name || 'embedded trajectory', bytes: base64Bytes(s.textContent) })));
+    } catch (e) {
+      showError(`Cannot decode embedded trajectory: ${e.message}`);
+      state.status = 'error';
+    }
+  } else {
+    state.status = 'empty';
+    ui.info.textContent = 'Open or drop a .traj file (written by mpyr sim --record FILE).';
+    render();
+  }
+}
+
+if (document.readyState === 'loading') document.addEventListener('DOMContentLoaded', start);
+else start();
