@@ -108,6 +108,11 @@ std::vector<std::string> cell_label_lines(const engine::Trajectory& t, const Fil
     text = t.env_labels[o.env];
   }
   if (!text.empty()) lines.push_back(text);
+  // Lines that would run past the cell are cut, so a label never spills into the next cell.
+  const int fit = (o.cell_width - 2 * kLabelMargin - 4 * kLabelScale + kLabelScale) / (kGlyphAdvance * kLabelScale);
+  for (auto& line : lines) {
+    if (fit > 0 && static_cast<int>(line.size()) > fit) line.resize(static_cast<size_t>(fit));
+  }
   return lines;
 }
 
