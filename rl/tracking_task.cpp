@@ -95,6 +95,10 @@ void TrackingTask::score(const engine::BatchState<float>& state, const int32_t* 
   sample_reference(episode_step, 0);
   humanoid::tracking_reward(humanoid_, reference_, std::span<float>(rewards, n), std::span<uint8_t>(terminated, n),
                             config_.reward);
+  if (config_.keep_scored_frames) {
+    scored_humanoid_ = humanoid_;
+    scored_reference_ = reference_;
+  }
   for (int e = 0; e < n; ++e) {
     // the clip ends: the next reference would lie past its last frame
     truncated[e] = time_of(e, episode_step[e] + 1) > motions_->duration(clip_[static_cast<size_t>(e)]);

@@ -21,6 +21,8 @@ struct TrackingTaskConfig {
   humanoid::TrackingRewardConfig reward;
   // Evaluation: env e tracks clip fixed_clips[e] from time 0 instead of a sampled start.
   std::vector<int> fixed_clips;
+  // Keep copies of the frames score() compared (last_humanoid / last_reference), for metrics.
+  bool keep_scored_frames = false;
 };
 
 class TrackingTask final : public HumanoidTask {
@@ -36,9 +38,10 @@ class TrackingTask final : public HumanoidTask {
   void save(nn::Checkpoint& checkpoint, const std::string& prefix) const override;
   void load(const nn::Checkpoint& checkpoint, const std::string& prefix) override;
 
-  // The reference and the simulated humanoid of the last score() call, for evaluation metrics.
-  const humanoid::MotionFrameBatch& last_reference() const { return reference_; }
-  const humanoid::MotionFrameBatch& last_humanoid() const { return humanoid_; }
+  // The reference and the simulated humanoid that the last score() compared (kept only with
+  // config.keep_scored_frames), for evaluation metrics.
+  const humanoid::MotionFrameBatch& last_reference() const { return scored_reference_; }
+  const humanoid::MotionFrameBatch& last_humanoid() const { return scored_humanoid_; }
   int clip_of(int env) const { return clip_[static_cast<size_t>(env)]; }
   double time_of(int env, int episode_step) const;
 
@@ -51,7 +54,7 @@ class TrackingTask final : public HumanoidTask {
   TrackingTaskConfig config_;
   std::vector<int> clip_;
   std::vector<double> start_time_;
-  humanoid::MotionFrameBatch humanoid_, reference_;
+  humanoid::MotionFrameBatch humanoid_, reference_, scored_humanoid_, scored_reference_;
   bool humanoid_fresh_ = false;  // humanoid_ reflects the current state (set by score)
   std::vector<int> all_clips_;
   std::vector<double> times_;

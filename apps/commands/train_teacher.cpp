@@ -1,0 +1,58 @@
+// `mpyr train teacher`: PPO on the motion-tracking task over the bundled (or given) motion set —
+// the paper's teacher (PHC-style). Run directory, JSONL log, checkpoints and --resume as in
+// apps/training_run.hpp.
+#include <cstdio>
+#include <memory>
+
+#include "apps/cli.hpp"
+#include "apps/teacher_setup.hpp"
+#include "apps/training_run.hpp"
+#include "rl/tracking_task.hpp"
+
+namespace mpyr::apps {
+namespace {
+
+int train_teacher(cli::Args& args) {
+  TrainingRunOptions run;
+  run.directory = args.get_string("out", "");
+  if (const auto resume_dir = args.get_optional("resume")) {
+    run.directory = *resume_dir;
+    run.resume = true;
+  }
+  run.iterations = args.get_int("iterations", 1000, 1, 100000000);
+  run.checkpoint_every = args.get_int("checkpoint-every", 10, 1, 100000000);
+  run.label = "train teacher";
+  const auto config_file = args.get_optional("config");
+  const TeacherOptions options = parse_teacher_options(args, 1024);
+  args.finish();
+  if (run.directory.empty()) throw cli::UsageError("train teacher: give --out DIR (new run) or --resume DIR");
+
+  rl::PpoConfig config;
+  config.seed = options.engine.seed;
+  if (config_file) config = rl::load_ppo_config(*config_file, config);
+  config = prepare_run_directory(run, config);
+
+  const engine::Model model = load_model(options.engine);
+  auto motions = load_motions(options.motions, model);
+  rl::TrackingTaskConfig task_config;
+  task_config.seed = config.seed;
+  auto task = std::make_shared<rl::TrackingTask>(model, motions, task_config);
+  rl::HumanoidEnv env(model, tracking_env_config(options, options.envs), task);
+  rl::Ppo ppo(env.obs_dim(), env.action_dim(), options.envs, config);
+  std::fprintf(stderr, "train teacher: %d envs, %d clips, obs %d, actions %d, gain scale %.2f, %d threads\n",
+               options.envs, motions->clip_count(), env.obs_dim(), env.action_dim(), options.engine.config.gain_scale,
+               options.engine.threads);
+  run_training(env, ppo, run);
+  std::printf("run %s: %lld iterations; log %s/log.jsonl; checkpoint %s/checkpoint.ckpt\n", run.directory.c_str(),
+              static_cast<long long>(ppo.iterations()), run.directory.c_str(), run.directory.c_str());
+  return 0;
+}
+
+const cli::Registrar registrar(
+    {"train teacher",
+     "--out DIR | --resume DIR [--config FILE] [--iterations N] [--envs N] [--motions SET] [--episode-steps N] "
+     "[--checkpoint-every K] [--threads T] [--seed K] [--gain-scale G]",
+     "train the motion-tracking teacher with PPO (resumable run directory)", train_teacher});
+
+}  // namespace
+}  // namespace mpyr::apps

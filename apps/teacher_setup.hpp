@@ -1,0 +1,37 @@
+// What `train teacher` and `eval tracking` share: the motion set and humanoid they load, the
+// tracking environment settings (PD gain scale, episode cap) and how a run's config is found.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "apps/cli.hpp"
+#include "apps/engine_setup.hpp"
+#include "humanoid/motion_library.hpp"
+#include "rl/humanoid_env.hpp"
+
+namespace mpyr::apps {
+
+// The bundled CMU motion set (data/motions/cmu.motionset), found like the bundled humanoid.
+std::string default_motion_set_path();
+
+// PD gains for tracking: PHC's own humanoid generator uses gains about four times the MJCF's
+// `user` values; with the MJCF's gains PD tracking of the bundled clips misses 5 cm on half of
+// them (docs/motion-data.md), with four times it passes on all. Overridable with --gain-scale.
+inline constexpr double kTrackingGainScale = 4.0;
+
+struct TeacherOptions {
+  EngineOptions engine;
+  std::string motions;
+  int envs = 1024;
+  int max_episode_steps = 300;
+};
+
+// Reads --motions, --envs, --episode-steps and the engine options (gain scale defaulting to
+// kTrackingGainScale).
+TeacherOptions parse_teacher_options(cli::Args& args, int default_envs);
+
+std::shared_ptr<const humanoid::MotionLibrary> load_motions(const std::string& path, const engine::Model& model);
+rl::HumanoidEnvConfig tracking_env_config(const TeacherOptions& options, int envs);
+
+}  // namespace mpyr::apps
