@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -15,6 +16,7 @@
 #include "engine/kinematics.hpp"
 #include "engine/mass_matrix.hpp"
 #include "engine/mjcf_loader.hpp"
+#include "engine/pd_scenario.hpp"
 #include "engine/step.hpp"
 
 namespace mpyr::engine {
@@ -115,6 +117,82 @@ TEST(PhysicsSanity, FreeFallMatchesSemiImplicitEulerFloat) {
   for (const FreeFallCase c : {FreeFallCase{1.0 / 120.0, 120}, FreeFallCase{0.01, 100}}) {
     check_free_fall<float>(c, 1e-4, 1e-5, 1e-4);
   }
+}
+
+// Free-floating humanoid: joint torques (PD, passive, limits) are internal forces, so whatever the
+// limbs do, the centre of mass falls like a point mass and total linear momentum changes only by
+// m g per unit time. The step keeps this only approximately: the free-joint rows of the equations
+// of motion are Newton's law for the whole body at the start of the step, but the momentum after
+// it is m J_com(q_{n+1}) v_{n+1}, and J_com moves within the step, so each step makes an error of
+// about m h^2 dJ_com/dt qacc, which for PD-driven limbs (qacc of thousands of rad/s^2 after a
+// target jump) is large. It vanishes as h -> 0, which separates it from a dynamics error (a torque
+// that is not internal gives a com error that does not shrink with h).
+// Limbs are driven by random PD targets (std 0.05 rad, resampled every 1/30 s at every step size)
+// for 1 s without contacts. Measured (double, max over 4 envs, 1 s, x/y/z): dt 1/120 8.8e-2 m,
+// 1/480 1.4e-2 m, 1/1920 1.3e-3 m: it falls faster than h, and roughly with the square of the
+// target amplitude (std 0.3 rad, the stability scenario's, gives 1.9 m at dt 1/120: see
+// docs/physics.md).
+template <class Real>
+double free_floating_com_error(int refinement) {
+  StepConfig config;
+  config.contacts = false;
+  config.timestep = 1.0 / (120.0 * refinement);
+  const Model model = load_mjcf(std::string(MPYR_SOURCE_DIR) + "/assets/smpl_humanoid.xml");
+  Simulator<Real> sim(model, config);
+  const int envs = 4;
+  auto state = sim.make_state(envs);
+  const TreeLayout layout = TreeLayout::build(model);
+  Kinematics<double> kin;
+  kin.resize(model);
+  auto com = [&](int env) {
+    std::vector<double> qpos(model.nq);
+    for (int i = 0; i < model.nq; ++i) qpos[i] = state.q(i, env);
+    forward_kinematics(model, layout, qpos.data(), kin);
+    std::array<double, 3> c{0, 0, 0};
+    for (int b = 1; b < model.nbody(); ++b) {
+      c[0] += model.body_mass[b] * kin.body_com[b].x / model.total_mass();
+      c[1] += model.body_mass[b] * kin.body_com[b].y / model.total_mass();
+      c[2] += model.body_mass[b] * kin.body_com[b].z / model.total_mass();
+    }
+    return c;
+  };
+  std::vector<std::array<double, 3>> start;
+  for (int e = 0; e < envs; ++e) start.push_back(com(e));
+  PdScenario scenario;
+  scenario.target_std = 0.05;
+  scenario.resample_every = 4 * refinement;
+  double worst = 0.0, limb_motion = 0.0;
+  const int steps = 120 * refinement;  // 1 s
+  const double h = config.timestep;
+  for (int n = 1; n <= steps; ++n) {
+    update_pd_targets(sim.model(), scenario, state);
+    sim.step(state);
+    for (int e = 0; e < envs; ++e) {
+      const auto c = com(e);
+      const double fall = kGravity * h * h * n * (n + 1) / 2.0;  // the point-mass sequence, as above
+      worst = std::max({worst, std::fabs(c[0] - start[e][0]), std::fabs(c[1] - start[e][1]),
+                        std::fabs(c[2] - (start[e][2] - fall))});
+      limb_motion = std::max(limb_motion, std::fabs(double(state.q(7, e)) - model.qpos0[7]));
+    }
+  }
+  for (int e = 0; e < envs; ++e) EXPECT_EQ(state.flagged[e], 0);
+  std::printf("free-floating humanoid (%s, dt 1/%d): max com deviation from free fall over 1 s %.3e m "
+              "(a hip moved up to %.3f rad)\n",
+              sizeof(Real) == 8 ? "double" : "float", 120 * refinement, worst, limb_motion);
+  EXPECT_GT(limb_motion, 0.05);  // the limbs really move
+  return worst;
+}
+
+TEST(PhysicsSanity, FreeFloatingHumanoidComFallsFreelyUpToDiscretisation) {
+  const double coarse = free_floating_com_error<double>(1);
+  const double medium = free_floating_com_error<double>(4);
+  const double fine = free_floating_com_error<double>(16);
+  const double coarse_float = free_floating_com_error<float>(1);
+  EXPECT_LT(coarse, 0.13);
+  EXPECT_LT(coarse_float, 0.13);
+  EXPECT_LT(medium, coarse / 3.0);
+  EXPECT_LT(fine, medium / 3.0);
+  EXPECT_LT(fine, 2e-3);
 }
 
 // ---------------------------------------------------------------------------------------------
