@@ -357,6 +357,22 @@ void TrajectoryRecorder::capture_channel(const std::string& name, std::span<cons
   values.insert(values.end(), per_env.begin(), per_env.end());
 }
 
+void TrajectoryRecorder::capture_reference(const std::string& name, std::span<const float> poses) {
+  const size_t per_frame = static_cast<size_t>(trajectory_.env_count) * trajectory_.body_count() * 7;
+  if (poses.size() != per_frame) {
+    throw std::invalid_argument("TrajectoryRecorder::capture_reference('" + name + "'): expected " +
+                                std::to_string(per_frame) + " values, got " + std::to_string(poses.size()));
+  }
+  TrajectoryReference* track = nullptr;
+  for (auto& r : trajectory_.references)
+    if (r.name == name) track = &r;
+  if (!track) {
+    trajectory_.references.push_back({name, {}});
+    track = &trajectory_.references.back();
+  }
+  track->poses.insert(track->poses.end(), poses.begin(), poses.end());
+}
+
 template void TrajectoryRecorder::capture<float>(const BatchState<float>&);
 template void TrajectoryRecorder::capture<double>(const BatchState<double>&);
 

@@ -104,6 +104,9 @@ class TrajectoryRecorder {
   // Appends this frame's value of channel `name` for every recorded env (created on first use;
   // call once per capture so the channel has one value per frame).
   void capture_channel(const std::string& name, std::span<const float> per_env);
+  // Appends this frame's poses of reference track `name` (created on first use): env_count x
+  // body_count x (x y z qw qx qy qz), world frame; call once per capture.
+  void capture_reference(const std::string& name, std::span<const float> poses);
   void set_label(std::string label) { trajectory_.label = std::move(label); }
   void set_env_labels(std::vector<std::string> labels) { trajectory_.env_labels = std::move(labels); }
   void write(const std::string& path) const { write_trajectory(trajectory_, path); }

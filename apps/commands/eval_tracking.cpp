@@ -12,7 +12,10 @@
 
 #include "apps/cli.hpp"
 #include "apps/teacher_setup.hpp"
+#include "engine/trajectory.hpp"
+#include "humanoid/hinge_layout.hpp"
 #include "humanoid/tracking_metrics.hpp"
+#include "humanoid/trajectory_poses.hpp"
 #include "rl/ppo.hpp"
 #include "rl/tracking_task.hpp"
 
@@ -40,6 +43,8 @@ int eval_tracking(cli::Args& args) {
   const std::string checkpoint_path = args.get_string("checkpoint", "");
   const bool json = args.flag("json");
   const auto config_override = args.get_optional("config");
+  const auto record_path = args.get_optional("record");
+  const int record_clips = static_cast<int>(args.get_int("record-clips", 4, 1, 1 << 16));
   TeacherOptions options = parse_teacher_options(args, 0);
   args.finish();
   if (checkpoint_path.empty()) throw cli::UsageError("eval tracking: give --checkpoint FILE");
@@ -70,6 +75,17 @@ int eval_tracking(cli::Args& args) {
   std::vector<uint8_t> finished(clips, 0);
   std::vector<double> previous_velocity(static_cast<size_t>(clips) * 69, 0.0);
   std::vector<float> actions(static_cast<size_t>(clips) * env.action_dim());
+  // --record: the first clips' rollouts with their reference as a ghost and the reward channel
+  const int recorded = std::min(record_clips, clips);
+  engine::TrajectoryRecorder recorder(model, recorded, 1.0 / 30.0);
+  const humanoid::HingeLayout layout = humanoid::HingeLayout::build(model);
+  std::vector<float> ghost(static_cast<size_t>(recorded) * model.nbody() * 7);
+  if (record_path) {
+    std::vector<std::string> labels;
+    for (int e = 0; e < recorded; ++e) labels.push_back(results[e].name);
+    recorder.set_env_labels(labels);
+    recorder.set_label("eval tracking " + checkpoint_path);
+  }
   rl::VecEnvStep step = env.reset(config.seed);
   int remaining = clips;
   while (remaining > 0) {
@@ -77,6 +93,12 @@ int eval_tracking(cli::Args& args) {
     step = env.step(actions.data());
     const auto& humanoid = task->last_humanoid();
     const auto& reference = task->last_reference();
+    if (record_path) {
+      recorder.capture(env.state());
+      humanoid::trajectory_poses(model, layout, reference, recorded, ghost);
+      recorder.capture_reference("reference", ghost);
+      recorder.capture_channel("reward", std::span<const float>(step.rewards.data(), recorded));
+    }
     for (int e = 0; e < clips; ++e) {
       if (finished[e]) continue;
       ClipResult& r = results[e];
@@ -99,6 +121,10 @@ int eval_tracking(cli::Args& args) {
     }
   }
 
+  if (record_path) {
+    recorder.write(*record_path);
+    std::fprintf(stderr, "eval tracking: trajectory %s (%d clips with their reference)\n", record_path->c_str(), recorded);
+  }
   const double to_deg = 180.0 / std::numbers::pi;
   double success = 0, g_mpjpe = 0, g_rot = 0, l_rot = 0, j_norm = 0;
   for (ClipResult& r : results) {
@@ -138,7 +164,7 @@ int eval_tracking(cli::Args& args) {
 }
 
 const cli::Registrar registrar({"eval tracking",
-                                "--checkpoint FILE [--config FILE] [--motions SET] [--json] [--threads T] [--gain-scale G]",
+                                "--checkpoint FILE [--config FILE] [--motions SET] [--json] [--record FILE.traj [--record-clips K]] [--threads T] [--gain-scale G]",
                                 "the paper's tracking table (Succ, E_g-mpjpe, E_g-rot, E_l-rot, J_norm) per clip and overall",
                                 eval_tracking});
 

@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include "engine/mjcf_loader.hpp"
+#include "engine/trajectory.hpp"
 #include "humanoid/motion_set_file.hpp"
+#include "humanoid/trajectory_poses.hpp"
 
 namespace mpyr::rl {
 namespace {
@@ -66,6 +68,31 @@ TEST(TrackingTask, EvaluationModePinsClipsFromTimeZero) {
     EXPECT_EQ(task->clip_of(e), e % 3);
     EXPECT_DOUBLE_EQ(task->time_of(e, 0), 0.0);
   }
+}
+
+// Reference frames laid out per model body for trajectory ghosts: the Pelvis pose lands on the
+// model's Pelvis body, the world keeps the identity, and a recorder takes them as a track.
+TEST(TrackingTask, ReferencePosesBecomeATrajectoryGhost) {
+  Fixture f;
+  const humanoid::HingeLayout layout = humanoid::HingeLayout::build(f.model);
+  humanoid::MotionFrameBatch frames;
+  const std::vector<int> clips = {0, 1};
+  const std::vector<double> times = {0.5, 0.25};
+  f.motions->sample(clips, times, frames);
+  std::vector<float> poses(2 * f.model.nbody() * 7);
+  humanoid::trajectory_poses(f.model, layout, frames, 2, poses);
+  const int pelvis = f.model.find_body("Pelvis");
+  for (int e = 0; e < 2; ++e) {
+    const float* p = poses.data() + (static_cast<size_t>(e) * f.model.nbody() + pelvis) * 7;
+    EXPECT_FLOAT_EQ(p[2], static_cast<float>(frames.at(frames.body_position, 2, e)));
+    EXPECT_FLOAT_EQ(p[3], static_cast<float>(frames.at(frames.body_rotation, 0, e)));
+    const float* world = poses.data() + static_cast<size_t>(e) * f.model.nbody() * 7;
+    EXPECT_FLOAT_EQ(world[3], 1.0f);
+  }
+  engine::TrajectoryRecorder recorder(f.model, 2, 1.0 / 30.0);
+  recorder.capture_reference("reference", poses);
+  EXPECT_EQ(recorder.trajectory().references.size(), 1u);
+  EXPECT_THROW(recorder.capture_reference("reference", std::span<const float>(poses.data(), 7)), std::invalid_argument);
 }
 
 }  // namespace

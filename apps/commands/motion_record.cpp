@@ -1,0 +1,76 @@
+// `mpyr motion record`: writes clips of a motion set as a trajectory file (one env per clip,
+// 30 Hz), so that `mpyr render` and `mpyr view` can show reference motion like any rollout.
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+
+#include "apps/cli.hpp"
+#include "apps/teacher_setup.hpp"
+#include "engine/trajectory.hpp"
+#include "humanoid/hinge_layout.hpp"
+#include "humanoid/trajectory_poses.hpp"
+
+namespace mpyr::apps {
+namespace {
+
+int motion_record(cli::Args& args) {
+  const std::string out = args.get_string("out", "");
+  const std::string clip_list = args.get_string("clips", "");
+  const double max_seconds = args.get_double("seconds", 1e9, 0.0, 1e9);
+  TeacherOptions options = parse_teacher_options(args, 1);
+  args.finish(0, 1);
+  if (out.empty()) throw cli::UsageError("motion record: give --out FILE.traj");
+  if (!args.positional().empty()) options.motions = args.positional()[0];
+
+  const engine::Model model = load_model(options.engine);
+  auto motions = load_motions(options.motions, model);
+  std::vector<int> clips;
+  if (clip_list.empty()) {
+    for (int c = 0; c < motions->clip_count(); ++c) clips.push_back(c);
+  } else {
+    std::stringstream names(clip_list);
+    std::string name;
+    while (std::getline(names, name, ',')) {
+      int found = -1;
+      for (int c = 0; c < motions->clip_count(); ++c)
+        if (motions->clip(c).name == name) found = c;
+      if (found < 0) throw cli::UsageError("motion record: --clips names '" + name + "', not a clip of " + options.motions);
+      clips.push_back(found);
+    }
+  }
+  const int envs = static_cast<int>(clips.size());
+  double duration = 0.0;
+  for (int c : clips) duration = std::max(duration, motions->duration(c));
+  duration = std::min(duration, max_seconds);
+  const double dt = 1.0 / 30.0;
+  const int frames = static_cast<int>(duration / dt) + 1;
+
+  engine::TrajectoryRecorder recorder(model, envs, dt);
+  engine::Trajectory trajectory = recorder.trajectory();
+  std::vector<std::string> labels;
+  for (int c : clips) labels.push_back(motions->clip(c).name);
+  trajectory.env_labels = labels;
+  trajectory.label = "reference clips of " + options.motions;
+  const humanoid::HingeLayout layout = humanoid::HingeLayout::build(model);
+  humanoid::MotionFrameBatch batch;
+  std::vector<double> times(envs);
+  std::vector<float> poses(static_cast<size_t>(envs) * model.nbody() * 7);
+  for (int f = 0; f < frames; ++f) {
+    for (int e = 0; e < envs; ++e) times[e] = std::min(f * dt, motions->duration(clips[e]));
+    motions->sample(clips, times, batch);
+    humanoid::trajectory_poses(model, layout, batch, envs, poses);
+    trajectory.poses.insert(trajectory.poses.end(), poses.begin(), poses.end());
+  }
+  trajectory.frame_count = frames;
+  engine::write_trajectory(trajectory, out);
+  std::printf("trajectory %s: %d clips, %d frames at 30 Hz\n", out.c_str(), envs, frames);
+  return 0;
+}
+
+const cli::Registrar registrar({"motion record",
+                                "[SET] --out FILE.traj [--clips NAME,NAME] [--seconds S]",
+                                "write motion-set clips as a trajectory file (for mpyr render / mpyr view)",
+                                motion_record});
+
+}  // namespace
+}  // namespace mpyr::apps
