@@ -41,8 +41,9 @@ void write_bytes(const std::string& path, const std::string& bytes) {
 
 // FNV-1a 64 as specified (offset basis 0xcbf29ce484222325, prime 0x100000001b3).
 constexpr std::uint64_t kFnvOffsetBasis = 14695981039346656037ull;
-// The basis engine/trajectory.cpp uses at the time of writing: the standard one with its last
-// digit dropped (a typo; see FileChecksumIsFnv1a64AsDocumented).
+// The basis the writer used before commit c53a652: the standard one with its last digit dropped
+// (a typo that FileChecksumIsFnv1a64AsDocumented caught). Version-1 files sealed with it are
+// still accepted by the reader.
 constexpr std::uint64_t kTruncatedOffsetBasis = 1469598103934665603ull;
 
 std::uint64_t fnv1a64(const std::string& bytes, std::uint64_t basis = kFnvOffsetBasis) {
@@ -282,6 +283,20 @@ TEST_F(DamagedTrajectory, SizesInconsistentWithContent) {
   std::string many_bodies = good;
   poke<std::uint32_t>(many_bodies, kBodyCountOffset, 100000);
   expect_rejected("many_bodies.traj", with_checksum(many_bodies, good), "truncated");
+}
+
+TEST_F(DamagedTrajectory, LegacyChecksumBasisOfVersion1IsStillRead) {
+  std::string legacy = good.substr(0, good.size() - 8);
+  const std::uint64_t h = fnv1a64(legacy, kTruncatedOffsetBasis);
+  legacy.append(reinterpret_cast<const char*>(&h), 8);
+  const std::string path = temp_path("legacy.traj");
+  write_bytes(path, legacy);
+  EXPECT_EQ(read_error(path), "");
+  // But not with any other wrong checksum.
+  std::string wrong = legacy;
+  wrong[wrong.size() - 1] = static_cast<char>(wrong[wrong.size() - 1] ^ 1);
+  write_bytes(path, wrong);
+  EXPECT_NE(read_error(path).find("checksum"), std::string::npos);
 }
 
 TEST(Trajectory, WriteToMissingDirectoryNamesThePath) {

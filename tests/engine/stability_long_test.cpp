@@ -1,0 +1,119 @@
+// The stability scenario of the engine issue (label `long`): the SMPL humanoid with the PHC gains
+// (kp = user[0], kd = user[1] of each hinge), random PD targets resampled every 4 steps (std 0.3
+// rad around the rest pose), dt = 1/120, contacts and joint limits on: 10^6 env-steps with no
+// non-finite value and no flagged lane; then the same with gains four times stiffer.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "engine/mjcf_loader.hpp"
+#include "engine/pd_scenario.hpp"
+#include "engine/step.hpp"
+
+namespace mpyr::engine {
+namespace {
+
+// 256 envs x 3907 steps = 1,000,192 env-steps: 32.6 s of simulated time per env, long enough
+// for every env to fall, lie, kick and get up against the random targets many times over.
+constexpr int kEnvs = 256;
+constexpr int kSteps = 3907;
+
+Model humanoid() { return load_mjcf(std::string(MPYR_SOURCE_DIR) + "/assets/smpl_humanoid.xml"); }
+
+struct StabilityReport {
+  int flagged = 0;
+  int non_finite = 0;             // envs with a non-finite qpos/qvel entry at any check
+  long first_flag_step = -1;      // step at which the first lane was flagged
+  long contact_overflow = 0;      // contact candidates dropped for lack of slots, all envs
+  double seconds = 0.0;
+};
+
+template <class Real>
+StabilityReport run_stability(const Model& model, const StepConfig& config) {
+  omp_set_num_threads(2);
+  Simulator<Real> sim(model, config);
+  auto state = sim.make_state(kEnvs);
+  const PdScenario scenario;  // seed 1, std 0.3 rad, every 4 steps
+  EXPECT_DOUBLE_EQ(scenario.target_std, 0.3);
+  EXPECT_EQ(scenario.resample_every, 4);
+  StabilityReport r;
+  std::vector<std::uint8_t> bad(kEnvs, 0);
+  auto check_finite = [&]() {
+    for (int e = 0; e < kEnvs; ++e) {
+      for (int i = 0; i < model.nq && !bad[e]; ++i) bad[e] = !std::isfinite(state.q(i, e));
+      for (int i = 0; i < model.nv && !bad[e]; ++i) bad[e] = !std::isfinite(state.v(i, e));
+    }
+  };
+  const auto start = std::chrono::steady_clock::now();
+  for (long s = 0; s < kSteps; ++s) {
+    update_pd_targets(sim.model(), scenario, state);
+    sim.step(state);
+    if (r.first_flag_step < 0) {
+      for (int e = 0; e < kEnvs; ++e)
+        if (state.flagged[e]) r.first_flag_step = s;
+    }
+    if (s % 100 == 99) check_finite();
+  }
+  check_finite();
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (int e = 0; e < kEnvs; ++e) {
+    r.flagged += state.flagged[e];
+    r.non_finite += bad[e];
+    r.contact_overflow += state.contact_overflow[e];
+  }
+  return r;
+}
+
+void print_report(const char* label, const StabilityReport& r) {
+  std::printf("%s: %ld env-steps, flagged envs %d, non-finite envs %d, first flag at step %ld, contact overflow %ld, "
+              "%.1f s (%.0f env-steps/s, 2 threads)\n",
+              label, static_cast<long>(kEnvs) * kSteps, r.flagged, r.non_finite, r.first_flag_step,
+              r.contact_overflow, r.seconds, kEnvs * static_cast<double>(kSteps) / r.seconds);
+}
+
+TEST(Stability, PhcGainsMillionEnvStepsFloat) {
+  const StabilityReport r = run_stability<float>(humanoid(), StepConfig{});
+  print_report("float, gain scale 1", r);
+  EXPECT_EQ(r.non_finite, 0);
+  EXPECT_EQ(r.flagged, 0);
+}
+
+// The reference path on the same scenario (it is a different trajectory after a few hundred
+// steps: chaos amplifies the float/double rounding difference, so it is a second sample).
+TEST(Stability, PhcGainsMillionEnvStepsDouble) {
+  const StabilityReport r = run_stability<double>(humanoid(), StepConfig{});
+  print_report("double, gain scale 1", r);
+  EXPECT_EQ(r.non_finite, 0);
+  EXPECT_EQ(r.flagged, 0);
+}
+
+// "Gains four times stiffer". StepConfig::gain_scale multiplies kp and kd together: the PD time
+// constant kd/kp is unchanged, the natural frequency doubles and the damping ratio
+// kd / (2 sqrt(kp I)) doubles too. That is the issue's reading ("gains", plural) and the one
+// `mpyr sim --gain-scale 4` and the benchmark use, so it is the test of record. Scaling kp alone
+// is the harder case for the integrator (same frequency doubling, damping ratio halved); it is
+// checked as well, by editing the model's kp before building the simulator.
+TEST(Stability, FourTimesStifferGainsMillionEnvStepsFloat) {
+  StepConfig config;
+  config.gain_scale = 4.0;
+  const StabilityReport r = run_stability<float>(humanoid(), config);
+  print_report("float, gain scale 4 (kp and kd x4)", r);
+  EXPECT_EQ(r.non_finite, 0);
+  EXPECT_EQ(r.flagged, 0);
+}
+
+TEST(Stability, FourTimesStifferKpOnlyMillionEnvStepsFloat) {
+  Model model = humanoid();
+  for (double& kp : model.joint_kp) kp *= 4.0;
+  const StabilityReport r = run_stability<float>(model, StepConfig{});
+  print_report("float, kp x4, kd x1", r);
+  EXPECT_EQ(r.non_finite, 0);
+  EXPECT_EQ(r.flagged, 0);
+}
+
+}  // namespace
+}  // namespace mpyr::engine
