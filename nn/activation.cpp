@@ -10,11 +10,16 @@ namespace mpyr::nn {
 
 std::string_view activation_name(Activation activation) {
   switch (activation) {
-    case Activation::Identity: return "identity";
-    case Activation::ReLU: return "relu";
-    case Activation::SiLU: return "silu";
-    case Activation::ELU: return "elu";
-    case Activation::Tanh: return "tanh";
+    case Activation::Identity:
+      return "identity";
+    case Activation::ReLU:
+      return "relu";
+    case Activation::SiLU:
+      return "silu";
+    case Activation::ELU:
+      return "elu";
+    case Activation::Tanh:
+      return "tanh";
   }
   return "unknown";
 }
@@ -99,7 +104,7 @@ template void activation_forward<float>(Activation, const float*, float*, int64_
 template void activation_forward<double>(Activation, const double*, double*, int64_t);
 template void activation_backward<float>(Activation, const float*, const float*, const float*,
                                          float*, int64_t);
-template void activation_backward<double>(Activation, const double*, const double*,
-                                          const double*, double*, int64_t);
+template void activation_backward<double>(Activation, const double*, const double*, const double*,
+                                          double*, int64_t);
 
 }  // namespace mpyr::nn

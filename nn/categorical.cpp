@@ -31,7 +31,8 @@ void categorical_log_softmax(const T* logits, int batch, int classes, T* log_pro
   for (int row = 0; row < batch; ++row) {
     const T* in = logits + static_cast<int64_t>(row) * classes;
     const T normaliser = log_sum_exp(in, classes);
-    for (int k = 0; k < classes; ++k) log_probs[static_cast<int64_t>(row) * classes + k] = in[k] - normaliser;
+    for (int k = 0; k < classes; ++k)
+      log_probs[static_cast<int64_t>(row) * classes + k] = in[k] - normaliser;
   }
 }
 
@@ -74,7 +75,8 @@ void categorical_log_prob_backward(const T* logits, int batch, int classes, cons
     const T normaliser = log_sum_exp(in, classes);
     // d log p_a / d logit_k = [k == a] - p_k.
     for (int k = 0; k < classes; ++k)
-      out[k] += d_log_prob[row] * ((k == actions[row] ? T(1) : T(0)) - std::exp(in[k] - normaliser));
+      out[k] +=
+          d_log_prob[row] * ((k == actions[row] ? T(1) : T(0)) - std::exp(in[k] - normaliser));
   }
 }
 
@@ -112,13 +114,12 @@ void categorical_entropy_backward(const T* logits, int batch, int classes, const
   }
 }
 
-#define MPYR_NN_CATEGORICAL_INSTANTIATE(T)                                                  \
-  template void categorical_log_softmax<T>(const T*, int, int, T*);                        \
-  template void categorical_sample<T>(const T*, int, int, Random&, int*);                  \
-  template void categorical_log_prob<T>(const T*, int, int, const int*, T*);               \
-  template void categorical_log_prob_backward<T>(const T*, int, int, const int*, const T*, \
-                                                 T*);                                      \
-  template void categorical_entropy<T>(const T*, int, int, T*);                            \
+#define MPYR_NN_CATEGORICAL_INSTANTIATE(T)                                                      \
+  template void categorical_log_softmax<T>(const T*, int, int, T*);                             \
+  template void categorical_sample<T>(const T*, int, int, Random&, int*);                       \
+  template void categorical_log_prob<T>(const T*, int, int, const int*, T*);                    \
+  template void categorical_log_prob_backward<T>(const T*, int, int, const int*, const T*, T*); \
+  template void categorical_entropy<T>(const T*, int, int, T*);                                 \
   template void categorical_entropy_backward<T>(const T*, int, int, const T*, T*);
 MPYR_NN_CATEGORICAL_INSTANTIATE(float)
 MPYR_NN_CATEGORICAL_INSTANTIATE(double)

@@ -15,8 +15,7 @@ void categorical_log_softmax(const T* logits, int batch, int classes, T* log_pro
 template <class T>
 void categorical_sample(const T* logits, int batch, int classes, Random& random, int* actions);
 template <class T>
-void categorical_log_prob(const T* logits, int batch, int classes, const int* actions,
-                          T* log_prob);
+void categorical_log_prob(const T* logits, int batch, int classes, const int* actions, T* log_prob);
 template <class T>
 void categorical_log_prob_backward(const T* logits, int batch, int classes, const int* actions,
                                    const T* d_log_prob, T* d_logits);

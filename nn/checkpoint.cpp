@@ -71,8 +71,7 @@ class Reader {
     if (size > end_ - position_) {
       std::ostringstream message;
       message << "checkpoint " << file_ << ": truncated in " << context << " (needs " << size
-              << " bytes at offset " << position_ << ", file has " << end_ - position_
-              << " left)";
+              << " bytes at offset " << position_ << ", file has " << end_ - position_ << " left)";
       throw CheckpointError(message.str());
     }
     std::memcpy(out, data_.data() + position_, size);
@@ -104,7 +103,8 @@ void Checkpoint::put_bytes(const std::string& name, DType dtype, const std::vect
     throw std::invalid_argument("Checkpoint::put: tensor '" + name + "' has rank " +
                                 std::to_string(shape.size()) + ", at most 8 is supported");
   for (int64_t dim : shape)
-    if (dim < 0) throw std::invalid_argument("Checkpoint::put: tensor '" + name + "' has a negative dim");
+    if (dim < 0)
+      throw std::invalid_argument("Checkpoint::put: tensor '" + name + "' has a negative dim");
   if (static_cast<size_t>(element_count(shape)) * dtype_size(dtype) != bytes)
     throw std::invalid_argument("Checkpoint::put: tensor '" + name + "' has shape " +
                                 shape_string(shape) + " but " +
@@ -141,9 +141,10 @@ const CheckpointTensor& Checkpoint::at(const std::string& name) const {
   for (const CheckpointTensor& tensor : tensors_)
     if (tensor.name == name) return tensor;
   std::string names;
-  for (const CheckpointTensor& tensor : tensors_) names += (names.empty() ? "" : ", ") + tensor.name;
-  throw CheckpointError("checkpoint " + source_ + ": no tensor '" + name + "' (it has: " +
-                        (names.empty() ? "none" : names) + ")");
+  for (const CheckpointTensor& tensor : tensors_)
+    names += (names.empty() ? "" : ", ") + tensor.name;
+  throw CheckpointError("checkpoint " + source_ + ": no tensor '" + name +
+                        "' (it has: " + (names.empty() ? "none" : names) + ")");
 }
 
 template <class T>
@@ -249,8 +250,8 @@ Checkpoint Checkpoint::load(const std::filesystem::path& path) {
   checkpoint.source_ = file;
   std::string previous = "the header";
   for (uint32_t index = 0; index < count; ++index) {
-    const std::string entry = "the entry of tensor #" + std::to_string(index) + " (after " +
-                              previous + ")";
+    const std::string entry =
+        "the entry of tensor #" + std::to_string(index) + " (after " + previous + ")";
     const uint32_t name_length = reader.value<uint32_t>(entry);
     if (name_length == 0 || name_length > kMaxNameLength)
       throw CheckpointError("checkpoint " + file + ": corrupt " + entry + ": name length " +

@@ -34,7 +34,8 @@ class Checkpoint {
 
   // Adds or replaces a tensor; data.size() must equal the product of shape.
   void put(const std::string& name, const std::vector<int64_t>& shape, std::span<const float> data);
-  void put(const std::string& name, const std::vector<int64_t>& shape, std::span<const double> data);
+  void put(const std::string& name, const std::vector<int64_t>& shape,
+           std::span<const double> data);
 
   bool contains(const std::string& name) const;
   const CheckpointTensor& at(const std::string& name) const;

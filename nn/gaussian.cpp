@@ -44,7 +44,8 @@ void gaussian_sample_backward(const DiagGaussian<T>& g, const T* noise, const T*
     const int64_t base = static_cast<int64_t>(row) * g.dim;
     for (int d = 0; d < g.dim; ++d) {
       if (grad.d_mean != nullptr) grad.d_mean[base + d] += d_sample[base + d];
-      add_log_std_grad(g, grad, row, d, d_sample[base + d] * std::exp(log_std[d]) * noise[base + d]);
+      add_log_std_grad(g, grad, row, d,
+                       d_sample[base + d] * std::exp(log_std[d]) * noise[base + d]);
     }
   }
 }
@@ -136,21 +137,20 @@ void gaussian_kl_backward(const DiagGaussian<T>& q, const DiagGaussian<T>& p, co
   }
 }
 
-#define MPYR_NN_GAUSSIAN_INSTANTIATE(T)                                                          \
-  template void fill_standard_normal<T>(T*, int64_t, Random&);                                  \
-  template void gaussian_sample<T>(const DiagGaussian<T>&, const T*, T*);                       \
-  template void gaussian_sample_backward<T>(const DiagGaussian<T>&, const T*, const T*,         \
-                                            const DiagGaussianGrad<T>&);                        \
-  template void gaussian_log_prob<T>(const DiagGaussian<T>&, const T*, T*);                     \
-  template void gaussian_log_prob_backward<T>(const DiagGaussian<T>&, const T*, const T*,       \
-                                              const DiagGaussianGrad<T>&, T*);                  \
-  template void gaussian_entropy<T>(const DiagGaussian<T>&, T*);                                \
-  template void gaussian_entropy_backward<T>(const DiagGaussian<T>&, const T*,                  \
-                                             const DiagGaussianGrad<T>&);                       \
-  template void gaussian_kl<T>(const DiagGaussian<T>&, const DiagGaussian<T>&, T*);             \
-  template void gaussian_kl_backward<T>(const DiagGaussian<T>&, const DiagGaussian<T>&,         \
-                                        const T*, const DiagGaussianGrad<T>&,                   \
-                                        const DiagGaussianGrad<T>&);
+#define MPYR_NN_GAUSSIAN_INSTANTIATE(T)                                                           \
+  template void fill_standard_normal<T>(T*, int64_t, Random&);                                    \
+  template void gaussian_sample<T>(const DiagGaussian<T>&, const T*, T*);                         \
+  template void gaussian_sample_backward<T>(const DiagGaussian<T>&, const T*, const T*,           \
+                                            const DiagGaussianGrad<T>&);                          \
+  template void gaussian_log_prob<T>(const DiagGaussian<T>&, const T*, T*);                       \
+  template void gaussian_log_prob_backward<T>(const DiagGaussian<T>&, const T*, const T*,         \
+                                              const DiagGaussianGrad<T>&, T*);                    \
+  template void gaussian_entropy<T>(const DiagGaussian<T>&, T*);                                  \
+  template void gaussian_entropy_backward<T>(const DiagGaussian<T>&, const T*,                    \
+                                             const DiagGaussianGrad<T>&);                         \
+  template void gaussian_kl<T>(const DiagGaussian<T>&, const DiagGaussian<T>&, T*);               \
+  template void gaussian_kl_backward<T>(const DiagGaussian<T>&, const DiagGaussian<T>&, const T*, \
+                                        const DiagGaussianGrad<T>&, const DiagGaussianGrad<T>&);
 MPYR_NN_GAUSSIAN_INSTANTIATE(float)
 MPYR_NN_GAUSSIAN_INSTANTIATE(double)
 #undef MPYR_NN_GAUSSIAN_INSTANTIATE

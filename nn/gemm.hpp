@@ -13,8 +13,8 @@ enum class Trans : bool { No = false, Yes = true };
 // op(A) is m x k, op(B) is k x n, C is m x n; lda/ldb/ldc are row strides of the stored arrays.
 void gemm(Trans trans_a, Trans trans_b, int m, int n, int k, float alpha, const float* a, int lda,
           const float* b, int ldb, float beta, float* c, int ldc);
-void gemm(Trans trans_a, Trans trans_b, int m, int n, int k, double alpha, const double* a,
-          int lda, const double* b, int ldb, double beta, double* c, int ldc);
+void gemm(Trans trans_a, Trans trans_b, int m, int n, int k, double alpha, const double* a, int lda,
+          const double* b, int ldb, double beta, double* c, int ldc);
 
 using SgemmFn = void (*)(Trans, Trans, int, int, int, float, const float*, int, const float*, int,
                          float, float*, int);

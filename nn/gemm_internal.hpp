@@ -13,8 +13,8 @@ void eigen_dgemm(Trans, Trans, int, int, int, double, const double*, int, const 
 void eigen_set_threads(int threads);
 
 #ifdef MPYR_NN_HAVE_OPENBLAS
-void openblas_sgemm(Trans, Trans, int, int, int, float, const float*, int, const float*, int,
-                    float, float*, int);
+void openblas_sgemm(Trans, Trans, int, int, int, float, const float*, int, const float*, int, float,
+                    float*, int);
 void openblas_set_threads(int threads);
 #endif
 #ifdef MPYR_NN_HAVE_BLIS

@@ -12,14 +12,15 @@ LevelPass::LevelPass(std::vector<LevelDecoder> decoders, int proprio_dim)
   for (size_t level = 0; level < decoders_.size(); ++level) {
     const LevelDecoder& decoder = decoders_[level];
     if (decoder.network == nullptr)
-      throw std::invalid_argument("LevelPass: decoder " + std::to_string(level) + " has no network");
+      throw std::invalid_argument("LevelPass: decoder " + std::to_string(level) +
+                                  " has no network");
     if (decoder.network->input_size() != input_width(static_cast<int>(level)))
-      throw std::invalid_argument(
-          "LevelPass: decoder " + std::to_string(level) + " takes " +
-          std::to_string(decoder.network->input_size()) + " inputs, but latent " +
-          std::to_string(decoder.latent_dim) + " + proprio " + std::to_string(proprio_dim) +
-          " + phases " + std::to_string(decoder.phases) + " = " +
-          std::to_string(input_width(static_cast<int>(level))));
+      throw std::invalid_argument("LevelPass: decoder " + std::to_string(level) + " takes " +
+                                  std::to_string(decoder.network->input_size()) +
+                                  " inputs, but latent " + std::to_string(decoder.latent_dim) +
+                                  " + proprio " + std::to_string(proprio_dim) + " + phases " +
+                                  std::to_string(decoder.phases) + " = " +
+                                  std::to_string(input_width(static_cast<int>(level))));
     if (decoder.proprio_normalizer != nullptr && decoder.proprio_normalizer->dim() != proprio_dim)
       throw std::invalid_argument("LevelPass: decoder " + std::to_string(level) +
                                   "'s normaliser has dim " +

@@ -26,11 +26,12 @@ struct LevelDecoder {
 // What one level does this step. Arrays are indexed by environment ([num_envs, width]); only
 // the rows listed in `envs` are read or written.
 struct LevelRequest {
-  std::span<const int> envs;        // environments whose decoder runs now, in any order, no repeats
-  const float* latent = nullptr;    // [num_envs, latent_dim]: usually the level above's `output`
-  const int* phase = nullptr;       // [num_envs] child index in [0, phases); unused when phases = 0
-  const float* residual = nullptr;  // [num_envs, output width], added to the decoded rows; may be null
-  float* output = nullptr;          // [num_envs, output width]
+  std::span<const int> envs;      // environments whose decoder runs now, in any order, no repeats
+  const float* latent = nullptr;  // [num_envs, latent_dim]: usually the level above's `output`
+  const int* phase = nullptr;     // [num_envs] child index in [0, phases); unused when phases = 0
+  const float* residual =
+      nullptr;              // [num_envs, output width], added to the decoded rows; may be null
+  float* output = nullptr;  // [num_envs, output width]
 };
 
 class LevelPass {

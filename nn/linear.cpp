@@ -2,7 +2,6 @@
 // Row loops split over OpenMP threads; the backward pass splits over column blocks instead.
 #include "nn/linear.hpp"
 
-
 #include <omp.h>
 
 #include <algorithm>
@@ -43,8 +42,8 @@ void linear_backward(const T* x, const T* weight, const T* pre, const T* post, i
     T sums[kBlock] = {};
     for (int row = 0; row < batch; ++row) {
       const int64_t offset = static_cast<int64_t>(row) * out + col_begin;
-      activation_backward(activation, pre + offset, post + offset, d_post + offset,
-                          d_post + offset, width);
+      activation_backward(activation, pre + offset, post + offset, d_post + offset, d_post + offset,
+                          width);
       const T* d_pre = d_post + offset;
       for (int c = 0; c < width; ++c) sums[c] += d_pre[c];
     }
@@ -63,8 +62,8 @@ template void linear_forward<double>(const double*, const double*, const double*
                                      Activation, double*, double*);
 template void linear_backward<float>(const float*, const float*, const float*, const float*, int,
                                      int, int, Activation, float*, float*, float*, float*, bool);
-template void linear_backward<double>(const double*, const double*, const double*,
-                                      const double*, int, int, int, Activation, double*, double*,
-                                      double*, double*, bool);
+template void linear_backward<double>(const double*, const double*, const double*, const double*,
+                                      int, int, int, Activation, double*, double*, double*, double*,
+                                      bool);
 
 }  // namespace mpyr::nn

@@ -111,10 +111,10 @@ void Mlp<T>::backward(const T* d_output, T* d_input, bool accumulate) {
   for (int layer = num_layers() - 1; layer >= 0; --layer) {
     const size_t l = static_cast<size_t>(layer);
     const Activation activation = layer_activation(layer);
-    const T* x = layer == 0 ? input_
-                            : (layer_activation(layer - 1) == Activation::Identity
-                                   ? pre_[l - 1].data()
-                                   : post_[l - 1].data());
+    const T* x = layer == 0
+                     ? input_
+                     : (layer_activation(layer - 1) == Activation::Identity ? pre_[l - 1].data()
+                                                                            : post_[l - 1].data());
     const T* pre = pre_[l].data();
     const T* post = activation == Activation::Identity ? pre : post_[l].data();
     T* d_x = layer == 0 ? d_input : d_other;
@@ -142,7 +142,7 @@ double Mlp<T>::backward_flops(int batch, bool input_gradient) const {
   double flops = 0.0;
   for (int layer = 0; layer < num_layers(); ++layer) {
     const double layer_flops = 2.0 * batch * layer_in(layer) * layer_out(layer);
-    flops += layer_flops;  // dW
+    flops += layer_flops;                                   // dW
     if (layer > 0 || input_gradient) flops += layer_flops;  // dx
   }
   return flops;

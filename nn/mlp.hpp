@@ -61,7 +61,9 @@ class Mlp {
   const T* bias(int layer) const {
     return parameters_.data() + bias_offset_[static_cast<size_t>(layer)];
   }
-  T* weight_grad(int layer) { return gradients_.data() + weight_offset_[static_cast<size_t>(layer)]; }
+  T* weight_grad(int layer) {
+    return gradients_.data() + weight_offset_[static_cast<size_t>(layer)];
+  }
   T* bias_grad(int layer) { return gradients_.data() + bias_offset_[static_cast<size_t>(layer)]; }
 
   // Multiply-add FLOPs (2 per MAC) of the GEMMs of one forward, and of one backward.

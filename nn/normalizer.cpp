@@ -27,11 +27,13 @@ void RunningNormalizer::update(const float* rows, int batch) {
   std::fill(batch_mean_.begin(), batch_mean_.end(), 0.0);
   std::fill(batch_m2_.begin(), batch_m2_.end(), 0.0);
   for (int r = 0; r < batch; ++r)
-    for (int d = 0; d < dim_; ++d) batch_mean_[static_cast<size_t>(d)] += rows[static_cast<int64_t>(r) * dim_ + d];
+    for (int d = 0; d < dim_; ++d)
+      batch_mean_[static_cast<size_t>(d)] += rows[static_cast<int64_t>(r) * dim_ + d];
   for (double& m : batch_mean_) m /= batch;
   for (int r = 0; r < batch; ++r) {
     for (int d = 0; d < dim_; ++d) {
-      const double deviation = rows[static_cast<int64_t>(r) * dim_ + d] - batch_mean_[static_cast<size_t>(d)];
+      const double deviation =
+          rows[static_cast<int64_t>(r) * dim_ + d] - batch_mean_[static_cast<size_t>(d)];
       batch_m2_[static_cast<size_t>(d)] += deviation * deviation;
     }
   }

@@ -12,12 +12,17 @@ namespace mpyr::nn {
 
 double Schedule::value(int64_t step) const {
   const double progress =
-      steps <= 0 ? 1.0 : std::clamp(static_cast<double>(step) / static_cast<double>(steps), 0.0, 1.0);
+      steps <= 0 ? 1.0
+                 : std::clamp(static_cast<double>(step) / static_cast<double>(steps), 0.0, 1.0);
   switch (kind) {
-    case Kind::Constant: return start;
-    case Kind::Linear: return start + (end - start) * progress;
-    case Kind::Exponential: return start * std::pow(end / start, progress);
-    case Kind::Cosine: return end + (start - end) * 0.5 * (1.0 + std::cos(std::numbers::pi * progress));
+    case Kind::Constant:
+      return start;
+    case Kind::Linear:
+      return start + (end - start) * progress;
+    case Kind::Exponential:
+      return start * std::pow(end / start, progress);
+    case Kind::Cosine:
+      return end + (start - end) * 0.5 * (1.0 + std::cos(std::numbers::pi * progress));
   }
   return start;
 }
@@ -77,10 +82,18 @@ std::string to_string(const Schedule& schedule) {
   std::ostringstream out;
   out.precision(17);
   switch (schedule.kind) {
-    case Schedule::Kind::Constant: out << schedule.start; return out.str();
-    case Schedule::Kind::Linear: out << "linear:"; break;
-    case Schedule::Kind::Exponential: out << "exp:"; break;
-    case Schedule::Kind::Cosine: out << "cosine:"; break;
+    case Schedule::Kind::Constant:
+      out << schedule.start;
+      return out.str();
+    case Schedule::Kind::Linear:
+      out << "linear:";
+      break;
+    case Schedule::Kind::Exponential:
+      out << "exp:";
+      break;
+    case Schedule::Kind::Cosine:
+      out << "cosine:";
+      break;
   }
   out << schedule.start << ":" << schedule.end << ":" << schedule.steps;
   return out.str();

@@ -57,7 +57,8 @@ class Tensor {
   void resize(int64_t rows, int64_t cols) {
     rows_ = rows;
     cols_ = cols;
-    if (static_cast<size_t>(rows * cols) > values_.size()) values_.resize(static_cast<size_t>(rows * cols));
+    if (static_cast<size_t>(rows * cols) > values_.size())
+      values_.resize(static_cast<size_t>(rows * cols));
   }
   void fill(T value) {
     for (int64_t i = 0; i < size(); ++i) values_[static_cast<size_t>(i)] = value;

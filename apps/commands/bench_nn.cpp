@@ -197,18 +197,22 @@ struct Workbench {
     for (int l = 0; l < layers; ++l) {
       const int in = static_cast<int>(weights[static_cast<size_t>(l)].rows());
       const int out = static_cast<int>(weights[static_cast<size_t>(l)].cols());
-      mpyr::nn::gemm(Trans::No, Trans::No, batch, out, in, 1.0f, activations[static_cast<size_t>(l)].data(), in,
-                     weights[static_cast<size_t>(l)].data(), out, 0.0f, activations[static_cast<size_t>(l) + 1].data(), out);
+      mpyr::nn::gemm(Trans::No, Trans::No, batch, out, in, 1.0f,
+                     activations[static_cast<size_t>(l)].data(), in,
+                     weights[static_cast<size_t>(l)].data(), out, 0.0f,
+                     activations[static_cast<size_t>(l) + 1].data(), out);
     }
     if (!backward) return;
     for (int l = layers - 1; l >= 0; --l) {
       const int in = static_cast<int>(weights[static_cast<size_t>(l)].rows());
       const int out = static_cast<int>(weights[static_cast<size_t>(l)].cols());
-      mpyr::nn::gemm(Trans::Yes, Trans::No, in, out, batch, 1.0f, activations[static_cast<size_t>(l)].data(), in,
-                     activations[static_cast<size_t>(l) + 1].data(), out, 0.0f, scratch.data(), out);
+      mpyr::nn::gemm(
+          Trans::Yes, Trans::No, in, out, batch, 1.0f, activations[static_cast<size_t>(l)].data(),
+          in, activations[static_cast<size_t>(l) + 1].data(), out, 0.0f, scratch.data(), out);
       if (l > 0)
         mpyr::nn::gemm(Trans::No, Trans::Yes, batch, in, out, 1.0f,
-                       activations[static_cast<size_t>(l) + 1].data(), out, weights[static_cast<size_t>(l)].data(), out, 0.0f,
+                       activations[static_cast<size_t>(l) + 1].data(), out,
+                       weights[static_cast<size_t>(l)].data(), out, 0.0f,
                        activations[static_cast<size_t>(l)].data(), in);
     }
   }
@@ -232,7 +236,8 @@ int run_bench_nn(mpyr::cli::Args& args) {
   const std::vector<int> batches =
       split_ints("batches", args.get_string("batches", "512,1024,4096"), 1, 1 << 20);
   const std::vector<std::string> nets = split(args.get_string("nets", "actor,decoder,compact"));
-  const std::string modes = args.get_choice("modes", "both", {"forward", "forward_backward", "both"});
+  const std::string modes =
+      args.get_choice("modes", "both", {"forward", "forward_backward", "both"});
   const int rounds = static_cast<int>(args.get_int("rounds", 3, 1, 100));
   const double min_seconds = args.get_double("min-time", 0.2, 0.0, 60.0);
   const bool use_torch = !args.flag("no-torch");
@@ -256,8 +261,9 @@ int run_bench_nn(mpyr::cli::Args& args) {
     networks.push_back(&*found);
   }
   if (use_torch && script.empty())
-    throw std::runtime_error("cannot find bench/nn/torch_peer.py above the executable; pass "
-                             "--torch-script PATH or --no-torch");
+    throw std::runtime_error(
+        "cannot find bench/nn/torch_peer.py above the executable; pass "
+        "--torch-script PATH or --no-torch");
   std::unique_ptr<TorchPeer> peer;
   if (use_torch) peer = std::make_unique<TorchPeer>(python, script);
 
@@ -269,7 +275,8 @@ int run_bench_nn(mpyr::cli::Args& args) {
       for (int batch : batches) {
         Workbench bench(*network, batch);
         for (bool backward : {false, true}) {
-          if ((modes == "forward" && backward) || (modes == "forward_backward" && !backward)) continue;
+          if ((modes == "forward" && backward) || (modes == "forward_backward" && !backward))
+            continue;
           Case c;
           c.network = network;
           c.backward = backward;
@@ -286,7 +293,8 @@ int run_bench_nn(mpyr::cli::Args& args) {
           const int iterations = std::max(2, static_cast<int>(min_seconds / once));
           for (int round = 0; round < rounds; ++round) {
             mpyr::nn::set_gemm_backend(chosen_backend);
-            c.ours_ms = std::min(c.ours_ms, time_ms([&] { bench.ours(batch, backward); }, iterations));
+            c.ours_ms =
+                std::min(c.ours_ms, time_ms([&] { bench.ours(batch, backward); }, iterations));
             if (peer) {
               std::ostringstream request;
               request << "{\"sizes\": [";
@@ -317,10 +325,12 @@ int run_bench_nn(mpyr::cli::Args& args) {
           }
           mpyr::nn::set_gemm_backend(chosen_backend);
           if (!json) {
-            std::printf("%-34s ours %9.2f ms %6.1f GF/s | gemm peak %6.1f GF/s (%s) | torch %9.2f ms | torch/ours %.2f\n",
-                        case_name(c).c_str(), c.ours_ms, c.flops / c.ours_ms * 1e-6,
-                        c.flops / c.peak_ms * 1e-6, c.peak_backend.c_str(), c.torch_ms,
-                        c.torch_ms / c.ours_ms);
+            std::printf(
+                "%-34s ours %9.2f ms %6.1f GF/s | gemm peak %6.1f GF/s (%s) | torch %9.2f ms | "
+                "torch/ours %.2f\n",
+                case_name(c).c_str(), c.ours_ms, c.flops / c.ours_ms * 1e-6,
+                c.flops / c.peak_ms * 1e-6, c.peak_backend.c_str(), c.torch_ms,
+                c.torch_ms / c.ours_ms);
             std::fflush(stdout);
           }
           cases.push_back(c);

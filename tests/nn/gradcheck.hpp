@@ -2,12 +2,12 @@
 // backward pass is checked against.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
 #include <string>
-
-#include <gtest/gtest.h>
 
 namespace mpyr::nn::test {
 

@@ -178,8 +178,8 @@ TEST_F(CheckpointTest, MlpAdamAndNormalizerRoundTrip) {
     EXPECT_TRUE(std::equal(mlp.weight(layer),
                            mlp.weight(layer) + mlp.layer_in(layer) * mlp.layer_out(layer),
                            restored.weight(layer)));
-    EXPECT_TRUE(std::equal(mlp.bias(layer), mlp.bias(layer) + mlp.layer_out(layer),
-                           restored.bias(layer)));
+    EXPECT_TRUE(
+        std::equal(mlp.bias(layer), mlp.bias(layer) + mlp.layer_out(layer), restored.bias(layer)));
   }
   Adam<float> restored_adam(static_cast<int64_t>(mlp.parameters().size()));
   load_adam(loaded, "decoder.adam", restored_adam);

@@ -40,8 +40,9 @@ TEST(Gaussian, LogProbAndEntropyMatchClosedForm) {
   const double density = std::exp(-0.5 * 0.25) / (2.0 * std::sqrt(2 * std::numbers::pi)) *
                          std::exp(-0.5 * 0.25) / (0.5 * std::sqrt(2 * std::numbers::pi));
   EXPECT_NEAR(log_prob, std::log(density), 1e-12);
-  EXPECT_NEAR(entropy, 0.5 * std::log(2 * std::numbers::pi * std::numbers::e * 4.0) +
-                           0.5 * std::log(2 * std::numbers::pi * std::numbers::e * 0.25),
+  EXPECT_NEAR(entropy,
+              0.5 * std::log(2 * std::numbers::pi * std::numbers::e * 4.0) +
+                  0.5 * std::log(2 * std::numbers::pi * std::numbers::e * 0.25),
               1e-12);
 }
 
@@ -61,9 +62,10 @@ TEST(Gaussian, LogProbGradientsSharedAndPerRowLogStd) {
     gaussian_log_prob_backward(
         DiagGaussian<double>{mean.data(), log_std.data(), shared, kBatch, kDim}, x.data(),
         weights.data(), DiagGaussianGrad<double>{d_mean.data(), d_log_std.data()}, d_x.data());
-    test::expect_gradient(mean.data(), d_mean.data(), static_cast<int>(mean.size()), loss, "d_mean");
-    test::expect_gradient(log_std.data(), d_log_std.data(), static_cast<int>(log_std.size()),
-                          loss, shared ? "d_log_std shared" : "d_log_std per row");
+    test::expect_gradient(mean.data(), d_mean.data(), static_cast<int>(mean.size()), loss,
+                          "d_mean");
+    test::expect_gradient(log_std.data(), d_log_std.data(), static_cast<int>(log_std.size()), loss,
+                          shared ? "d_log_std shared" : "d_log_std per row");
     test::expect_gradient(x.data(), d_x.data(), static_cast<int>(x.size()), loss, "d_x");
   }
 }
@@ -107,7 +109,7 @@ TEST(Gaussian, ReparameterisedSampleGradientAndMoments) {
   // Moments of many draws: mean 0.3, std 2.
   const int draws = 200000;
   std::vector<double> many_mean(draws, 0.3), one_log_std = {std::log(2.0)}, many_noise(draws),
-      samples(draws);
+                                             samples(draws);
   fill_standard_normal(many_noise.data(), draws, random);
   gaussian_sample(DiagGaussian<double>{many_mean.data(), one_log_std.data(), true, draws, 1},
                   many_noise.data(), samples.data());
@@ -144,8 +146,10 @@ TEST(GaussianKl, ZeroForIdenticalAndMatchesMonteCarlo) {
 }
 
 TEST(GaussianKl, GradientsMatchFiniteDifferences) {
-  std::vector<double> mean_q = random_vector(kBatch * kDim, 13), log_std_q = random_vector(kBatch * kDim, 14);
-  std::vector<double> mean_p = random_vector(kBatch * kDim, 15), log_std_p = random_vector(kBatch * kDim, 16);
+  std::vector<double> mean_q = random_vector(kBatch * kDim, 13),
+                      log_std_q = random_vector(kBatch * kDim, 14);
+  std::vector<double> mean_p = random_vector(kBatch * kDim, 15),
+                      log_std_p = random_vector(kBatch * kDim, 16);
   const std::vector<double> weights = random_vector(kBatch, 17);
   auto loss = [&] {
     std::vector<double> out(kBatch);
@@ -194,7 +198,8 @@ TEST(Categorical, LogProbAndEntropyGradients) {
     return sum(out, weights);
   };
   std::vector<double> d_lp(logits.size()), d_h(logits.size());
-  categorical_log_prob_backward(logits.data(), kBatch, 3, actions.data(), weights.data(), d_lp.data());
+  categorical_log_prob_backward(logits.data(), kBatch, 3, actions.data(), weights.data(),
+                                d_lp.data());
   categorical_entropy_backward(logits.data(), kBatch, 3, weights.data(), d_h.data());
   test::expect_gradient(logits.data(), d_lp.data(), kBatch * 3, log_prob_loss, "log_prob d_logits");
   test::expect_gradient(logits.data(), d_h.data(), kBatch * 3, entropy_loss, "entropy d_logits");

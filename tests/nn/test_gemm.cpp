@@ -51,8 +51,10 @@ void check_backend(const GemmBackend& backend, const Case& c) {
 
 TEST(Gemm, EveryBackendMatchesNaiveProduct) {
   const std::vector<Case> cases = {
-      {Trans::No, Trans::No, 17, 33, 29, 1.0f, 0.0f},  {Trans::No, Trans::Yes, 31, 7, 64, 0.5f, 1.0f},
-      {Trans::Yes, Trans::No, 9, 40, 13, 1.0f, 1.0f},  {Trans::Yes, Trans::Yes, 24, 19, 35, 2.0f, 0.5f},
+      {Trans::No, Trans::No, 17, 33, 29, 1.0f, 0.0f},
+      {Trans::No, Trans::Yes, 31, 7, 64, 0.5f, 1.0f},
+      {Trans::Yes, Trans::No, 9, 40, 13, 1.0f, 1.0f},
+      {Trans::Yes, Trans::Yes, 24, 19, 35, 2.0f, 0.5f},
       {Trans::No, Trans::No, 1, 69, 390, 1.0f, 0.0f},
   };
   ASSERT_FALSE(gemm_backends().empty());

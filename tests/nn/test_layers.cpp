@@ -19,11 +19,16 @@ const Activation kAll[] = {Activation::Identity, Activation::ReLU, Activation::S
 
 double closed_form(Activation activation, double x) {
   switch (activation) {
-    case Activation::Identity: return x;
-    case Activation::ReLU: return x > 0 ? x : 0;
-    case Activation::SiLU: return x / (1 + std::exp(-x));
-    case Activation::ELU: return x > 0 ? x : std::exp(x) - 1;
-    case Activation::Tanh: return std::tanh(x);
+    case Activation::Identity:
+      return x;
+    case Activation::ReLU:
+      return x > 0 ? x : 0;
+    case Activation::SiLU:
+      return x / (1 + std::exp(-x));
+    case Activation::ELU:
+      return x > 0 ? x : std::exp(x) - 1;
+    case Activation::Tanh:
+      return std::tanh(x);
   }
   return 0;
 }
@@ -31,8 +36,9 @@ double closed_form(Activation activation, double x) {
 TEST(FastMath, ExpMatchesLibmAcrossRange) {
   for (double x = -87.0; x < 88.0; x += 0.0137) {
     const double expected = std::exp(x);
-    EXPECT_NEAR(exp_fast(static_cast<float>(x)) / std::exp(static_cast<double>(static_cast<float>(x))),
-                1.0, 1e-6)
+    EXPECT_NEAR(
+        exp_fast(static_cast<float>(x)) / std::exp(static_cast<double>(static_cast<float>(x))), 1.0,
+        1e-6)
         << "x=" << x << " expected " << expected;
   }
   EXPECT_EQ(exp_fast(-1000.0f) < 1e-37f, true);
@@ -54,7 +60,8 @@ TEST(Activation, ValuesMatchClosedFormInFloatAndDouble) {
       EXPECT_NEAR(post_d[static_cast<size_t>(i)], expected, 1e-14)
           << activation_name(activation) << " double x=" << pre_d[static_cast<size_t>(i)];
       EXPECT_NEAR(post_f[static_cast<size_t>(i)],
-                  closed_form(activation, pre_f[static_cast<size_t>(i)]), 2e-6 * (1 + std::abs(expected)))
+                  closed_form(activation, pre_f[static_cast<size_t>(i)]),
+                  2e-6 * (1 + std::abs(expected)))
           << activation_name(activation) << " float x=" << pre_f[static_cast<size_t>(i)];
     }
   }
@@ -79,7 +86,8 @@ TEST(Activation, BackwardMatchesFiniteDifferences) {
       std::vector<double> out(pre.size());
       activation_forward(activation, pre.data(), out.data(), n);
       double sum = 0;
-      for (int i = 0; i < n; ++i) sum += weights[static_cast<size_t>(i)] * out[static_cast<size_t>(i)];
+      for (int i = 0; i < n; ++i)
+        sum += weights[static_cast<size_t>(i)] * out[static_cast<size_t>(i)];
       return sum;
     };
     test::expect_gradient(pre.data(), d_pre.data(), n, loss,
@@ -115,7 +123,8 @@ TEST(Linear, BackwardMatchesFiniteDifferences) {
                    post.data());
     // Hand-checkable forward: row 0, column 0 of x W + b.
     double expected = b[0];
-    for (int p = 0; p < in; ++p) expected += x[static_cast<size_t>(p)] * w[static_cast<size_t>(p * out)];
+    for (int p = 0; p < in; ++p)
+      expected += x[static_cast<size_t>(p)] * w[static_cast<size_t>(p * out)];
     EXPECT_NEAR(pre[0], expected, 1e-14);
     std::vector<double> d_post = r, d_w(in * out, 0.0), d_b(out, 0.0), d_x(batch * in);
     linear_backward(x.data(), w.data(), pre.data(), post.data(), batch, in, out, activation,
@@ -135,9 +144,8 @@ TEST(Linear, BackwardAccumulatesParameterGradients) {
                  post.data());
   std::vector<double> d_w(4, 10.0), d_b(2, 1.0);
   std::vector<double> d_post(6, 1.0);
-  linear_backward(x.data(), w.data(), pre.data(), post.data(), batch, in, out,
-                  Activation::Identity, d_post.data(), d_w.data(), d_b.data(),
-                  static_cast<double*>(nullptr));
+  linear_backward(x.data(), w.data(), pre.data(), post.data(), batch, in, out, Activation::Identity,
+                  d_post.data(), d_w.data(), d_b.data(), static_cast<double*>(nullptr));
   // dW = x^T * ones: column sums of x (9, 12) on top of the 10 already there.
   EXPECT_EQ(d_w, (std::vector<double>{19, 19, 22, 22}));
   EXPECT_EQ(d_b, (std::vector<double>{4, 4}));

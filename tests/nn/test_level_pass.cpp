@@ -70,7 +70,8 @@ TEST(LevelPass, MatchesEachEnvironmentRunAlone) {
     const auto row = input_row(&z3[env * kLatent], &proprio[env * kProprio], phase3[env], 2,
                                &pyramid.normalizer);
     const float* out = pyramid.d3.forward(row.data(), 1);
-    for (int c = 0; c < kLatent; ++c) want_z2[env * kLatent + c] = out[c] + residual2[env * kLatent + c];
+    for (int c = 0; c < kLatent; ++c)
+      want_z2[env * kLatent + c] = out[c] + residual2[env * kLatent + c];
   }
   for (int env : at_z2) {
     const auto row = input_row(&want_z2[env * kLatent], &proprio[env * kProprio], phase2[env], 5,

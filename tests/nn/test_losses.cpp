@@ -28,9 +28,9 @@ TEST(Mse, GradientMatchesFiniteDifferences) {
   std::vector<double> prediction = random_vector(12, 1), target = random_vector(12, 2);
   std::vector<double> grad(12, 0.0);
   mse_loss(prediction.data(), target.data(), 12, grad.data(), 0.7);
-  test::expect_gradient(prediction.data(), grad.data(), 12,
-                        [&] { return 0.7 * mse_loss(prediction.data(), target.data(), 12); },
-                        "mse d_prediction");
+  test::expect_gradient(
+      prediction.data(), grad.data(), 12,
+      [&] { return 0.7 * mse_loss(prediction.data(), target.data(), 12); }, "mse d_prediction");
 }
 
 TEST(Ar1Smoothness, ValueByHand) {
@@ -47,9 +47,9 @@ TEST(Ar1Smoothness, GradientMatchesFiniteDifferences) {
   std::vector<double> z = random_vector(steps * rows * dim, 3);
   std::vector<double> grad(z.size(), 0.0);
   ar1_smoothness(z.data(), steps, rows, dim, 0.99, grad.data(), 0.005);
-  test::expect_gradient(z.data(), grad.data(), static_cast<int>(z.size()),
-                        [&] { return 0.005 * ar1_smoothness(z.data(), steps, rows, dim, 0.99); },
-                        "ar1 d_z");
+  test::expect_gradient(
+      z.data(), grad.data(), static_cast<int>(z.size()),
+      [&] { return 0.005 * ar1_smoothness(z.data(), steps, rows, dim, 0.99); }, "ar1 d_z");
 }
 
 }  // namespace

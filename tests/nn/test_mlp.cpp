@@ -21,7 +21,8 @@ std::vector<double> random_vector(size_t size, uint64_t seed) {
 }
 
 TEST(Mlp, GradientsMatchFiniteDifferencesForEveryActivation) {
-  for (Activation hidden : {Activation::SiLU, Activation::ReLU, Activation::ELU, Activation::Tanh}) {
+  for (Activation hidden :
+       {Activation::SiLU, Activation::ReLU, Activation::ELU, Activation::Tanh}) {
     Mlp<double> mlp({{6, 9, 7, 4}, hidden, Activation::Tanh});
     mlp.init(3);
     const int batch = 4;

@@ -28,7 +28,8 @@ void two_pass(const std::vector<float>& v, std::vector<double>& mean, std::vecto
   mean.assign(kDim, 0.0);
   var.assign(kDim, 0.0);
   for (size_t r = 0; r < rows; ++r)
-    for (int d = 0; d < kDim; ++d) mean[static_cast<size_t>(d)] += v[r * kDim + static_cast<size_t>(d)];
+    for (int d = 0; d < kDim; ++d)
+      mean[static_cast<size_t>(d)] += v[r * kDim + static_cast<size_t>(d)];
   for (double& m : mean) m /= static_cast<double>(rows);
   for (size_t r = 0; r < rows; ++r)
     for (int d = 0; d < kDim; ++d) {
@@ -52,8 +53,10 @@ TEST(RunningNormalizer, UpdatesInChunksMatchTwoPass) {
   EXPECT_EQ(normalizer.count(), 1000.0);
   const std::vector<double> got_var = normalizer.variance();
   for (int d = 0; d < kDim; ++d) {
-    EXPECT_NEAR(normalizer.mean()[static_cast<size_t>(d)], mean[static_cast<size_t>(d)], 1e-9 * (1 + std::abs(mean[static_cast<size_t>(d)])));
-    EXPECT_NEAR(got_var[static_cast<size_t>(d)], var[static_cast<size_t>(d)], 1e-9 * var[static_cast<size_t>(d)] + 1e-15);
+    EXPECT_NEAR(normalizer.mean()[static_cast<size_t>(d)], mean[static_cast<size_t>(d)],
+                1e-9 * (1 + std::abs(mean[static_cast<size_t>(d)])));
+    EXPECT_NEAR(got_var[static_cast<size_t>(d)], var[static_cast<size_t>(d)],
+                1e-9 * var[static_cast<size_t>(d)] + 1e-15);
   }
 }
 
@@ -70,8 +73,10 @@ TEST(RunningNormalizer, MergeOfWorkersEqualsOneNormalizerOverAllData) {
   two_pass(all, mean, var);
   const std::vector<double> got_var = worker_a.variance();
   for (int d = 0; d < kDim; ++d) {
-    EXPECT_NEAR(worker_a.mean()[static_cast<size_t>(d)], mean[static_cast<size_t>(d)], 1e-9 * (1 + std::abs(mean[static_cast<size_t>(d)])));
-    EXPECT_NEAR(got_var[static_cast<size_t>(d)], var[static_cast<size_t>(d)], 1e-9 * var[static_cast<size_t>(d)] + 1e-15);
+    EXPECT_NEAR(worker_a.mean()[static_cast<size_t>(d)], mean[static_cast<size_t>(d)],
+                1e-9 * (1 + std::abs(mean[static_cast<size_t>(d)])));
+    EXPECT_NEAR(got_var[static_cast<size_t>(d)], var[static_cast<size_t>(d)],
+                1e-9 * var[static_cast<size_t>(d)] + 1e-15);
   }
   RunningNormalizer other_dim(kDim + 1);
   EXPECT_THROW(worker_a.merge(other_dim), std::invalid_argument);

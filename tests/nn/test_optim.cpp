@@ -41,7 +41,8 @@ TEST(Adam, FloatFollowsDoubleAndRejectsWrongSizes) {
     adam_f.step(pf, gf, 1e-2);
     adam_d.step(pd, gd, 1e-2);
   }
-  for (int i = 0; i < 3; ++i) EXPECT_NEAR(pf[static_cast<size_t>(i)], pd[static_cast<size_t>(i)], 1e-6);
+  for (int i = 0; i < 3; ++i)
+    EXPECT_NEAR(pf[static_cast<size_t>(i)], pd[static_cast<size_t>(i)], 1e-6);
   std::vector<float> wrong(2);
   EXPECT_THROW(adam_f.step(wrong, wrong, 1e-3), std::invalid_argument);
 }
