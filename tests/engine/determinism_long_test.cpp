@@ -8,10 +8,11 @@
 //   small_2 : 32 envs, 2 threads       -> block 1 (envs 16..31) now stepped by thread 1
 //   repeat  : 32 envs, 1 thread again  -> two runs
 //   batch16 : 16 envs, 1 thread        -> batch 16 vs big
-// Float uses the spec's 4096 envs (41M env-steps, about 7 minutes on 2 cores at 50k env-steps/s
-// per thread). Double at 4096 x 10,000 would take over an hour here (about 12k env-steps/s per
-// thread), so its big batch is 512 envs (5.1M env-steps, about 4-7 minutes); that still puts
-// envs 256..511 on the second thread and 496 envs in blocks whose peers differ from the small runs.
+// Float uses the spec's 4096 envs (41M env-steps; measured on the shared 2-core machine: 882 s at
+// 46k env-steps/s with 2 threads, 945 s for the whole case). Double at 4096 x 10,000 would take
+// about an hour here (11k env-steps/s with 2 threads), so its big batch is 512 envs (5.1M
+// env-steps: 469 s, 543 s for the case); that still puts envs 256..511 on the second thread (in
+// double every env is a block of its own, so batch size can only matter through scheduling).
 #include <gtest/gtest.h>
 #include <omp.h>
 

@@ -242,8 +242,12 @@ TEST_F(DamagedTrajectory, WrongMagic) {
 
 TEST_F(DamagedTrajectory, WrongVersion) {
   std::string bytes = good;
-  poke<std::uint32_t>(bytes, kVersionOffset, 2);
-  expect_rejected("version2.traj", with_checksum(bytes, good), "version 2");
+  poke<std::uint32_t>(bytes, kVersionOffset, 7);
+  expect_rejected("version7.traj", with_checksum(bytes, good), "version 7");
+  // A version-2 header on a version-1 body: the version-2 parts after the poses are missing.
+  std::string v2 = good;
+  poke<std::uint32_t>(v2, kVersionOffset, 2);
+  expect_rejected("version2.traj", with_checksum(v2, good), "truncated");
 }
 
 TEST_F(DamagedTrajectory, TruncatedAnywhere) {
