@@ -97,6 +97,10 @@ TEST(Stability, PhcGainsMillionEnvStepsDouble) {
 // `mpyr sim --gain-scale 4` and the benchmark use, so it is the test of record. Scaling kp alone
 // is the harder case for the integrator (same frequency doubling, damping ratio halved); it is
 // checked as well, by editing the model's kp before building the simulator.
+// Measured (docs/physics.md): PHC gains 0 flagged (float and double), gain_scale 4 0 flagged,
+// kp x4 alone 169 of 256 flagged, the first at step 17. The kp-only failure is numerical: it
+// happens without contacts, limits or torque limits, in double too, and goes away at dt 1/480
+// with the same target schedule.
 TEST(Stability, FourTimesStifferGainsMillionEnvStepsFloat) {
   StepConfig config;
   config.gain_scale = 4.0;
