@@ -8,6 +8,7 @@
 #include "apps/cli.hpp"
 #include "apps/engine_setup.hpp"
 #include "humanoid/motion_library.hpp"
+#include "humanoid/tracking_gains.hpp"
 #include "rl/humanoid_env.hpp"
 
 namespace mpyr::apps {
@@ -15,10 +16,9 @@ namespace mpyr::apps {
 // The bundled CMU motion set (data/motions/cmu.motionset), found like the bundled humanoid.
 std::string default_motion_set_path();
 
-// PD gains for tracking: PHC's own humanoid generator uses gains about four times the MJCF's
-// `user` values; with the MJCF's gains PD tracking of the bundled clips misses 5 cm on half of
-// them (docs/motion-data.md), with four times it passes on all. Overridable with --gain-scale.
-inline constexpr double kTrackingGainScale = 4.0;
+// PD gains for tracking: humanoid::kTrackingGainScale (why: humanoid/tracking_gains.hpp),
+// overridable with --gain-scale.
+inline constexpr double kTrackingGainScale = humanoid::kTrackingGainScale;
 
 struct TeacherOptions {
   EngineOptions engine;

@@ -2,10 +2,11 @@
 // (test-only assist: root qpos/qvel overwritten from the reference before every step), PD tracking
 // of every clip of the bundled set (targets = reference hinge angles) in the engine keeps the mean
 // hinge-angle error below 5 degrees and the mean body-position error below 5 cm.
-// MPYR_PD_GAIN_SCALE overrides StepConfig::gain_scale (default 1) for measurements. Measured
-// (Simulator<float>, 120 Hz): with the model's gains (scale 1) hinge errors are 0.5-2.1 deg but
-// body-position errors 1.3-7.8 cm, so 07_01, 10_06, 16_27, 35_17 and 80_10 miss 5 cm; scale 2
-// fails only 35_17 (6.3 cm); scale 4 passes every clip (<= 1.1 deg, <= 3.5 cm). Defaults unchanged.
+// The gains are the tracking gains, kTrackingGainScale times the MJCF's (humanoid/tracking_gains.hpp);
+// MPYR_PD_GAIN_SCALE overrides the scale for measurements. Measured (Simulator<float>, 120 Hz):
+// with the MJCF's gains (scale 1) hinge errors are 0.5-2.1 deg but body-position errors 1.3-7.8 cm,
+// so 07_01, 10_06, 16_27, 35_17 and 80_10 miss 5 cm; scale 2 fails only 35_17 (6.3 cm); scale 4
+// passes every clip (<= 1.1 deg, <= 3.5 cm).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,6 +17,7 @@
 #include "engine/step.hpp"
 #include "humanoid/body_state.hpp"
 #include "humanoid/motion_set_file.hpp"
+#include "humanoid/tracking_gains.hpp"
 #include "motion_fixtures.hpp"
 
 namespace mpyr::humanoid {
@@ -26,6 +28,7 @@ TEST(PdTracking, EveryBundledClipWithTheRootAssist) {
   const HingeLayout layout = HingeLayout::build(model);
   const MotionLibrary library(load_motion_set(std::string(MPYR_SOURCE_DIR) + "/data/motions/cmu.motionset"), model);
   engine::StepConfig config;
+  config.gain_scale = kTrackingGainScale;
   if (const char* g = std::getenv("MPYR_PD_GAIN_SCALE")) config.gain_scale = std::atof(g);
   engine::Simulator<float> sim(model, config);
   const int n = library.clip_count();
