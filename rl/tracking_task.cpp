@@ -58,9 +58,8 @@ void TrackingTask::begin_episodes(const uint8_t* start, const int64_t* episode_i
     clip_[static_cast<size_t>(envs[i])] = clips[i];
     start_time_[static_cast<size_t>(envs[i])] = times[i];
   }
-  humanoid::MotionFrameBatch initial;
-  motions_->sample(clips, times, initial);
-  humanoid::set_reference_state(model_, layout_, initial, envs, state);
+  motions_->sample(clips, times, initial_);
+  humanoid::set_reference_state(model_, layout_, initial_, envs, state);
   humanoid_fresh_ = false;
 }
 

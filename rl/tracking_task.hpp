@@ -54,7 +54,7 @@ class TrackingTask final : public HumanoidTask {
   TrackingTaskConfig config_;
   std::vector<int> clip_;
   std::vector<double> start_time_;
-  humanoid::MotionFrameBatch humanoid_, reference_, scored_humanoid_, scored_reference_;
+  humanoid::MotionFrameBatch humanoid_, reference_, scored_humanoid_, scored_reference_, initial_;
   bool humanoid_fresh_ = false;  // humanoid_ reflects the current state (set by score)
   std::vector<int> all_clips_;
   std::vector<double> times_;
