@@ -46,7 +46,8 @@ BatchState<Real> run_scenario(int envs, int threads, double* seconds = nullptr) 
     update_pd_targets(sim.model(), scenario, state);
     sim.step(state);
   }
-  if (seconds) *seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (seconds)
+    *seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return state;
 }
 
@@ -78,17 +79,22 @@ void check_full_length(int big_envs) {
   for (int e = 0; e < big_envs; ++e) distinct.insert(env_state_hash(big, e));
   const int vs_small_1 = mismatches(small_1, big, 32), vs_small_2 = mismatches(small_2, big, 32);
   const int vs_repeat = mismatches(repeat, small_1, 32), vs_batch16 = mismatches(batch16, big, 16);
-  std::printf("%s, %d steps: big batch %d envs (2 threads, %.0f s, %.0f env-steps/s), hash %016llx, "
-              "%zu distinct env hashes, flagged %d\n",
-              precision, kSteps, big_envs, big_seconds, big_envs * static_cast<double>(kSteps) / big_seconds,
-              static_cast<unsigned long long>(batch_state_hash(big)), distinct.size(), flagged_count(big));
-  std::printf("%s: env hash mismatches: 32 envs/1 thread vs big %d, 32 envs/2 threads vs big %d, "
-              "repeat vs first 32-env run %d, 16 envs vs big %d; 32-env batch hash %016llx / %016llx / %016llx\n",
-              precision, vs_small_1, vs_small_2, vs_repeat, vs_batch16,
-              static_cast<unsigned long long>(batch_state_hash(small_1)),
-              static_cast<unsigned long long>(batch_state_hash(small_2)),
-              static_cast<unsigned long long>(batch_state_hash(repeat)));
-  EXPECT_EQ(static_cast<int>(distinct.size()), big_envs);  // the envs really run different trajectories
+  std::printf(
+      "%s, %d steps: big batch %d envs (2 threads, %.0f s, %.0f env-steps/s), hash %016llx, "
+      "%zu distinct env hashes, flagged %d\n",
+      precision, kSteps, big_envs, big_seconds,
+      big_envs * static_cast<double>(kSteps) / big_seconds,
+      static_cast<unsigned long long>(batch_state_hash(big)), distinct.size(), flagged_count(big));
+  std::printf(
+      "%s: env hash mismatches: 32 envs/1 thread vs big %d, 32 envs/2 threads vs big %d, "
+      "repeat vs first 32-env run %d, 16 envs vs big %d; 32-env batch hash %016llx / %016llx / "
+      "%016llx\n",
+      precision, vs_small_1, vs_small_2, vs_repeat, vs_batch16,
+      static_cast<unsigned long long>(batch_state_hash(small_1)),
+      static_cast<unsigned long long>(batch_state_hash(small_2)),
+      static_cast<unsigned long long>(batch_state_hash(repeat)));
+  EXPECT_EQ(static_cast<int>(distinct.size()),
+            big_envs);  // the envs really run different trajectories
   EXPECT_EQ(vs_small_1, 0);
   EXPECT_EQ(vs_small_2, 0);
   EXPECT_EQ(vs_repeat, 0);
@@ -98,7 +104,8 @@ void check_full_length(int big_envs) {
   // A flagged lane freezes, which would make agreement trivially easy for it: the compared envs
   // must all be unflagged. Flags elsewhere in the big batch are a stability matter
   // (stability_long_test.cpp), reported here with the step at which each env stopped.
-  for (int e = 0; e < 32; ++e) EXPECT_EQ(big.flagged[e], 0) << "compared env " << e << " is flagged";
+  for (int e = 0; e < 32; ++e)
+    EXPECT_EQ(big.flagged[e], 0) << "compared env " << e << " is flagged";
   for (int e = 0; e < big_envs; ++e) {
     if (big.flagged[e]) {
       std::printf("%s: env %d of the big batch flagged after %llu steps\n", precision, e,

@@ -40,7 +40,8 @@ template <class Real>
 using StepHook = std::function<void(int step, Simulator<Real>& sim, BatchState<Real>& state)>;
 
 template <class Real>
-BatchState<Real> run_scenario(int envs, int steps, int threads, const StepHook<Real>& hook = nullptr) {
+BatchState<Real> run_scenario(int envs, int steps, int threads,
+                              const StepHook<Real>& hook = nullptr) {
   ThreadCount scope(threads);
   Simulator<Real> sim(humanoid(), StepConfig{});
   BatchState<Real> state = sim.make_state(envs);
@@ -91,26 +92,35 @@ void check_repeat_threads_and_batch() {
   expect_nontrivial(first, model);
 
   const std::uint64_t hash = batch_state_hash(first);
-  std::printf("%s, %d steps: batch-64 hash %016llx (run 1, 2 threads), %016llx (run 2, 2 threads), %016llx (1 thread)\n",
-              precision_name<Real>(), kSteps, static_cast<unsigned long long>(hash),
-              static_cast<unsigned long long>(batch_state_hash(second)),
-              static_cast<unsigned long long>(batch_state_hash(one_thread)));
+  std::printf(
+      "%s, %d steps: batch-64 hash %016llx (run 1, 2 threads), %016llx (run 2, 2 threads), %016llx "
+      "(1 thread)\n",
+      precision_name<Real>(), kSteps, static_cast<unsigned long long>(hash),
+      static_cast<unsigned long long>(batch_state_hash(second)),
+      static_cast<unsigned long long>(batch_state_hash(one_thread)));
   EXPECT_EQ(batch_state_hash(second), hash) << "two identical runs differ";
   EXPECT_EQ(batch_state_hash(one_thread), hash) << "1 thread differs from 2 threads";
   int batch_mismatches = 0;
   for (int e = 0; e < 64; ++e) {
-    EXPECT_EQ(env_state_hash(one_thread, e), env_state_hash(first, e)) << "env " << e << ": 1 vs 2 threads";
+    EXPECT_EQ(env_state_hash(one_thread, e), env_state_hash(first, e))
+        << "env " << e << ": 1 vs 2 threads";
     if (e < 16 && env_state_hash(batch16, e) != env_state_hash(first, e)) ++batch_mismatches;
     if (e < 17 && env_state_hash(batch17, e) != env_state_hash(first, e)) ++batch_mismatches;
   }
-  std::printf("%s: envs of the 16- and 17-env batches differing from the same env in the 64-env batch: %d\n",
-              precision_name<Real>(), batch_mismatches);
+  std::printf(
+      "%s: envs of the 16- and 17-env batches differing from the same env in the 64-env batch: "
+      "%d\n",
+      precision_name<Real>(), batch_mismatches);
   EXPECT_EQ(batch_mismatches, 0);
   EXPECT_EQ(flagged_count(batch16) + flagged_count(batch17), 0);
 }
 
-TEST(Determinism, RepeatedRunsThreadCountsAndBatchSizesAgreeFloat) { check_repeat_threads_and_batch<float>(); }
-TEST(Determinism, RepeatedRunsThreadCountsAndBatchSizesAgreeDouble) { check_repeat_threads_and_batch<double>(); }
+TEST(Determinism, RepeatedRunsThreadCountsAndBatchSizesAgreeFloat) {
+  check_repeat_threads_and_batch<float>();
+}
+TEST(Determinism, RepeatedRunsThreadCountsAndBatchSizesAgreeDouble) {
+  check_repeat_threads_and_batch<double>();
+}
 
 // Envs reset half-way replay their trajectory from the start (the scenario is a function of the
 // env's own step counter); every other env, including those sharing a SIMD block with a reset
@@ -120,8 +130,8 @@ void check_reset_subset(int envs) {
   const std::vector<int> reset_envs = {0, 3, 17, envs - 1};
   const int reset_step = kSteps / 2;
   const BatchState<Real> plain = run_scenario<Real>(envs, kSteps, 2);
-  const BatchState<Real> with_reset =
-      run_scenario<Real>(envs, kSteps, 2, [&](int step, Simulator<Real>& sim, BatchState<Real>& state) {
+  const BatchState<Real> with_reset = run_scenario<Real>(
+      envs, kSteps, 2, [&](int step, Simulator<Real>& sim, BatchState<Real>& state) {
         if (step == reset_step) sim.reset(state, reset_envs);
       });
   const BatchState<Real> short_run = run_scenario<Real>(envs, kSteps - reset_step, 2);
@@ -129,22 +139,28 @@ void check_reset_subset(int envs) {
   int others_differing = 0, replays_differing = 0;
   for (int e = 0; e < envs; ++e) {
     if (reset_set.count(e)) {
-      EXPECT_NE(env_state_hash(with_reset, e), env_state_hash(plain, e)) << "reset of env " << e << " had no effect";
+      EXPECT_NE(env_state_hash(with_reset, e), env_state_hash(plain, e))
+          << "reset of env " << e << " had no effect";
       EXPECT_EQ(with_reset.steps[e], static_cast<std::uint64_t>(kSteps - reset_step));
       if (env_state_hash(with_reset, e) != env_state_hash(short_run, e)) ++replays_differing;
     } else if (env_state_hash(with_reset, e) != env_state_hash(plain, e)) {
       ++others_differing;
     }
   }
-  std::printf("%s, %d envs, reset of %zu envs at step %d: untouched envs differing %d, reset envs not replaying %d\n",
-              precision_name<Real>(), envs, reset_envs.size(), reset_step, others_differing, replays_differing);
+  std::printf(
+      "%s, %d envs, reset of %zu envs at step %d: untouched envs differing %d, reset envs not "
+      "replaying %d\n",
+      precision_name<Real>(), envs, reset_envs.size(), reset_step, others_differing,
+      replays_differing);
   EXPECT_EQ(others_differing, 0);
   EXPECT_EQ(replays_differing, 0);
   EXPECT_EQ(flagged_count(with_reset), 0);
 }
 
 TEST(Determinism, ResetOfSomeLanesLeavesOthersBitIdenticalFloat) { check_reset_subset<float>(48); }
-TEST(Determinism, ResetOfSomeLanesLeavesOthersBitIdenticalDouble) { check_reset_subset<double>(24); }
+TEST(Determinism, ResetOfSomeLanesLeavesOthersBitIdenticalDouble) {
+  check_reset_subset<double>(24);
+}
 
 // A lane poisoned mid-run (NaN velocity in one, infinite position in another) is flagged and
 // frozen; every other lane, including its SIMD block peers, is bit-identical to a clean run. Once
@@ -156,8 +172,8 @@ void check_poisoned_lanes(int envs) {
   const BatchState<Real> clean = run_scenario<Real>(envs, kSteps, 2);
   std::uint64_t frozen_hash_nan = 0, steps_when_frozen = 0;
   int flagged_after_poison = -1;
-  const BatchState<Real> poisoned =
-      run_scenario<Real>(envs, reset_step, 2, [&](int step, Simulator<Real>&, BatchState<Real>& state) {
+  const BatchState<Real> poisoned = run_scenario<Real>(
+      envs, reset_step, 2, [&](int step, Simulator<Real>&, BatchState<Real>& state) {
         if (step == poison_step) {
           state.v(6, nan_env) = std::numeric_limits<Real>::quiet_NaN();  // a hip hinge velocity
           state.q(2, inf_env) = std::numeric_limits<Real>::infinity();   // pelvis height
@@ -194,19 +210,26 @@ void check_poisoned_lanes(int envs) {
   for (int e = 0; e < envs; ++e) {
     if (e == nan_env || e == inf_env) {
       EXPECT_EQ(resumed.flagged[e], 0) << "env " << e;
-      EXPECT_EQ(env_state_hash(resumed, e), env_state_hash(replay, e)) << "env " << e << " after reset";
+      EXPECT_EQ(env_state_hash(resumed, e), env_state_hash(replay, e))
+          << "env " << e << " after reset";
     } else {
       if (env_state_hash(resumed, e) != env_state_hash(clean, e)) ++others_differing;
       EXPECT_EQ(resumed.flagged[e], 0) << "env " << e;
     }
   }
-  std::printf("%s, %d envs, 2 poisoned lanes: flagged after poisoning %d, other envs differing from a clean run %d\n",
-              precision_name<Real>(), envs, flagged_after_poison, others_differing);
+  std::printf(
+      "%s, %d envs, 2 poisoned lanes: flagged after poisoning %d, other envs differing from a "
+      "clean run %d\n",
+      precision_name<Real>(), envs, flagged_after_poison, others_differing);
   EXPECT_EQ(others_differing, 0);
 }
 
-TEST(Determinism, NonFiniteLaneIsFlaggedOthersStayBitIdenticalFloat) { check_poisoned_lanes<float>(32); }
-TEST(Determinism, NonFiniteLaneIsFlaggedOthersStayBitIdenticalDouble) { check_poisoned_lanes<double>(24); }
+TEST(Determinism, NonFiniteLaneIsFlaggedOthersStayBitIdenticalFloat) {
+  check_poisoned_lanes<float>(32);
+}
+TEST(Determinism, NonFiniteLaneIsFlaggedOthersStayBitIdenticalDouble) {
+  check_poisoned_lanes<double>(24);
+}
 
 }  // namespace
 }  // namespace mpyr::engine

@@ -2,6 +2,8 @@
 // exact semi-implicit Euler sequence, energy of an undamped hinge chain computed independently of
 // the integrator, and the normal force of bodies settled on the ground against their weight.
 #include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <array>
@@ -9,9 +11,6 @@
 #include <cstdio>
 #include <string>
 #include <vector>
-
-#include <mujoco/mujoco.h>
-#include <omp.h>
 
 #include "engine/kinematics.hpp"
 #include "engine/mass_matrix.hpp"
@@ -53,7 +52,8 @@ struct FreeFallCase {
 };
 
 template <class Real>
-void check_free_fall(const FreeFallCase& c, double position_tol, double velocity_tol, double angular_tol) {
+void check_free_fall(const FreeFallCase& c, double position_tol, double velocity_tol,
+                     double angular_tol) {
   StepConfig config;
   config.timestep = c.h;
   config.contacts = false;
@@ -78,13 +78,14 @@ void check_free_fall(const FreeFallCase& c, double position_tol, double velocity
   for (int n = 1; n <= c.steps; ++n) {
     sim.step(state);
     const double expected_z = z0 + vz * c.h * n - kGravity * c.h * c.h * n * (n + 1) / 2.0;
-    for (int e = 0; e < state.num_envs; ++e) worst_z = std::max(worst_z, std::fabs(state.q(2, e) - expected_z));
+    for (int e = 0; e < state.num_envs; ++e)
+      worst_z = std::max(worst_z, std::fabs(state.q(2, e) - expected_z));
   }
   const int n = c.steps;
   const double speed = std::sqrt(wx * wx + wy * wy + wz * wz);
   const double half = 0.5 * speed * c.h * n;  // q_n = q_0 * exp(h w / 2)^n, q_0 = identity
-  const double quat_expected[4] = {std::cos(half), std::sin(half) * wx / speed, std::sin(half) * wy / speed,
-                                   std::sin(half) * wz / speed};
+  const double quat_expected[4] = {std::cos(half), std::sin(half) * wx / speed,
+                                   std::sin(half) * wy / speed, std::sin(half) * wz / speed};
   for (int e = 0; e < state.num_envs; ++e) {
     EXPECT_EQ(state.flagged[e], 0);
     EXPECT_NEAR(state.q(0, e), x0 + vx * c.h * n, position_tol);
@@ -93,9 +94,15 @@ void check_free_fall(const FreeFallCase& c, double position_tol, double velocity
     EXPECT_NEAR(state.v(1, e), vy, velocity_tol);
     EXPECT_NEAR(state.v(2, e), vz - kGravity * c.h * n, velocity_tol);
     for (int k = 0; k < 3; ++k) {
-      EXPECT_NEAR(state.v(3 + k, e), (k == 0 ? wx : k == 1 ? wy : wz), angular_tol) << "omega " << k;
+      EXPECT_NEAR(state.v(3 + k, e),
+                  (k == 0   ? wx
+                   : k == 1 ? wy
+                            : wz),
+                  angular_tol)
+          << "omega " << k;
     }
-    for (int k = 0; k < 4; ++k) EXPECT_NEAR(state.q(3 + k, e), quat_expected[k], angular_tol) << "quat " << k;
+    for (int k = 0; k < 4; ++k)
+      EXPECT_NEAR(state.q(3 + k, e), quat_expected[k], angular_tol) << "quat " << k;
   }
   std::printf("free fall (%s, h=%.6f, %d steps): worst |z - z_exact| = %.3e m\n",
               sizeof(Real) == 8 ? "double" : "float", c.h, c.steps, worst_z);
@@ -103,7 +110,8 @@ void check_free_fall(const FreeFallCase& c, double position_tol, double velocity
 }
 
 TEST(PhysicsSanity, FreeFallMatchesSemiImplicitEulerDouble) {
-  for (const FreeFallCase c : {FreeFallCase{1.0 / 120.0, 120}, FreeFallCase{0.01, 100}, FreeFallCase{1e-3, 1000}}) {
+  for (const FreeFallCase c :
+       {FreeFallCase{1.0 / 120.0, 120}, FreeFallCase{0.01, 100}, FreeFallCase{1e-3, 1000}}) {
     check_free_fall<double>(c, 1e-9, 1e-9, 1e-9);
   }
 }
@@ -169,16 +177,18 @@ double free_floating_com_error(int refinement) {
     sim.step(state);
     for (int e = 0; e < envs; ++e) {
       const auto c = com(e);
-      const double fall = kGravity * h * h * n * (n + 1) / 2.0;  // the point-mass sequence, as above
+      const double fall =
+          kGravity * h * h * n * (n + 1) / 2.0;  // the point-mass sequence, as above
       worst = std::max({worst, std::fabs(c[0] - start[e][0]), std::fabs(c[1] - start[e][1]),
                         std::fabs(c[2] - (start[e][2] - fall))});
       limb_motion = std::max(limb_motion, std::fabs(double(state.q(7, e)) - model.qpos0[7]));
     }
   }
   for (int e = 0; e < envs; ++e) EXPECT_EQ(state.flagged[e], 0);
-  std::printf("free-floating humanoid (%s, dt 1/%d): max com deviation from free fall over 1 s %.3e m "
-              "(a hip moved up to %.3f rad)\n",
-              sizeof(Real) == 8 ? "double" : "float", 120 * refinement, worst, limb_motion);
+  std::printf(
+      "free-floating humanoid (%s, dt 1/%d): max com deviation from free fall over 1 s %.3e m "
+      "(a hip moved up to %.3f rad)\n",
+      sizeof(Real) == 8 ? "double" : "float", 120 * refinement, worst, limb_motion);
   EXPECT_GT(limb_motion, 0.05);  // the limbs really move
   return worst;
 }
@@ -239,7 +249,8 @@ struct EnergyMeter {
     double energy = 0.0;
     for (int b = 1; b < model.nbody(); ++b) {
       const auto& c = kin.body_com[b];
-      energy -= model.body_mass[b] * (model.gravity[0] * c.x + model.gravity[1] * c.y + model.gravity[2] * c.z);
+      energy -= model.body_mass[b] *
+                (model.gravity[0] * c.x + model.gravity[1] * c.y + model.gravity[2] * c.z);
     }
     return energy;
   }
@@ -262,8 +273,12 @@ struct EnergyRecord {
   std::vector<double> energy;  // E(t_n) - E(0) after each step n, J
   double scale = 0.0;          // E(0) - E_rest: the energy available to the motion, J
   bool flagged = false;
-  double max_gain() const { return energy.empty() ? 0.0 : std::max(0.0, *std::max_element(energy.begin(), energy.end())); }
-  double max_loss() const { return energy.empty() ? 0.0 : std::max(0.0, -*std::min_element(energy.begin(), energy.end())); }
+  double max_gain() const {
+    return energy.empty() ? 0.0 : std::max(0.0, *std::max_element(energy.begin(), energy.end()));
+  }
+  double max_loss() const {
+    return energy.empty() ? 0.0 : std::max(0.0, -*std::min_element(energy.begin(), energy.end()));
+  }
   // |mean over the last second - mean over the first second|, J: the secular part of the error.
   double drift(int per_second) const {
     double first = 0.0, last = 0.0;
@@ -278,7 +293,8 @@ struct EnergyRecord {
 const double kChainStart[4] = {1.2, -0.7, 1.5, 0.9};  // rad: large angles, chaotic regime
 
 template <class Real>
-EnergyRecord chain_energy(double h, double seconds, bool implicit_coriolis, double amplitude = 1.0) {
+EnergyRecord chain_energy(double h, double seconds, bool implicit_coriolis,
+                          double amplitude = 1.0) {
   StepConfig config;
   config.timestep = h;
   config.contacts = false;
@@ -355,9 +371,11 @@ double max_difference(const EnergyRecord& a, const EnergyRecord& b) {
 }
 
 void print_energy(const char* label, const EnergyRecord& r, int per_second) {
-  std::printf("%-34s scale %.3f J, %zu steps%s: max gain %.3e, max loss %.3e, drift %.3e (relative to scale)\n",
-              label, r.scale, r.energy.size(), r.flagged ? " (FLAGGED)" : "", r.max_gain() / r.scale,
-              r.max_loss() / r.scale, r.flagged ? 0.0 : r.drift(per_second) / r.scale);
+  std::printf(
+      "%-34s scale %.3f J, %zu steps%s: max gain %.3e, max loss %.3e, drift %.3e (relative to "
+      "scale)\n",
+      label, r.scale, r.energy.size(), r.flagged ? " (FLAGGED)" : "", r.max_gain() / r.scale,
+      r.max_loss() / r.scale, r.flagged ? 0.0 : r.drift(per_second) / r.scale);
 }
 
 // The energy tests start the chain at 0.4 x kChainStart (up to 0.6 rad): large enough for strongly
@@ -381,10 +399,11 @@ TEST(PhysicsSanity, UndampedChainEnergyMatchesMuJoCoIntegrators) {
                        Case{1.0 / 120.0, false, mjINT_EULER, "semi-implicit Euler, dt 1/120"},
                        Case{1.0 / 1000.0, false, mjINT_EULER, "semi-implicit Euler, dt 1/1000"}}) {
     const EnergyRecord ours = chain_energy<double>(c.h, 10.0, c.implicit_coriolis, kChainAmplitude);
-    const EnergyRecord theirs = mujoco_chain_energy(c.h, 10.0, c.mujoco_integrator, kChainAmplitude);
+    const EnergyRecord theirs =
+        mujoco_chain_energy(c.h, 10.0, c.mujoco_integrator, kChainAmplitude);
     const double difference = max_difference(ours, theirs);
-    std::printf("%s: max |E_ours - E_mujoco| = %.3e J over 10 s (scale %.4f J, MuJoCo %.4f J)\n", c.label,
-                difference, ours.scale, theirs.scale);
+    std::printf("%s: max |E_ours - E_mujoco| = %.3e J over 10 s (scale %.4f J, MuJoCo %.4f J)\n",
+                c.label, difference, ours.scale, theirs.scale);
     EXPECT_FALSE(ours.flagged) << c.label;
     ASSERT_EQ(ours.energy.size(), theirs.energy.size());
     EXPECT_NEAR(ours.scale, theirs.scale, 1e-9 * ours.scale) << c.label;
@@ -421,12 +440,14 @@ TEST(PhysicsSanity, UndampedChainEnergyDriftIsBounded) {
     EXPECT_FALSE(r->flagged);
     ASSERT_GT(r->scale, 7.0);
   }
-  // Implicit Coriolis, measured: dt 1/120 gain 8.2e-3, loss 0.162; dt 1/1000 gain 9.7e-4, loss 0.0239.
+  // Implicit Coriolis, measured: dt 1/120 gain 8.2e-3, loss 0.162; dt 1/1000 gain 9.7e-4, loss
+  // 0.0239.
   EXPECT_LT(coarse.max_gain() / coarse.scale, 0.015);
   EXPECT_LT(coarse.max_loss() / coarse.scale, 0.25);
   EXPECT_LT(fine.max_gain() / fine.scale, 0.0015);
   EXPECT_LT(fine.max_loss() / fine.scale, 0.035);
-  // Semi-implicit Euler, measured: dt 1/120 gain 0.186, loss 0.011; dt 1/1000 gain 0.0246, loss 1.3e-3.
+  // Semi-implicit Euler, measured: dt 1/120 gain 0.186, loss 0.011; dt 1/1000 gain 0.0246,
+  // loss 1.3e-3.
   EXPECT_LT(euler_coarse.max_gain() / euler_coarse.scale, 0.28);
   EXPECT_LT(euler_coarse.max_loss() / euler_coarse.scale, 0.02);
   EXPECT_LT(euler_fine.max_gain() / euler_fine.scale, 0.035);
@@ -434,8 +455,9 @@ TEST(PhysicsSanity, UndampedChainEnergyDriftIsBounded) {
   // First order: the drift shrinks with h.
   const double implicit_order = coarse.drift(120) / fine.drift(1000);
   const double euler_order = euler_coarse.drift(120) / euler_fine.drift(1000);
-  std::printf("drift(1/120) / drift(1/1000): implicit %.2f, semi-implicit Euler %.2f (step ratio 8.33)\n",
-              implicit_order, euler_order);
+  std::printf(
+      "drift(1/120) / drift(1/1000): implicit %.2f, semi-implicit Euler %.2f (step ratio 8.33)\n",
+      implicit_order, euler_order);
   EXPECT_GT(implicit_order, 4.0);
   EXPECT_LT(implicit_order, 12.0);
   EXPECT_GT(euler_order, 4.0);
@@ -470,7 +492,8 @@ TEST(PhysicsSanity, ChaoticChainStaysFiniteAndMatchesMuJoCoEarly) {
   EXPECT_FALSE(ours.flagged);
   ASSERT_EQ(ours.energy.size(), theirs.energy.size());
   double early = 0.0;
-  for (int n = 0; n < 360; ++n) early = std::max(early, std::fabs(ours.energy[n] - theirs.energy[n]));
+  for (int n = 0; n < 360; ++n)
+    early = std::max(early, std::fabs(ours.energy[n] - theirs.energy[n]));
   std::printf("chaotic: max |E_ours - E_mujoco| over the first 3 s %.3e J\n", early);
   EXPECT_LT(early, 1e-6 * ours.scale);
 }
@@ -478,32 +501,34 @@ TEST(PhysicsSanity, ChaoticChainStaysFiniteAndMatchesMuJoCoEarly) {
 // ---------------------------------------------------------------------------------------------
 // Settling on the ground: once a body is at rest, its acceleration is zero, so the contact forces
 // balance gravity exactly; with a horizontal floor the sum of the normal forces of the floor
-// contacts equals the weight (friction is tangential). Read from StepWorkspace::contact_normal_force
-// after step_block.
+// contacts equals the weight (friction is tangential). Read from
+// StepWorkspace::contact_normal_force after step_block.
 
 struct SettleResult {
-  double weight = 0.0;              // N
-  double worst_ratio_error = 0.0;   // max over the window of |floor normal force / weight - 1|
-  double mean_ratio = 0.0;          // mean over the window of floor normal force / weight
-  int min_floor_contacts = 0;       // over the window
-  double max_speed = 0.0;           // largest |qvel| entry over the window
-  double horizontal_travel = 0.0;   // m: how far the root moved in x-y over the window
-  double root_height = 0.0;         // m: root z at the end
+  double weight = 0.0;             // N
+  double worst_ratio_error = 0.0;  // max over the window of |floor normal force / weight - 1|
+  double mean_ratio = 0.0;         // mean over the window of floor normal force / weight
+  int min_floor_contacts = 0;      // over the window
+  double max_speed = 0.0;          // largest |qvel| entry over the window
+  double horizontal_travel = 0.0;  // m: how far the root moved in x-y over the window
+  double root_height = 0.0;        // m: root z at the end
   bool flagged = false;
 };
 
 // Steps `settle_steps`, then measures over `window_steps` more. Every lane of the block starts
 // from the same state; lane 0 is measured.
 template <class L>
-SettleResult settle(const Model& model, const StepConfig& config, const std::vector<double>& qpos_start,
-                    int settle_steps, int window_steps) {
+SettleResult settle(const Model& model, const StepConfig& config,
+                    const std::vector<double>& qpos_start, int settle_steps, int window_steps) {
   using Real = RealOf<L>;
   Simulator<Real> sim(model, config);
   auto state = sim.make_state(lane_width<L>);
   for (int lane = 0; lane < state.stride; ++lane)
     for (int i = 0; i < sim.model().nq; ++i) state.q(i, lane) = static_cast<Real>(qpos_start[i]);
   StepWorkspace<L> ws(sim.model(), sim.layout(), config);
-  auto step = [&]() { step_block<L>(sim.model(), sim.layout(), sim.collision_plan(), config, state, 0, ws); };
+  auto step = [&]() {
+    step_block<L>(sim.model(), sim.layout(), sim.collision_plan(), config, state, 0, ws);
+  };
   for (int n = 0; n < settle_steps; ++n) step();
   SettleResult r;
   r.weight = sim.model().total_mass() * std::fabs(sim.model().gravity[2]);
@@ -517,17 +542,20 @@ SettleResult settle(const Model& model, const StepConfig& config, const std::vec
     for (int k = 0; k < ws.contacts.max_count; ++k) {
       const ContactSlot<L>& slot = ws.contacts.slots[k];
       if (lane_get(slot.active, lane) < 0.5) continue;
-      if (lane_get(slot.body_a, lane) != 0.0 && lane_get(slot.body_b, lane) != 0.0) continue;  // self contact
+      if (lane_get(slot.body_a, lane) != 0.0 && lane_get(slot.body_b, lane) != 0.0)
+        continue;  // self contact
       // The floor is horizontal: its normal is +-z, and the vertical component is what holds the
       // weight.
-      normal_force += lane_get(ws.contact_normal_force[k], lane) * std::fabs(lane_get(slot.normal.z, lane));
+      normal_force +=
+          lane_get(ws.contact_normal_force[k], lane) * std::fabs(lane_get(slot.normal.z, lane));
       floor_contacts += 1;
     }
     const double ratio = normal_force / r.weight;
     r.worst_ratio_error = std::max(r.worst_ratio_error, std::fabs(ratio - 1.0));
     r.mean_ratio += ratio / window_steps;
     r.min_floor_contacts = std::min(r.min_floor_contacts, floor_contacts);
-    for (int i = 0; i < sim.model().nv; ++i) r.max_speed = std::max(r.max_speed, std::fabs(double(state.v(i, lane))));
+    for (int i = 0; i < sim.model().nv; ++i)
+      r.max_speed = std::max(r.max_speed, std::fabs(double(state.v(i, lane))));
   }
   r.horizontal_travel = std::hypot(state.q(0, lane) - x0, state.q(1, lane) - y0);
   r.root_height = state.q(2, lane);
@@ -536,10 +564,12 @@ SettleResult settle(const Model& model, const StepConfig& config, const std::vec
 }
 
 void print_settle(const char* label, const SettleResult& r) {
-  std::printf("%s: weight %.3f N, floor force/weight mean %.6f, worst |ratio - 1| %.2e, >= %d floor contacts, "
-              "max |qvel| %.2e, root travel %.2e m, root z %.4f m\n",
-              label, r.weight, r.mean_ratio, r.worst_ratio_error, r.min_floor_contacts, r.max_speed,
-              r.horizontal_travel, r.root_height);
+  std::printf(
+      "%s: weight %.3f N, floor force/weight mean %.6f, worst |ratio - 1| %.2e, >= %d floor "
+      "contacts, "
+      "max |qvel| %.2e, root travel %.2e m, root z %.4f m\n",
+      label, r.weight, r.mean_ratio, r.worst_ratio_error, r.min_floor_contacts, r.max_speed,
+      r.horizontal_travel, r.root_height);
 }
 
 const char* kBoxXml = R"(

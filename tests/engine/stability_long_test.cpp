@@ -26,9 +26,9 @@ Model humanoid() { return load_mjcf(std::string(MPYR_SOURCE_DIR) + "/assets/smpl
 
 struct StabilityReport {
   int flagged = 0;
-  int non_finite = 0;             // envs with a non-finite qpos/qvel entry at any check
-  long first_flag_step = -1;      // step at which the first lane was flagged
-  long contact_overflow = 0;      // contact candidates dropped for lack of slots, all envs
+  int non_finite = 0;         // envs with a non-finite qpos/qvel entry at any check
+  long first_flag_step = -1;  // step at which the first lane was flagged
+  long contact_overflow = 0;  // contact candidates dropped for lack of slots, all envs
   double seconds = 0.0;
 };
 
@@ -69,10 +69,12 @@ StabilityReport run_stability(const Model& model, const StepConfig& config) {
 }
 
 void print_report(const char* label, const StabilityReport& r) {
-  std::printf("%s: %ld env-steps, flagged envs %d, non-finite envs %d, first flag at step %ld, contact overflow %ld, "
-              "%.1f s (%.0f env-steps/s, 2 threads)\n",
-              label, static_cast<long>(kEnvs) * kSteps, r.flagged, r.non_finite, r.first_flag_step,
-              r.contact_overflow, r.seconds, kEnvs * static_cast<double>(kSteps) / r.seconds);
+  std::printf(
+      "%s: %ld env-steps, flagged envs %d, non-finite envs %d, first flag at step %ld, contact "
+      "overflow %ld, "
+      "%.1f s (%.0f env-steps/s, 2 threads)\n",
+      label, static_cast<long>(kEnvs) * kSteps, r.flagged, r.non_finite, r.first_flag_step,
+      r.contact_overflow, r.seconds, kEnvs * static_cast<double>(kSteps) / r.seconds);
 }
 
 TEST(Stability, PhcGainsMillionEnvStepsFloat) {

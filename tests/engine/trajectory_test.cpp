@@ -2,7 +2,10 @@
 // damaged file (missing, wrong magic, wrong version, truncated, corrupted, inconsistent sizes) is
 // rejected with an error naming the path and the problem. Damaged files with a valid checksum are
 // built from the documented layout (docs/trajectory-format.md), FNV-1a computed here.
+#include "engine/trajectory.hpp"
+
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdint>
 #include <cstring>
@@ -10,12 +13,9 @@
 #include <fstream>
 #include <string>
 
-#include <unistd.h>
-
 #include "engine/mjcf_loader.hpp"
 #include "engine/pd_scenario.hpp"
 #include "engine/step.hpp"
-#include "engine/trajectory.hpp"
 
 namespace mpyr::engine {
 namespace {
@@ -24,7 +24,8 @@ namespace fs = std::filesystem;
 
 // One folder per process: ctest runs the cases of this file as parallel processes.
 std::string temp_path(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("mpyr_trajectory_test_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::path(::testing::TempDir()) / ("mpyr_trajectory_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   return (dir / name).string();
 }
@@ -62,12 +63,13 @@ std::uint64_t stored_checksum(const std::string& bytes) {
 }
 
 // Replaces the trailing checksum with the right one for the (edited) content, with the basis the
-// writer used for `reference` (a file it wrote), so that these tests reach the reader's other checks
-// whichever basis that is.
+// writer used for `reference` (a file it wrote), so that these tests reach the reader's other
+// checks whichever basis that is.
 std::string with_checksum(std::string bytes, const std::string& reference) {
   const std::string content = reference.substr(0, reference.size() - 8);
-  const std::uint64_t basis =
-      fnv1a64(content, kTruncatedOffsetBasis) == stored_checksum(reference) ? kTruncatedOffsetBasis : kFnvOffsetBasis;
+  const std::uint64_t basis = fnv1a64(content, kTruncatedOffsetBasis) == stored_checksum(reference)
+                                  ? kTruncatedOffsetBasis
+                                  : kFnvOffsetBasis;
   bytes.resize(bytes.size() - 8);
   const std::uint64_t h = fnv1a64(bytes, basis);
   bytes.append(reinterpret_cast<const char*>(&h), 8);
@@ -80,7 +82,8 @@ void poke(std::string& bytes, size_t offset, T value) {
 }
 
 // Offsets from the documented header: magic[8], version u32, four u32 counts, frame_dt f64.
-constexpr size_t kVersionOffset = 8, kBodyCountOffset = 12, kEnvCountOffset = 20, kFrameCountOffset = 24;
+constexpr size_t kVersionOffset = 8, kBodyCountOffset = 12, kEnvCountOffset = 20,
+                 kFrameCountOffset = 24;
 
 // Reads `path` and returns the error message (empty if it read fine).
 std::string read_error(const std::string& path) {
@@ -135,7 +138,8 @@ TEST(Trajectory, RecorderCapturesBodiesGeomsAndRootPoses) {
     EXPECT_EQ(t.geoms[g].name, m.geom_name[g]);
     EXPECT_EQ(t.geoms[g].body, m.geom_body[g]);
     EXPECT_EQ(t.geoms[g].type, m.geom_type[g]);
-    for (int k = 0; k < 3; ++k) EXPECT_FLOAT_EQ(t.geoms[g].size[k], static_cast<float>(m.geom_size[g][k]));
+    for (int k = 0; k < 3; ++k)
+      EXPECT_FLOAT_EQ(t.geoms[g].size[k], static_cast<float>(m.geom_size[g][k]));
   }
   ASSERT_EQ(t.poses.size(), size_t{6} * 2 * m.nbody() * 7);
   const int pelvis = m.find_body("Pelvis");
@@ -147,7 +151,8 @@ TEST(Trajectory, RecorderCapturesBodiesGeomsAndRootPoses) {
       for (int k = 0; k < 7; ++k) EXPECT_EQ(world[k], k == 3 ? 1.0f : 0.0f) << "frame " << f;
       // The pelvis frame is the free joint's pose: qpos (x y z qw qx qy qz) of that env.
       const float* p = t.pose(f, e, pelvis);
-      for (int k = 0; k < 7; ++k) EXPECT_NEAR(p[k], r.root_pose[f][7 * e + k], 1e-6) << "frame " << f << " env " << e;
+      for (int k = 0; k < 7; ++k)
+        EXPECT_NEAR(p[k], r.root_pose[f][7 * e + k], 1e-6) << "frame " << f << " env " << e;
     }
   }
   // Frames differ: the humanoid moves between steps.
@@ -213,13 +218,16 @@ class DamagedTrajectory : public ::testing::Test {
     ASSERT_GT(good.size(), 100u);
   }
   // Writes `bytes` under `name` and expects read_trajectory to fail naming the path and `problem`.
-  void expect_rejected(const std::string& name, const std::string& bytes, const std::string& problem) {
+  void expect_rejected(const std::string& name, const std::string& bytes,
+                       const std::string& problem) {
     const std::string path = temp_path(name);
     write_bytes(path, bytes);
     const std::string message = read_error(path);
     EXPECT_FALSE(message.empty()) << name << " was accepted";
-    EXPECT_NE(message.find(path), std::string::npos) << "message does not name the file: " << message;
-    EXPECT_NE(message.find(problem), std::string::npos) << "message does not say '" << problem << "': " << message;
+    EXPECT_NE(message.find(path), std::string::npos)
+        << "message does not name the file: " << message;
+    EXPECT_NE(message.find(problem), std::string::npos)
+        << "message does not say '" << problem << "': " << message;
   }
   std::string good_path, good;
 };
@@ -252,14 +260,15 @@ TEST_F(DamagedTrajectory, WrongVersion) {
 
 TEST_F(DamagedTrajectory, TruncatedAnywhere) {
   // Cut inside the header, the body table, the geoms, the poses and the checksum.
-  for (size_t keep : {size_t{8}, size_t{12}, size_t{30}, size_t{200}, good.size() / 2, good.size() - 9,
-                      good.size() - 1}) {
+  for (size_t keep : {size_t{8}, size_t{12}, size_t{30}, size_t{200}, good.size() / 2,
+                      good.size() - 9, good.size() - 1}) {
     const std::string message = [&] {
       const std::string path = temp_path("truncated.traj");
       write_bytes(path, good.substr(0, keep));
       return read_error(path);
     }();
-    EXPECT_NE(message.find(temp_path("truncated.traj")), std::string::npos) << keep << ": " << message;
+    EXPECT_NE(message.find(temp_path("truncated.traj")), std::string::npos)
+        << keep << ": " << message;
     const bool says_what = message.find("truncated") != std::string::npos ||
                            message.find("checksum") != std::string::npos;
     EXPECT_TRUE(says_what) << "kept " << keep << " bytes: " << message;
@@ -277,7 +286,8 @@ TEST_F(DamagedTrajectory, FlippedBitFailsTheChecksum) {
 TEST_F(DamagedTrajectory, SizesInconsistentWithContent) {
   // Valid checksum, but the counts do not describe the bytes that follow.
   std::string more_frames = good;
-  poke<std::uint32_t>(more_frames, kFrameCountOffset, static_cast<std::uint32_t>(recorded().trajectory.frame_count + 1));
+  poke<std::uint32_t>(more_frames, kFrameCountOffset,
+                      static_cast<std::uint32_t>(recorded().trajectory.frame_count + 1));
   expect_rejected("more_frames.traj", with_checksum(more_frames, good), "expected");
 
   std::string fewer_envs = good;
