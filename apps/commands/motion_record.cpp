@@ -7,7 +7,10 @@
 #include "apps/cli.hpp"
 #include "apps/teacher_setup.hpp"
 #include "engine/trajectory.hpp"
+#include "engine/step.hpp"
+#include "humanoid/body_state.hpp"
 #include "humanoid/hinge_layout.hpp"
+#include "humanoid/root_assist.hpp"
 #include "humanoid/trajectory_poses.hpp"
 
 namespace mpyr::apps {
@@ -17,6 +20,7 @@ int motion_record(cli::Args& args) {
   const std::string out = args.get_string("out", "");
   const std::string clip_list = args.get_string("clips", "");
   const double max_seconds = args.get_double("seconds", 1e9, 0.0, 1e9);
+  const bool simulate = args.flag("simulate");
   TeacherOptions options = parse_teacher_options(args, 1);
   args.finish(0, 1);
   if (out.empty()) throw cli::UsageError("motion record: give --out FILE.traj");
@@ -55,21 +59,61 @@ int motion_record(cli::Args& args) {
   humanoid::MotionFrameBatch batch;
   std::vector<double> times(envs);
   std::vector<float> poses(static_cast<size_t>(envs) * model.nbody() * 7);
-  for (int f = 0; f < frames; ++f) {
-    for (int e = 0; e < envs; ++e) times[e] = std::min(f * dt, motions->duration(clips[e]));
+  auto reference_at = [&](double t) {
+    for (int e = 0; e < envs; ++e) times[e] = std::min(t, motions->duration(clips[e]));
     motions->sample(clips, times, batch);
-    humanoid::trajectory_poses(model, layout, batch, envs, poses);
-    trajectory.poses.insert(trajectory.poses.end(), poses.begin(), poses.end());
+  };
+  if (!simulate) {
+    for (int f = 0; f < frames; ++f) {
+      reference_at(f * dt);
+      humanoid::trajectory_poses(model, layout, batch, envs, poses);
+      trajectory.poses.insert(trajectory.poses.end(), poses.begin(), poses.end());
+    }
+    trajectory.frame_count = frames;
+    engine::write_trajectory(trajectory, out);
+    std::printf("trajectory %s: %d clips, %d frames at 30 Hz\n", out.c_str(), envs, frames);
+    return 0;
   }
-  trajectory.frame_count = frames;
-  engine::write_trajectory(trajectory, out);
-  std::printf("trajectory %s: %d clips, %d frames at 30 Hz\n", out.c_str(), envs, frames);
+  // --simulate: PD tracking of each clip in the engine (targets = reference hinge angles, tracking
+  // gains) with the root held on its reference; the clip rides along as a ghost.
+  engine::Simulator<float> sim(model, options.engine.config);
+  auto state = sim.make_state(envs);
+  reference_at(0.0);
+  const std::vector<int> env_ids = [&] {
+    std::vector<int> ids(envs);
+    for (int e = 0; e < envs; ++e) ids[e] = e;
+    return ids;
+  }();
+  humanoid::set_reference_state(model, layout, batch, env_ids, state);
+  engine::TrajectoryRecorder rollout(model, envs, dt);
+  rollout.set_env_labels(labels);
+  rollout.set_label("PD tracking with the root held on the reference (gain scale " +
+                    std::to_string(options.engine.config.gain_scale) + ")");
+  const double h = options.engine.config.timestep;
+  const int substeps = static_cast<int>(dt / h + 0.5);
+  for (int f = 0; f < frames; ++f) {
+    reference_at(f * dt);
+    rollout.capture(state);
+    humanoid::trajectory_poses(model, layout, batch, envs, poses);
+    rollout.capture_reference("reference", poses);
+    for (int s = 0; s < substeps; ++s) {
+      const double t = f * dt + s * h;
+      reference_at(t);
+      humanoid::hold_root_on_reference(layout, batch, state);
+      reference_at(t + h);
+      humanoid::set_pd_targets_from_reference(layout, batch, state);
+      sim.step(state);
+    }
+  }
+  rollout.write(out);
+  std::printf("trajectory %s: %d PD-held rollouts with their clips as ghosts, %d frames at 30 Hz\n", out.c_str(), envs,
+              frames);
   return 0;
 }
 
 const cli::Registrar registrar({"motion record",
-                                "[SET] --out FILE.traj [--clips NAME,NAME] [--seconds S]",
-                                "write motion-set clips as a trajectory file (for mpyr render / mpyr view)",
+                                "[SET] --out FILE.traj [--clips NAME,NAME] [--seconds S] [--simulate [--gain-scale G]]",
+                                "write motion-set clips (or, with --simulate, PD-held rollouts of them) as a trajectory file",
                                 motion_record});
 
 }  // namespace

@@ -17,6 +17,7 @@
 #include "engine/step.hpp"
 #include "humanoid/body_state.hpp"
 #include "humanoid/motion_set_file.hpp"
+#include "humanoid/root_assist.hpp"
 #include "humanoid/tracking_gains.hpp"
 #include "motion_fixtures.hpp"
 
@@ -51,22 +52,10 @@ TEST(PdTracking, EveryBundledClipWithTheRootAssist) {
     // Assist: the root on the reference of this instant; targets: the hinge angles one step ahead.
     for (int e = 0; e < n; ++e) times[static_cast<std::size_t>(e)] = s * dt;
     library.sample(clips, times, ref);
-    for (int e = 0; e < n; ++e) {
-      const Quat q = {ref.at(ref.body_rotation, 0, e), ref.at(ref.body_rotation, 1, e), ref.at(ref.body_rotation, 2, e), ref.at(ref.body_rotation, 3, e)};
-      const Vec3 w = quat_rotate(quat_conjugate(q), {ref.at(ref.body_angular_velocity, 0, e), ref.at(ref.body_angular_velocity, 1, e),
-                                                     ref.at(ref.body_angular_velocity, 2, e)});
-      for (int k = 0; k < 3; ++k) {
-        state.q(layout.root_qpos + k, e) = static_cast<float>(ref.at(ref.body_position, k, e));
-        state.v(layout.root_dof + k, e) = static_cast<float>(ref.at(ref.body_linear_velocity, k, e));
-        state.v(layout.root_dof + 3 + k, e) = static_cast<float>(w[static_cast<std::size_t>(k)]);
-      }
-      for (int k = 0; k < 4; ++k) state.q(layout.root_qpos + 3 + k, e) = static_cast<float>(q[static_cast<std::size_t>(k)]);
-    }
+    hold_root_on_reference(layout, ref, state);
     for (int e = 0; e < n; ++e) times[static_cast<std::size_t>(e)] = (s + 1) * dt;
     library.sample(clips, times, ref);
-    for (int e = 0; e < n; ++e)
-      for (std::size_t h = 0; h < kHingeCount; ++h)
-        if (layout.actuator[h] >= 0) state.u(layout.actuator[h], e) = static_cast<float>(ref.at(ref.hinge_angle, static_cast<int>(h), e));
+    set_pd_targets_from_reference(layout, ref, state);
     sim.step(state);
     body_state_from_engine(model, layout, state, now);
     for (int e = 0; e < n; ++e) {
