@@ -9,6 +9,7 @@
 
 #include "humanoid/foot_contact.hpp"
 #include "humanoid/hinge_angles.hpp"
+#include "humanoid/leg_ik.hpp"
 #include "humanoid/motion_file_error.hpp"
 
 namespace mpyr::humanoid {
@@ -89,6 +90,10 @@ RetargetedMotion amass_to_motion(const AmassMotion& amass, const SmplSkeleton& s
 }
 
 MotionClip import_motion_file(const std::string& path, const SmplSkeleton& smpl, const ImportOptions& options) {
+  return clip_from_motion(import_motion(path, smpl, options), std::filesystem::path(path).stem().string());
+}
+
+RetargetedMotion import_motion(const std::string& path, const SmplSkeleton& smpl, const ImportOptions& options) {
   const std::filesystem::path p(path);
   std::string extension = p.extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -101,7 +106,11 @@ MotionClip import_motion_file(const std::string& path, const SmplSkeleton& smpl,
     throw MotionFileError(path, 0, "expected a .bvh or .npz file, found extension '" + extension + "'");
   }
   if (options.pin_feet) pin_stance_feet(motion, smpl);
-  return clip_from_motion(resample_motion(motion, options.fps), p.stem().string());
+  RetargetedMotion resampled = resample_motion(motion, options.fps);
+  // At the output rate, after resampling: the contacts solved for are then exactly the ones the
+  // library's quality report detects, and interpolation cannot lift a solved foot again.
+  if (options.pin_feet && options.leg_ik) pin_stance_feet_ik(resampled, smpl);
+  return resampled;
 }
 
 }  // namespace mpyr::humanoid

@@ -29,10 +29,16 @@ struct ImportOptions {
   double fps = kDefaultMotionFps;
   RetargetConfig config = cmu_retarget_config();  // BVH only
   bool pin_feet = true;                            // foot_contact.hpp: stance feet onto the floor
+  // leg_ik.hpp, only with pin_feet: after resampling, each stance foot onto the floor by leg IK
+  // (pinning alone leaves the higher foot of a double stance hovering).
+  bool leg_ik = true;
 };
 
-// Loads a .bvh or .npz file (by extension), retargets, pins stance feet, resamples and decomposes.
+// Loads a .bvh or .npz file (by extension), retargets, pins stance feet (root height), resamples,
+// puts each stance foot on the floor by leg IK at the output rate, and decomposes.
 // The clip name is the file name without directory and extension.
 MotionClip import_motion_file(const std::string& path, const SmplSkeleton& smpl, const ImportOptions& options);
+// The same pipeline up to (not including) hinge decomposition: the motion at options.fps.
+RetargetedMotion import_motion(const std::string& path, const SmplSkeleton& smpl, const ImportOptions& options);
 
 }  // namespace mpyr::humanoid

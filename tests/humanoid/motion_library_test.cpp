@@ -186,8 +186,8 @@ TEST(MotionImport, ResamplesToTheCommonRateWithoutExtrapolating) {
   EXPECT_EQ(clip.hinge_angle.size(), static_cast<std::size_t>(clip.frame_count) * kHingeCount);
 }
 
-// The shipped default set loads, holds every bundled clip, and passes the plausibility checks
-// that hold today (the stance-foot height check is motion_plausibility_long_test.cpp).
+// The shipped default set loads, holds every bundled clip, and passes the plausibility
+// checks (motion_plausibility_test.cpp runs them on a fresh import; this one catches a stale file).
 TEST(BundledMotionSet, LoadsWithoutPenetrationAndWithHumanoidBones) {
   const MotionLibrary library(load_motion_set(std::string(MPYR_SOURCE_DIR) + "/data/motions/cmu.motionset"), humanoid_model());
   ASSERT_EQ(library.clip_count(), static_cast<int>(testing::bundled_clip_names().size()));
@@ -196,6 +196,7 @@ TEST(BundledMotionSet, LoadsWithoutPenetrationAndWithHumanoidBones) {
     const ClipQuality q = clip_quality(library, c, humanoid_model());
     EXPECT_GE(q.lowest_point, -0.02) << q.name << ": " << q.lowest_body << " at frame " << q.lowest_frame;
     EXPECT_LT(q.bone_length_error_max, 1e-9) << q.name;
+    EXPECT_LE(q.contact_height_max, 0.02) << q.name << ": stance foot above the floor";
     EXPECT_GT(q.contact_fraction, 0.2) << q.name;  // every clip stands on the floor somewhere
   }
 }

@@ -1,9 +1,10 @@
 // The plausibility checks on the default bundled motion set, rebuilt here from the BVH
 // clips through the import pipeline: stance feet on the ground within 2 cm, no collision shape
 // below the floor by more than 2 cm, bone lengths equal to the humanoid's.
-// Labelled long because it is a known failure: the root-height pinning puts the lower stance foot
-// on the floor, but in double stance the other foot still hovers, up to 4.6 cm (115_06; 3.2-4.5 cm
-// on 07_01, 10_06, 16_07, 16_27, 80_10, 83_66; measured, docs/motion-data.md). Leg IK would fix it.
+// Stance feet are put on the floor by root pinning and then leg IK (humanoid/leg_ik.hpp) at the
+// library's frame rate; measured: stance feet within 0.10 cm on every clip (they hovered up to
+// 4.6 cm with pinning alone), lowest body point -0.00 cm, bone error 0 (docs/motion-data.md).
+// Runs in well under a second, so it is in the default suite.
 #include <gtest/gtest.h>
 
 #include "humanoid/motion_import.hpp"
