@@ -6,9 +6,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <stdexcept>
 
 #include "apps/progress.hpp"
+#include "engine/trajectory.hpp"
 
 namespace mpyr::apps {
 
@@ -69,10 +71,24 @@ long run_training(rl::HumanoidEnv& env, rl::Ppo& ppo, const TrainingRunOptions& 
   long done = 0;
   while (ppo.iterations() < options.iterations && !g_interrupted) {
     env.clear_episode_stats();
+    const bool last = ppo.iterations() + 1 == options.iterations;
+    std::unique_ptr<engine::TrajectoryRecorder> recorder;
+    if (last && !options.record_path.empty()) {
+      recorder = std::make_unique<engine::TrajectoryRecorder>(env.simulator().model(),
+                                                              std::min(options.record_envs, env.num_envs()),
+                                                              env.config().substeps * env.config().physics.timestep);
+      env.set_recorder(recorder.get());
+    }
     const double physics_before = env.physics_seconds(), task_before = env.task_seconds();
     auto t0 = std::chrono::steady_clock::now();
     ppo.collect_rollout(env);
     const double rollout_seconds = seconds_since(t0);
+    if (recorder) {
+      env.set_recorder(nullptr);
+      recorder->write(options.record_path);
+      std::fprintf(stderr, "%s: trajectory %s (last rollout, %d envs)\n", options.label.c_str(),
+                   options.record_path.c_str(), recorder->trajectory().env_count);
+    }
     t0 = std::chrono::steady_clock::now();
     const rl::PpoUpdateStats stats = ppo.update();
     const double update_seconds = seconds_since(t0);

@@ -17,6 +17,8 @@ struct TrainingRunOptions {
   long iterations = 100;       // total, counting those of the run being resumed
   long checkpoint_every = 10;  // iterations
   std::string label = "train";
+  std::string record_path;  // when set, the first record_envs envs of the last iteration's rollout
+  int record_envs = 4;
 };
 
 // Runs until `iterations` PPO iterations are done (or SIGINT, after which the current iteration

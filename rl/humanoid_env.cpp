@@ -70,6 +70,11 @@ VecEnvStep HumanoidEnv::step(const float* actions) {
   std::fill(terminated_.begin(), terminated_.end(), 0);
   std::fill(truncated_.begin(), truncated_.end(), 0);
   task_->score(state_, episode_step_.data(), rewards_.data(), terminated_.data(), truncated_.data());
+  if (recorder_) {  // the state this step ended in, before any reset
+    const size_t recorded = std::min<size_t>(n, recorder_->trajectory().env_count);
+    recorder_->capture(state_);
+    recorder_->capture_channel("reward", std::span<const float>(rewards_.data(), recorded));
+  }
   task_->observe(state_, episode_step_.data(), nullptr, observations_.data());
   bool any_ended = false;
   const size_t dim = task_->obs_dim();

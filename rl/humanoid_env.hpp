@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "engine/step.hpp"
+#include "engine/trajectory.hpp"
 #include "nn/checkpoint.hpp"
 #include "rl/pd_action.hpp"
 #include "rl/vec_env.hpp"
@@ -61,6 +62,9 @@ class HumanoidEnv final : public VecEnv {
   void save(nn::Checkpoint& checkpoint, const std::string& prefix) const;
   void load(const nn::Checkpoint& checkpoint, const std::string& prefix);
 
+  // When set, the recorder captures the state after every control step (for --record).
+  void set_recorder(engine::TrajectoryRecorder* recorder) { recorder_ = recorder; }
+
   const engine::Simulator<float>& simulator() const { return simulator_; }
   const engine::BatchState<float>& state() const { return state_; }
   const HumanoidEnvConfig& config() const { return config_; }
@@ -92,6 +96,7 @@ class HumanoidEnv final : public VecEnv {
   std::vector<double> episode_return_;
   EpisodeStats stats_;
   double physics_seconds_ = 0.0, task_seconds_ = 0.0;
+  engine::TrajectoryRecorder* recorder_ = nullptr;
 };
 
 }  // namespace mpyr::rl

@@ -1,9 +1,11 @@
 // `mpyr replay-hash`: runs the stability scenario (random PD targets, engine/pd_scenario.hpp) for a
 // fixed number of steps and prints the final batch state hash as one line of 16 hex digits, so
 // that determinism can be checked across runs, thread counts and batch sizes from the shell.
+#include <algorithm>
 #include <cstdio>
 
 #include "apps/cli.hpp"
+#include "engine/trajectory.hpp"
 #include "apps/engine_setup.hpp"
 #include "engine/pd_scenario.hpp"
 
@@ -14,15 +16,23 @@ template <class Real>
 int run_replay_hash(cli::Args& args, const EngineOptions& options) {
   const int envs = static_cast<int>(args.get_int("envs", 16, 1, 1 << 20));
   const long steps = args.get_int("steps", 1000, 0, 1L << 40);
+  const auto record = args.get_optional("record");
+  const int record_envs = static_cast<int>(args.get_int("record-envs", 4, 1, 64));
   args.finish();
 
   engine::Simulator<Real> sim(load_model(options), options.config);
   auto state = sim.make_state(envs);
   engine::PdScenario scenario;
   scenario.seed = options.seed;
+  engine::TrajectoryRecorder recorder(sim.model(), std::min(record_envs, envs), options.config.timestep);
   for (long s = 0; s < steps; ++s) {
     engine::update_pd_targets(sim.model(), scenario, state);
     sim.step(state);
+    if (record) recorder.capture(state);
+  }
+  if (record) {
+    recorder.write(*record);
+    std::fprintf(stderr, "replay-hash: trajectory %s\n", record->c_str());
   }
   int flagged = 0;
   for (int e = 0; e < envs; ++e) flagged += state.flagged[e];
@@ -41,7 +51,7 @@ int replay_hash_main(cli::Args& args) {
 
 const cli::Registrar registrar(
     {"replay-hash",
-     "--envs N --steps S [--threads T] [--precision float|double] [--seed K] "
+     "--envs N --steps S [--threads T] [--precision float|double] [--seed K] [--record FILE [--record-envs E]] "
      "[--model FILE] [--gain-scale G] [--dt H] [--no-contacts] [--no-self-collision]",
      "run the stability scenario for S steps and print the final state hash (16 hex digits)",
      replay_hash_main});

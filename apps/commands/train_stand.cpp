@@ -24,6 +24,8 @@ int train_stand(cli::Args& args) {
   run.label = "train stand";
   const int envs = static_cast<int>(args.get_int("envs", 256, 1, 1 << 20));
   const auto config_file = args.get_optional("config");
+  run.record_path = args.get_string("record", "");
+  run.record_envs = static_cast<int>(args.get_int("record-envs", 4, 1, 64));
   const EngineOptions engine = parse_engine_options(args);
   args.finish();
   if (run.directory.empty()) throw cli::UsageError("train stand: give --out DIR (new run) or --resume DIR");
@@ -50,7 +52,7 @@ int train_stand(cli::Args& args) {
 
 const cli::Registrar registrar({"train stand",
                                 "--out DIR | --resume DIR [--iterations N] [--envs N] [--config FILE] "
-                                "[--checkpoint-every K] [--threads T] [--seed K]",
+                                "[--checkpoint-every K] [--record FILE [--record-envs E]] [--threads T] [--seed K]",
                                 "PPO on the stand-upright task (exercises the training machinery)", train_stand});
 
 }  // namespace

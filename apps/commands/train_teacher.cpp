@@ -23,6 +23,8 @@ int train_teacher(cli::Args& args) {
   run.checkpoint_every = args.get_int("checkpoint-every", 10, 1, 100000000);
   run.label = "train teacher";
   const auto config_file = args.get_optional("config");
+  run.record_path = args.get_string("record", "");
+  run.record_envs = static_cast<int>(args.get_int("record-envs", 4, 1, 64));
   const TeacherOptions options = parse_teacher_options(args, 1024);
   args.finish();
   if (run.directory.empty()) throw cli::UsageError("train teacher: give --out DIR (new run) or --resume DIR");
@@ -51,7 +53,7 @@ int train_teacher(cli::Args& args) {
 const cli::Registrar registrar(
     {"train teacher",
      "--out DIR | --resume DIR [--config FILE] [--iterations N] [--envs N] [--motions SET] [--episode-steps N] "
-     "[--checkpoint-every K] [--threads T] [--seed K] [--gain-scale G]",
+     "[--checkpoint-every K] [--record FILE [--record-envs E]] [--threads T] [--seed K] [--gain-scale G]",
      "train the motion-tracking teacher with PPO (resumable run directory)", train_teacher});
 
 }  // namespace
