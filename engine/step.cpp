@@ -146,7 +146,7 @@ Simulator<Real>::Simulator(Model model, StepConfig config)
 }
 
 template <class Real>
-void Simulator<Real>::step(BatchState<Real>& state) {
+void Simulator<Real>::step(BatchState<Real>& state, int substeps) {
   const int blocks = state.stride / kLaneWidth;
   const int threads = omp_get_max_threads();
   while (static_cast<int>(workspaces_.size()) < threads) {
@@ -155,7 +155,7 @@ void Simulator<Real>::step(BatchState<Real>& state) {
 #pragma omp parallel for schedule(static) if (blocks > 1)
   for (int block = 0; block < blocks; ++block) {
     StepWorkspace<Lane>& ws = *workspaces_[omp_get_thread_num()];
-    step_block<Lane>(model_, layout_, plan_, config_, state, block * kLaneWidth, ws);
+    for (int s = 0; s < substeps; ++s) step_block<Lane>(model_, layout_, plan_, config_, state, block * kLaneWidth, ws);
   }
 }
 

@@ -56,7 +56,11 @@ class Simulator {
   BatchState<Real> make_state(int num_envs) const {
     return BatchState<Real>(model_, num_envs, kLaneWidth, config_.max_contacts);
   }
-  void step(BatchState<Real>& state);
+  // `substeps` physics steps for every environment. Each lane block runs all of them in a row
+  // while its data is in cache, with one parallel region instead of one per step; the result is
+  // bit-identical to calling step(state) `substeps` times, as long as nothing changes the state
+  // (e.g. PD targets) in between.
+  void step(BatchState<Real>& state, int substeps = 1);
   // Resets the listed environments to the reference configuration; others are untouched.
   void reset(BatchState<Real>& state, const std::vector<int>& envs) const;
 

@@ -62,7 +62,7 @@ VecEnvStep HumanoidEnv::step(const float* actions) {
     for (int u = 0; u < nu; ++u) state_.u(u, e) = static_cast<float>(actions_.target(u, actions[static_cast<size_t>(e) * nu + u]));
   }
   auto start = std::chrono::steady_clock::now();
-  for (int s = 0; s < config_.substeps; ++s) simulator_.step(state_);
+  simulator_.step(state_, config_.substeps);
   physics_seconds_ += seconds_since(start);
 
   start = std::chrono::steady_clock::now();

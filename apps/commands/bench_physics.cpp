@@ -393,7 +393,11 @@ int run_bench(cli::Args& args, const EngineOptions& options) {
   scenario.seed = options.seed;
   // Untimed: one step allocates the per-thread workspaces; --warmup moves both engines past the
   // first moments from rest (standing) into the fallen, contact-rich regime that follows.
-  const long ours_warmup_steps = std::max(1L, std::lround(warmup / ours_dt));
+  // Ours advances in chunks of the scenario's resample period (4 steps: one 30 Hz control step at
+  // 1/120 s) with Simulator::step(state, 4), exactly as a controller drives it; the warmup is a
+  // whole number of chunks so that every chunk starts at a resample.
+  const int chunk = scenario.resample_every;
+  const long ours_warmup_steps = std::max<long>(chunk, (std::lround(warmup / ours_dt) + chunk - 1) / chunk * chunk);
   for (long s = 0; s < ours_warmup_steps; ++s) {
     engine::update_pd_targets(sim.model(), scenario, state);
     sim.step(state);
@@ -431,8 +435,8 @@ int run_bench(cli::Args& args, const EngineOptions& options) {
     double wall = 0.0;
     do {
       engine::update_pd_targets(sim.model(), scenario, state);
-      sim.step(state);
-      ++steps;
+      sim.step(state, chunk);
+      steps += chunk;
       wall = seconds_since(start);
     } while (wall < slice);
     ours_batch_steps += steps;

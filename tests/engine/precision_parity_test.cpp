@@ -66,5 +66,23 @@ TEST(BlockIndependence, LaneResultDoesNotDependOnItsBlockPeers) {
   EXPECT_NE(env_state_hash(a, 1), env_state_hash(b, 1));
 }
 
+// Simulator::step(state, 4) runs each block through four steps in one parallel region: it must be
+// bit-identical to four calls of step(state) when the targets stay fixed over the four steps.
+TEST(FusedSubsteps, MatchSingleStepsBitForBit) {
+  const Model model = humanoid();
+  Simulator<float> sim(model, StepConfig{});
+  auto a = sim.make_state(40);
+  auto b = sim.make_state(40);
+  PdScenario scenario;
+  for (int control = 0; control < 40; ++control) {
+    update_pd_targets(sim.model(), scenario, a);  // resamples: the step counters are multiples of 4
+    update_pd_targets(sim.model(), scenario, b);
+    for (int s = 0; s < 4; ++s) sim.step(a);
+    sim.step(b, 4);
+  }
+  EXPECT_EQ(batch_state_hash(a), batch_state_hash(b));
+  EXPECT_EQ(a.steps[0], 160u);
+}
+
 }  // namespace
 }  // namespace mpyr::engine
