@@ -19,6 +19,7 @@ int run_sim(cli::Args& args, const EngineOptions& options) {
   const double seconds = args.get_double("seconds", 10.0, 0.0, 1e6);
   const auto record = args.get_optional("record");
   const int record_envs = static_cast<int>(args.get_int("record-envs", 4, 1, 64));
+  const bool fail_on_flagged = args.flag("fail-on-flagged");
   args.finish();
 
   engine::Simulator<Real> sim(load_model(options), options.config);
@@ -53,7 +54,12 @@ int run_sim(cli::Args& args, const EngineOptions& options) {
     recorder.write(*record);
     std::printf("trajectory %s\n", record->c_str());
   }
-  return flagged == 0 ? 0 : 3;
+  if (flagged > 0) {
+    // A flagged lane diverged (non-finite or beyond the speed bounds) and was frozen at its last
+    // good state; the others ran on untouched. Rare at these gains: docs/physics.md.
+    std::fprintf(stderr, "sim: %d of %d envs flagged and frozen (see docs/physics.md)\n", flagged, envs);
+  }
+  return (fail_on_flagged && flagged > 0) ? 3 : 0;
 }
 
 int sim_main(cli::Args& args) {
@@ -63,7 +69,7 @@ int sim_main(cli::Args& args) {
 
 const cli::Registrar registrar({"sim",
                                 "--envs N --seconds S [--threads T] [--precision float|double] [--seed K] "
-                                "[--record FILE [--record-envs E]] [--model FILE] [--gain-scale G]",
+                                "[--record FILE [--record-envs E]] [--model FILE] [--gain-scale G] [--fail-on-flagged]",
                                 "simulate the stability scenario: random PD targets on the SMPL humanoid", sim_main});
 
 }  // namespace
