@@ -38,16 +38,26 @@ std::vector<double> random_state(const Model& m, std::mt19937_64& rng, std::vect
   return qpos;
 }
 
-std::vector<double> bias_at(const Humanoid& h, const std::vector<double>& qpos, const std::vector<double>& qvel) {
+// Kinematics and body velocities of the humanoid at (qpos, qvel).
+struct MotionState {
   Kinematics<double> kin;
-  kin.resize(h.model);
   Velocities<double> vel;
-  vel.resize(h.model);
-  forward_kinematics(h.model, h.layout, qpos.data(), kin);
-  body_velocities(h.model, kin, qvel.data(), vel);
+};
+
+MotionState motion_state(const Humanoid& h, const std::vector<double>& qpos, const std::vector<double>& qvel) {
+  MotionState state;
+  state.kin.resize(h.model);
+  state.vel.resize(h.model);
+  forward_kinematics(h.model, h.layout, qpos.data(), state.kin);
+  body_velocities(h.model, state.kin, qvel.data(), state.vel);
+  return state;
+}
+
+std::vector<double> bias_at(const Humanoid& h, const std::vector<double>& qpos, const std::vector<double>& qvel) {
+  const MotionState state = motion_state(h, qpos, qvel);
   std::vector<Force<double>> body_force(h.model.nbody());
   std::vector<double> bias(h.model.nv);
-  bias_forces(h.model, kin, vel, qvel.data(), body_force.data(), bias.data());
+  bias_forces(h.model, state.kin, state.vel, qvel.data(), body_force.data(), bias.data());
   return bias;
 }
 
@@ -70,12 +80,9 @@ TEST(BiasDerivative, MatchesCentralFiniteDifferencesOfRne) {
   for (int trial = 0; trial < 20; ++trial) {
     std::vector<double> qvel;
     const std::vector<double> qpos = random_state(m, rng, qvel);
-    Kinematics<double> kin;
-    kin.resize(m);
-    Velocities<double> vel;
-    vel.resize(m);
-    forward_kinematics(m, h.layout, qpos.data(), kin);
-    body_velocities(m, kin, qvel.data(), vel);
+    const MotionState state = motion_state(h, qpos, qvel);
+    const Kinematics<double>& kin = state.kin;
+    const Velocities<double>& vel = state.vel;
     std::vector<double> lower(h.layout.nnz(), 0.0), upper(h.layout.nnz(), 0.0);
     BiasDerivativeScratch<double> scratch;
     scratch.resize(m);
@@ -103,12 +110,9 @@ TEST(TreeSparseLu, SolvesLikeADenseLu) {
   std::mt19937_64 rng(11);
   std::vector<double> qvel;
   const std::vector<double> qpos = random_state(m, rng, qvel);
-  Kinematics<double> kin;
-  kin.resize(m);
-  Velocities<double> vel;
-  vel.resize(m);
-  forward_kinematics(m, h.layout, qpos.data(), kin);
-  body_velocities(m, kin, qvel.data(), vel);
+  const MotionState state = motion_state(h, qpos, qvel);
+  const Kinematics<double>& kin = state.kin;
+  const Velocities<double>& vel = state.vel;
   std::vector<SpatialInertia<double>> composite(m.nbody());
   std::vector<double> lower(h.layout.nnz());
   mass_matrix(m, h.layout, kin, composite.data(), lower.data());
