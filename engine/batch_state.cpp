@@ -42,6 +42,13 @@ void BatchState<Real>::reset_env(const Model& model, int env) {
 }
 
 template <class Real>
+int BatchState<Real>::flagged_count() const {
+  int n = 0;
+  for (int e = 0; e < num_envs; ++e) n += flagged[e];
+  return n;
+}
+
+template <class Real>
 void BatchState<Real>::reset_all(const Model& model) {
   for (int e = 0; e < stride; ++e) reset_env(model, e);
 }

@@ -44,6 +44,9 @@ struct BatchState {
   // and clears its diagnostics. Padding lanes hold copies of the reference state.
   void reset_env(const Model& model, int env);
   void reset_all(const Model& model);
+
+  // Environments currently flagged (frozen after turning non-finite or too fast).
+  int flagged_count() const;
 };
 
 // Order-sensitive 64-bit hash of one environment's positions and velocities (bit patterns).

@@ -34,8 +34,7 @@ int run_replay_hash(cli::Args& args, const EngineOptions& options) {
     recorder.write(*record);
     std::fprintf(stderr, "replay-hash: trajectory %s\n", record->c_str());
   }
-  int flagged = 0;
-  for (int e = 0; e < envs; ++e) flagged += state.flagged[e];
+  const int flagged = state.flagged_count();
   // stdout carries only the hash so that scripts can compare it verbatim; flagged lanes are part
   // of the replayed state (frozen at their last good step) but worth a word on stderr.
   if (flagged) std::fprintf(stderr, "replay-hash: %d of %d envs flagged\n", flagged, envs);

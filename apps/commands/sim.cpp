@@ -41,12 +41,9 @@ int run_sim(cli::Args& args, const EngineOptions& options) {
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.finish();
-  int flagged = 0;
+  const int flagged = state.flagged_count();
   long overflow = 0;
-  for (int e = 0; e < envs; ++e) {
-    flagged += state.flagged[e];
-    overflow += state.contact_overflow[e];
-  }
+  for (int e = 0; e < envs; ++e) overflow += state.contact_overflow[e];
   const double rate = static_cast<double>(envs) * steps / wall;
   std::printf("env_steps_per_s %.0f\nwall_s %.3f\nflagged_envs %d\ncontact_overflow %ld\nstate_hash %016llx\n", rate,
               wall, flagged, overflow, static_cast<unsigned long long>(engine::batch_state_hash(state)));

@@ -682,9 +682,7 @@ void BM_FlopCensus(benchmark::State& bench) {
   bench.counters["lane_contacts"] = lane_contacts / (block_steps * lane_width<L>);
   bench.counters["env_steps_per_cpu_s"] = kEnvs * kSteps / timed_cpu;
   bench.counters["GFLOPS"] = count.total() * lane_width<L> / timed_cpu * 1e-9;
-  int flagged = 0;
-  for (int e = 0; e < kEnvs; ++e) flagged += state.flagged[e];
-  bench.counters["flagged"] = flagged;
+  bench.counters["flagged"] = state.flagged_count();
   // The two passes must have done the same work for the ratio to mean anything.
   if (batch_state_hash(state) != timed_hash)
     bench.SkipWithError("timed and counted passes diverged");

@@ -52,13 +52,6 @@ BatchState<Real> run_scenario(int envs, int threads, double* seconds = nullptr) 
 }
 
 template <class Real>
-int flagged_count(const BatchState<Real>& state) {
-  int n = 0;
-  for (int e = 0; e < state.num_envs; ++e) n += state.flagged[e];
-  return n;
-}
-
-template <class Real>
 int mismatches(const BatchState<Real>& a, const BatchState<Real>& b, int envs) {
   int n = 0;
   for (int e = 0; e < envs; ++e) n += env_state_hash(a, e) != env_state_hash(b, e);
@@ -84,7 +77,7 @@ void check_full_length(int big_envs) {
       "%zu distinct env hashes, flagged %d\n",
       precision, kSteps, big_envs, big_seconds,
       big_envs * static_cast<double>(kSteps) / big_seconds,
-      static_cast<unsigned long long>(batch_state_hash(big)), distinct.size(), flagged_count(big));
+      static_cast<unsigned long long>(batch_state_hash(big)), distinct.size(), big.flagged_count());
   std::printf(
       "%s: env hash mismatches: 32 envs/1 thread vs big %d, 32 envs/2 threads vs big %d, "
       "repeat vs first 32-env run %d, 16 envs vs big %d; 32-env batch hash %016llx / %016llx / "

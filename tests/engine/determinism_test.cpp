@@ -55,13 +55,6 @@ BatchState<Real> run_scenario(int envs, int steps, int threads,
 }
 
 template <class Real>
-int flagged_count(const BatchState<Real>& state) {
-  int n = 0;
-  for (int e = 0; e < state.num_envs; ++e) n += state.flagged[e];
-  return n;
-}
-
-template <class Real>
 const char* precision_name() {
   return sizeof(Real) == 8 ? "double" : "float";
 }
@@ -77,7 +70,7 @@ void expect_nontrivial(const BatchState<Real>& state, const Model& model) {
     distinct.insert(env_state_hash(state, e));
   }
   EXPECT_EQ(static_cast<int>(distinct.size()), state.num_envs) << "envs share a trajectory";
-  EXPECT_EQ(flagged_count(state), 0);
+  EXPECT_EQ(state.flagged_count(), 0);
 }
 
 template <class Real>
@@ -112,7 +105,7 @@ void check_repeat_threads_and_batch() {
       "%d\n",
       precision_name<Real>(), batch_mismatches);
   EXPECT_EQ(batch_mismatches, 0);
-  EXPECT_EQ(flagged_count(batch16) + flagged_count(batch17), 0);
+  EXPECT_EQ(batch16.flagged_count() + batch17.flagged_count(), 0);
 }
 
 TEST(Determinism, RepeatedRunsThreadCountsAndBatchSizesAgreeFloat) {
@@ -154,7 +147,7 @@ void check_reset_subset(int envs) {
       replays_differing);
   EXPECT_EQ(others_differing, 0);
   EXPECT_EQ(replays_differing, 0);
-  EXPECT_EQ(flagged_count(with_reset), 0);
+  EXPECT_EQ(with_reset.flagged_count(), 0);
 }
 
 TEST(Determinism, ResetOfSomeLanesLeavesOthersBitIdenticalFloat) { check_reset_subset<float>(48); }
@@ -179,7 +172,7 @@ void check_poisoned_lanes(int envs) {
           state.q(2, inf_env) = std::numeric_limits<Real>::infinity();   // pelvis height
         }
         if (step == poison_step + 1) {
-          flagged_after_poison = flagged_count(state);
+          flagged_after_poison = state.flagged_count();
           frozen_hash_nan = env_state_hash(state, nan_env);
           steps_when_frozen = state.steps[nan_env];
         }
@@ -198,7 +191,7 @@ void check_poisoned_lanes(int envs) {
     ThreadCount scope(2);
     Simulator<Real> sim(humanoid(), StepConfig{});
     sim.reset(resumed, {nan_env, inf_env});
-    EXPECT_EQ(flagged_count(resumed), 0);
+    EXPECT_EQ(resumed.flagged_count(), 0);
     const PdScenario scenario;
     for (int s = reset_step; s < kSteps; ++s) {
       update_pd_targets(sim.model(), scenario, resumed);
