@@ -13,27 +13,16 @@
 
 #include "engine/mjcf_loader.hpp"
 #include "engine/trajectory.hpp"
+#include "tests/support/temp_files.hpp"
 
 namespace mpyr::engine {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string temp_path(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("mpyr_trajectory_format_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return (dir / name).string();
-}
-
-std::string read_bytes(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-}
-
-void write_bytes(const std::string& path, const std::string& bytes) {
-  std::ofstream f(path, std::ios::binary | std::ios::trunc);
-  f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-}
+std::string temp_path(const std::string& name) { return mpyr::testing::temp_path("mpyr_trajectory_format_test", name); }
+using mpyr::testing::read_bytes;
+using mpyr::testing::write_bytes;
 
 std::uint64_t fnv1a64(const std::string& bytes, std::uint64_t basis = 14695981039346656037ull) {
   std::uint64_t h = basis;

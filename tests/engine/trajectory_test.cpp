@@ -3,6 +3,7 @@
 // rejected with an error naming the path and the problem. Damaged files with a valid checksum are
 // built from the documented layout (docs/trajectory-format.md), FNV-1a computed here.
 #include "engine/trajectory.hpp"
+#include "tests/support/temp_files.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -22,23 +23,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// One folder per process: ctest runs the cases of this file as parallel processes.
-std::string temp_path(const std::string& name) {
-  const fs::path dir =
-      fs::path(::testing::TempDir()) / ("mpyr_trajectory_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return (dir / name).string();
-}
-
-std::string read_bytes(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-}
-
-void write_bytes(const std::string& path, const std::string& bytes) {
-  std::ofstream f(path, std::ios::binary | std::ios::trunc);
-  f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-}
+std::string temp_path(const std::string& name) { return mpyr::testing::temp_path("mpyr_trajectory_test", name); }
+using mpyr::testing::read_bytes;
+using mpyr::testing::write_bytes;
 
 // FNV-1a 64 as specified (offset basis 0xcbf29ce484222325, prime 0x100000001b3).
 constexpr std::uint64_t kFnvOffsetBasis = 14695981039346656037ull;
