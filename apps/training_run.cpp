@@ -25,10 +25,18 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
-void save_checkpoint(const fs::path& directory, const rl::HumanoidEnv& env, const rl::Ppo& ppo) {
+// Totals over every part of a run (resumed ones included), kept in the checkpoint.
+struct RunTotals {
+  double wall_s = 0.0;      // training wall time
+  double env_steps = 0.0;   // control steps, all envs
+};
+
+void save_checkpoint(const fs::path& directory, const rl::HumanoidEnv& env, const rl::Ppo& ppo, const RunTotals& totals) {
   nn::Checkpoint checkpoint;
   ppo.save_learner(checkpoint);
   env.save(checkpoint, "env");
+  const double values[2] = {totals.wall_s, totals.env_steps};
+  checkpoint.put("run.totals", {2}, std::span<const double>(values, 2));
   checkpoint.save(directory / "checkpoint.ckpt");  // atomic: temp file, fsync, rename
 }
 
@@ -53,11 +61,18 @@ rl::PpoConfig prepare_run_directory(const TrainingRunOptions& options, const rl:
 
 long run_training(rl::HumanoidEnv& env, rl::Ppo& ppo, const TrainingRunOptions& options) {
   const fs::path dir(options.directory);
+  RunTotals totals;
   if (options.resume) {
     const nn::Checkpoint checkpoint = nn::Checkpoint::load(dir / "checkpoint.ckpt");
     ppo.load_learner(checkpoint);
     env.load(checkpoint, "env");
     ppo.resume(env.current());
+    if (checkpoint.contains("run.totals")) {
+      double values[2];
+      checkpoint.get("run.totals", {2}, std::span<double>(values, 2));
+      totals.wall_s = values[0];
+      totals.env_steps = values[1];
+    }
     std::fprintf(stderr, "%s: resumed %s at iteration %lld\n", options.label.c_str(), options.directory.c_str(),
                  static_cast<long long>(ppo.iterations()));
   }
@@ -92,31 +107,39 @@ long run_training(rl::HumanoidEnv& env, rl::Ppo& ppo, const TrainingRunOptions& 
     t0 = std::chrono::steady_clock::now();
     const rl::PpoUpdateStats stats = ppo.update();
     const double update_seconds = seconds_since(t0);
+    totals.wall_s += rollout_seconds + update_seconds;
+    totals.env_steps += static_cast<double>(stats.env_steps);
     const double physics = env.physics_seconds() - physics_before, task = env.task_seconds() - task_before;
     const double inference = rollout_seconds - physics - task;
     const auto& episodes = env.episode_stats();
     const double steps = static_cast<double>(stats.env_steps);
-    char line[1024];
+    char line[1536];
     std::snprintf(line, sizeof(line),
-                  "{\"iteration\": %lld, \"env_steps\": %.0f, \"samples_per_s\": %.1f, \"simulation_s\": %.4f, "
+                  "{\"iteration\": %lld, \"total_env_steps\": %.0f, \"wall_s\": %.1f, \"env_steps\": %.0f, "
+                  "\"samples_per_s\": %.1f, \"simulation_s\": %.4f, "
                   "\"task_s\": %.4f, \"inference_s\": %.4f, \"update_s\": %.4f, \"mean_reward\": %.6f, "
                   "\"episodes\": %lld, \"mean_episode_length\": %.3f, \"mean_episode_return\": %.4f, "
-                  "\"terminated\": %lld, \"truncated\": %lld, \"flagged\": %lld, \"policy_loss\": %.6g, "
-                  "\"value_loss\": %.6g, \"entropy\": %.6g, \"approx_kl\": %.6g, \"clip_fraction\": %.4f, "
-                  "\"grad_norm\": %.6g}\n",
-                  static_cast<long long>(ppo.iterations()), steps, steps / (rollout_seconds + update_seconds), physics,
+                  "\"terminated\": %lld, \"truncated\": %lld, \"flagged\": %lld, \"success_rate\": %.4f, "
+                  "\"policy_loss\": %.6g, \"value_loss\": %.6g, \"entropy\": %.6g, \"approx_kl\": %.6g, "
+                  "\"clip_fraction\": %.4f, \"grad_norm\": %.6g, \"imitation_coef\": %.4g, \"imitation_loss\": %.6g, "
+                  "\"imitation_rms\": %.5f}\n",
+                  static_cast<long long>(ppo.iterations()), totals.env_steps, totals.wall_s, steps, steps / (rollout_seconds + update_seconds), physics,
                   task, inference, update_seconds, stats.mean_reward, static_cast<long long>(episodes.episodes),
                   episodes.episodes ? episodes.length_sum / episodes.episodes : 0.0,
                   episodes.episodes ? episodes.return_sum / episodes.episodes : 0.0,
                   static_cast<long long>(episodes.terminated), static_cast<long long>(episodes.truncated),
-                  static_cast<long long>(episodes.flagged), stats.loss.policy, stats.loss.value, stats.loss.entropy,
-                  stats.loss.approx_kl, stats.loss.clip_fraction, stats.grad_norm);
+                  static_cast<long long>(episodes.flagged),
+                  // episodes that ended without failing (clip end or episode cap) over all that ended
+                  episodes.episodes ? static_cast<double>(episodes.truncated) / episodes.episodes : 0.0,
+                  stats.loss.policy, stats.loss.value, stats.loss.entropy, stats.loss.approx_kl,
+                  stats.loss.clip_fraction, stats.grad_norm, stats.imitation_coef, stats.imitation.loss,
+                  stats.imitation.rms_error);
     log << line << std::flush;
     ++done;
     progress.update(done);
-    if (ppo.iterations() % options.checkpoint_every == 0) save_checkpoint(dir, env, ppo);
+    if (ppo.iterations() % options.checkpoint_every == 0) save_checkpoint(dir, env, ppo, totals);
   }
-  save_checkpoint(dir, env, ppo);
+  save_checkpoint(dir, env, ppo, totals);
   progress.finish();
   std::signal(SIGINT, previous_handler);
   if (g_interrupted) {

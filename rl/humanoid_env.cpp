@@ -28,10 +28,23 @@ HumanoidEnv::HumanoidEnv(const engine::Model& model, HumanoidEnvConfig config, s
   episode_step_.assign(n, 0);
   episode_index_.assign(n, 0);
   episode_return_.assign(n, 0.0);
+  has_guide_ = task_->provides_guide();
+  if (has_guide_) {
+    guide_targets_.assign(n * actions_.size(), 0.0f);
+    guide_actions_.assign(n * actions_.size(), 0.0f);
+  }
+}
+
+void HumanoidEnv::update_guide_actions() {
+  if (!has_guide_) return;
+  task_->guide_targets(guide_targets_.data());
+  const int nu = actions_.size();
+  for (size_t i = 0; i < guide_actions_.size(); ++i)
+    guide_actions_[i] = actions_.action_for(static_cast<int>(i % nu), guide_targets_[i]);
 }
 
 VecEnvStep HumanoidEnv::view() const {
-  return {observations_, rewards_, terminated_, truncated_, final_observations_, decision_mask_};
+  return {observations_, rewards_, terminated_, truncated_, final_observations_, decision_mask_, guide_actions_};
 }
 
 VecEnvStep HumanoidEnv::reset(uint64_t seed) {
@@ -51,6 +64,7 @@ VecEnvStep HumanoidEnv::reset(uint64_t seed) {
   const auto start = std::chrono::steady_clock::now();
   task_->begin_episodes(ended_.data(), episode_index_.data(), state_);
   task_->observe(state_, episode_step_.data(), nullptr, observations_.data());
+  update_guide_actions();
   task_seconds_ += seconds_since(start);
   return view();
 }
@@ -102,6 +116,7 @@ VecEnvStep HumanoidEnv::step(const float* actions) {
     task_->begin_episodes(ended_.data(), episode_index_.data(), state_);
     task_->observe(state_, episode_step_.data(), ended_.data(), observations_.data());
   }
+  update_guide_actions();
   task_seconds_ += seconds_since(start);
   std::fill(decision_mask_.begin(), decision_mask_.end(), 1);
   return view();
@@ -142,6 +157,7 @@ void HumanoidEnv::save(nn::Checkpoint& c, const std::string& prefix) const {
   put_doubles(".physics_steps", as_doubles(s.steps));
   put_floats(".observations", observations_);
   put_floats(".final_observations", final_observations_);
+  if (has_guide_) put_floats(".guide_actions", guide_actions_);
   put_floats(".rewards", rewards_);
   put_doubles(".terminated", as_doubles(terminated_));
   put_doubles(".truncated", as_doubles(truncated_));
@@ -176,6 +192,7 @@ void HumanoidEnv::load(const nn::Checkpoint& c, const std::string& prefix) {
   from_doubles(get_doubles(".physics_steps", s.steps.size()), s.steps);
   get_floats(".observations", observations_);
   get_floats(".final_observations", final_observations_);
+  if (has_guide_) get_floats(".guide_actions", guide_actions_);
   get_floats(".rewards", rewards_);
   from_doubles(get_doubles(".terminated", terminated_.size()), terminated_);
   from_doubles(get_doubles(".truncated", truncated_.size()), truncated_);

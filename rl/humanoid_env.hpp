@@ -32,6 +32,10 @@ class HumanoidTask {
   // episode without failure (truncated, e.g. its reference clip ran out). Both arrive zeroed.
   virtual void score(const engine::BatchState<float>& state, const int32_t* episode_step, float* rewards,
                      uint8_t* terminated, uint8_t* truncated) = 0;
+  // Whether the task writes guide_targets(): PD targets [num_envs, nu] that imitate its reference
+  // for the next control step (as of the last observe()), for an auxiliary imitation loss.
+  virtual bool provides_guide() const { return false; }
+  virtual void guide_targets(float* /*targets*/) const {}
   // Per-env task state for checkpoints (e.g. which clip an env tracks); none by default.
   virtual void save(nn::Checkpoint&, const std::string& /*prefix*/) const {}
   virtual void load(const nn::Checkpoint&, const std::string& /*prefix*/) {}
@@ -82,6 +86,7 @@ class HumanoidEnv final : public VecEnv {
 
  private:
   VecEnvStep view() const;
+  void update_guide_actions();
 
   HumanoidEnvConfig config_;
   std::shared_ptr<HumanoidTask> task_;
@@ -90,6 +95,8 @@ class HumanoidEnv final : public VecEnv {
   PdActionMap actions_;
   uint64_t seed_ = 0;
   std::vector<float> observations_, final_observations_, rewards_;
+  std::vector<float> guide_targets_, guide_actions_;  // empty when the task gives no guide
+  bool has_guide_ = false;
   std::vector<uint8_t> terminated_, truncated_, decision_mask_, ended_;
   std::vector<int32_t> episode_step_;
   std::vector<int64_t> episode_index_;

@@ -34,4 +34,8 @@ double PdActionMap::target(int actuator, float action) const {
   return offset[actuator] + scale[actuator] * a;
 }
 
+float PdActionMap::action_for(int actuator, double target) const {
+  return static_cast<float>(std::clamp((target - offset[actuator]) / scale[actuator], -1.0, 1.0));
+}
+
 }  // namespace mpyr::rl

@@ -17,6 +17,9 @@ struct PdActionMap {
   int size() const { return static_cast<int>(scale.size()); }
   // target[u] = offset[u] + scale[u] * clamp(action[u], -1, 1)
   double target(int actuator, float action) const;
+  // The action in [-1, 1] whose target is closest to `target` (the inverse of target() inside
+  // the range, clamped outside it).
+  float action_for(int actuator, double target) const;
 };
 
 }  // namespace mpyr::rl

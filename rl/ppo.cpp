@@ -43,7 +43,7 @@ Ppo::Ppo(int obs_dim, int action_dim, int num_envs, PpoConfig config)
       critic_adam_(static_cast<int64_t>(critic_.parameters().size())),
       normalizer_(obs_dim, 1e-5, config_.obs_clip),
       log_std_(static_cast<size_t>(action_dim), static_cast<float>(config_.log_std)),
-      storage_(num_envs, config_.horizon, obs_dim, action_dim, config_.gamma) {
+      storage_(num_envs, config_.horizon, obs_dim, action_dim, config_.gamma, config_.uses_imitation()) {
   actor_.init(stream_key(kActorInit, config_.seed, 0));
   critic_.init(stream_key(kCriticInit, config_.seed, 0));
   const int max_decisions = num_envs * storage_.slots_per_env();
@@ -58,11 +58,13 @@ Ppo::Ppo(int obs_dim, int action_dim, int num_envs, PpoConfig config)
   gathered_log_prob_.resize(static_cast<size_t>(num_envs));
   batch_obs_ = nn::Tensor<float>(num_envs, obs_dim);
   batch_actions_ = nn::Tensor<float>(num_envs, action_dim);
+  if (config_.uses_imitation()) batch_guides_ = nn::Tensor<float>(num_envs, action_dim);
   for (auto* v : {&batch_log_prob_, &batch_value_, &truncation_value_, &next_value_}) v->assign(static_cast<size_t>(num_envs), 0.0f);
   order_.resize(static_cast<size_t>(max_decisions));
   flat_advantage_.resize(static_cast<size_t>(max_decisions));
   mb_obs_ = nn::Tensor<float>(max_minibatch, obs_dim);
   mb_actions_ = nn::Tensor<float>(max_minibatch, action_dim);
+  if (config_.uses_imitation()) mb_guides_ = nn::Tensor<float>(max_minibatch, action_dim);
   d_mean_ = nn::Tensor<float>(max_minibatch, action_dim);
   for (auto* v : {&mb_old_log_prob_, &mb_old_value_, &mb_return_, &mb_advantage_, &mb_log_prob_, &mb_entropy_,
                   &d_log_prob_, &d_value_, &d_entropy_})
@@ -84,6 +86,9 @@ void Ppo::collect_rollout(VecEnv& env) {
     current_ = env.reset(config_.seed);
     started_ = true;
   }
+  const bool imitate = config_.uses_imitation();
+  if (imitate && current_.guide_actions.size() != static_cast<size_t>(num_envs_) * action_dim_)
+    throw std::invalid_argument("Ppo::collect_rollout: imitation_coef is set but the env gives no guide actions");
   storage_.begin_rollout();
   rollout_reward_sum_ = 0.0;
   for (int t = 0; t < config_.horizon; ++t) {
@@ -107,10 +112,13 @@ void Ppo::collect_rollout(VecEnv& env) {
         std::memcpy(batch_actions_.row(e), sampled_.row(i), sizeof(float) * action_dim_);
         batch_log_prob_[static_cast<size_t>(e)] = gathered_log_prob_[static_cast<size_t>(i)];
         batch_value_[static_cast<size_t>(e)] = value[i];
+        if (imitate)
+          std::memcpy(batch_guides_.row(e), current_.guide_actions.data() + static_cast<size_t>(e) * action_dim_,
+                      sizeof(float) * action_dim_);
       }
     }
     storage_.begin_decisions(current_.decision_mask.data(), batch_obs_.data(), batch_actions_.data(),
-                             batch_log_prob_.data(), batch_value_.data());
+                             batch_log_prob_.data(), batch_value_.data(), imitate ? batch_guides_.data() : nullptr);
     current_ = env.step(batch_actions_.data());
 
     // Truncated episodes bootstrap from the value of their last observation.
@@ -156,6 +164,9 @@ PpoUpdateStats Ppo::update() {
   const int minibatches = std::max(1, (count + config_.minibatch_size - 1) / config_.minibatch_size);
   const double actor_lr = config_.actor_lr.value(iteration_);
   const double critic_lr = config_.critic_lr.value(iteration_);
+  const bool imitate = config_.uses_imitation();
+  const double imitation_coef = imitate ? config_.imitation_coef.value(iteration_) : 0.0;
+  stats.imitation_coef = imitation_coef;
   for (int i = 0; i < count; ++i) order_[static_cast<size_t>(i)] = i;
   for (int epoch = 0; epoch < config_.epochs; ++epoch) {
     // Fisher-Yates with a stream keyed by (iteration, epoch): same seed, same minibatches.
@@ -173,6 +184,7 @@ PpoUpdateStats Ppo::update() {
         const size_t s = static_cast<size_t>(slot), b = static_cast<size_t>(i);
         std::memcpy(mb_obs_.row(i), storage_.observation(slot), sizeof(float) * obs_dim_);
         std::memcpy(mb_actions_.row(i), storage_.action(slot), sizeof(float) * action_dim_);
+        if (imitate) std::memcpy(mb_guides_.row(i), storage_.guide(slot), sizeof(float) * action_dim_);
         mb_old_log_prob_[b] = storage_.log_probs()[s];
         mb_old_value_[b] = storage_.values()[s];
         mb_return_[b] = storage_.returns()[s];
@@ -189,6 +201,10 @@ PpoUpdateStats Ppo::update() {
                           d_value_.data(), d_entropy_.data());
       std::fill(d_mean_.data(), d_mean_.data() + static_cast<size_t>(batch) * action_dim_, 0.0f);
       nn::gaussian_log_prob_backward(policy, mb_actions_.data(), d_log_prob_.data(), {d_mean_.data(), nullptr});
+      ImitationTerms imitation;
+      if (imitate)
+        imitation = imitation_loss<float>(batch, action_dim_, mean, log_std_.data(), mb_guides_.data(), imitation_coef,
+                                          d_mean_.data());
       // The entropy depends only on the fixed log-std, so d_entropy reaches no parameter.
       actor_.backward(d_mean_.data(), nullptr, false);
       critic_.backward(d_value_.data(), nullptr, false);
@@ -204,6 +220,8 @@ PpoUpdateStats Ppo::update() {
       stats.loss.clip_fraction += w * terms.clip_fraction;
       stats.loss.approx_kl += w * terms.approx_kl;
       stats.grad_norm += w * norm;
+      stats.imitation.loss += w * imitation.loss;
+      stats.imitation.rms_error += w * imitation.rms_error;
       ++stats.minibatches;
     }
   }

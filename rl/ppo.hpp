@@ -11,6 +11,7 @@
 #include "nn/mlp.hpp"
 #include "nn/normalizer.hpp"
 #include "nn/tensor.hpp"
+#include "rl/imitation_loss.hpp"
 #include "rl/ppo_config.hpp"
 #include "rl/ppo_loss.hpp"
 #include "rl/rollout_storage.hpp"
@@ -25,6 +26,8 @@ struct PpoUpdateStats {
   PpoLossTerms loss;           // means over the minibatches of the update
   double grad_norm = 0.0;      // mean global norm before clipping
   double mean_reward = 0.0;    // mean per-step reward of the rollout
+  ImitationTerms imitation;    // means over the minibatches (zero without imitation)
+  double imitation_coef = 0.0; // its weight in this update
 };
 
 // Actor: MLP (SiLU) from the normalised observation to the Gaussian mean; the log-std is the
@@ -93,12 +96,12 @@ class Ppo {
   std::vector<int> acting_envs_;
   nn::Tensor<float> gathered_raw_, gathered_obs_, noise_, sampled_;
   std::vector<float> gathered_log_prob_;
-  nn::Tensor<float> batch_obs_, batch_actions_;
+  nn::Tensor<float> batch_obs_, batch_actions_, batch_guides_;
   std::vector<float> batch_log_prob_, batch_value_, truncation_value_, next_value_;
   // Update buffers, sized for the largest minibatch.
   std::vector<int32_t> order_;
   std::vector<float> flat_advantage_;
-  nn::Tensor<float> mb_obs_, mb_actions_, d_mean_;
+  nn::Tensor<float> mb_obs_, mb_actions_, mb_guides_, d_mean_;
   std::vector<float> mb_old_log_prob_, mb_old_value_, mb_return_, mb_advantage_, mb_log_prob_, mb_entropy_,
       d_log_prob_, d_value_, d_entropy_;
 };

@@ -97,6 +97,7 @@ const std::map<std::string, Setter>& setters() {
       {"log_std", [](PpoConfig& c, const std::string& v) { c.log_std = in_range(parse_double(v), -20, 5, "a log-std"); }},
       {"actor_hidden", [](PpoConfig& c, const std::string& v) { c.actor_hidden = parse_sizes(v); }},
       {"critic_hidden", [](PpoConfig& c, const std::string& v) { c.critic_hidden = parse_sizes(v); }},
+      {"imitation_coef", [](PpoConfig& c, const std::string& v) { c.imitation_coef = nn::parse_schedule(v); }},
       {"normalize_advantage", [](PpoConfig& c, const std::string& v) { c.normalize_advantage = parse_bool(v); }},
       {"seed", [](PpoConfig& c, const std::string& v) {
          const int64_t seed = parse_integer(v);
@@ -159,7 +160,8 @@ std::string to_string(const PpoConfig& c) {
       << "\ncritic_lr = " << nn::to_string(c.critic_lr) << "\nmax_grad_norm = " << c.max_grad_norm
       << "\nobs_clip = " << c.obs_clip << "\nlog_std = " << c.log_std
       << "\nactor_hidden = " << join(c.actor_hidden) << "\ncritic_hidden = " << join(c.critic_hidden)
-      << "\nnormalize_advantage = " << (c.normalize_advantage ? "true" : "false") << "\nseed = " << c.seed << "\n";
+      << "\nnormalize_advantage = " << (c.normalize_advantage ? "true" : "false")
+      << "\nimitation_coef = " << nn::to_string(c.imitation_coef) << "\nseed = " << c.seed << "\n";
   return out.str();
 }
 

@@ -27,6 +27,10 @@ struct PpoConfig {
   std::vector<int> actor_hidden = {2048, 1024, 512};   // appendix; SiLU
   std::vector<int> critic_hidden = {2048, 1024, 512};
   bool normalize_advantage = true;
+  // Weight of the auxiliary imitation loss (rl/imitation_loss.hpp) on the env's guide actions,
+  // per update; 0 (the default) turns it off. Not in the paper: our teacher's warm start.
+  nn::Schedule imitation_coef = nn::Schedule::constant(0.0);
+  bool uses_imitation() const { return imitation_coef.start != 0.0 || imitation_coef.end != 0.0; }
   uint64_t seed = 0;
 };
 

@@ -9,19 +9,22 @@
 
 namespace mpyr::rl {
 
-RolloutStorage::RolloutStorage(int num_envs, int horizon, int obs_dim, int action_dim, double gamma)
+RolloutStorage::RolloutStorage(int num_envs, int horizon, int obs_dim, int action_dim, double gamma,
+                               bool with_guides)
     : num_envs_(num_envs),
       horizon_(horizon),
       obs_dim_(obs_dim),
       action_dim_(action_dim),
       // One decision can start per step, plus the one carried in from the previous rollout.
       slots_per_env_(horizon + 1),
-      gamma_(gamma) {
+      gamma_(gamma),
+      with_guides_(with_guides) {
   if (num_envs <= 0 || horizon <= 0 || obs_dim <= 0 || action_dim <= 0)
     throw std::invalid_argument("RolloutStorage: num_envs, horizon, obs_dim and action_dim must be > 0");
   const size_t slots = static_cast<size_t>(num_envs) * static_cast<size_t>(slots_per_env_);
   observations_ = nn::Tensor<float>(static_cast<int64_t>(slots), obs_dim);
   actions_ = nn::Tensor<float>(static_cast<int64_t>(slots), action_dim);
+  if (with_guides_) guides_ = nn::Tensor<float>(static_cast<int64_t>(slots), action_dim);
   for (auto* field : {&log_probs_, &values_, &reward_sums_, &discounts_, &next_values_, &advantages_,
                       &returns_})
     field->assign(slots, 0.0f);
@@ -42,6 +45,7 @@ void RolloutStorage::begin_rollout() {
       const int to = slot(env, 0);
       std::memcpy(observations_.row(to), observations_.row(from), sizeof(float) * obs_dim_);
       std::memcpy(actions_.row(to), actions_.row(from), sizeof(float) * action_dim_);
+      if (with_guides_) std::memcpy(guides_.row(to), guides_.row(from), sizeof(float) * action_dim_);
       const size_t f = static_cast<size_t>(from), t = static_cast<size_t>(to);
       log_probs_[t] = log_probs_[f];
       values_[t] = values_[f];
@@ -66,8 +70,9 @@ void RolloutStorage::close_running(int env, float next_value) {
 
 void RolloutStorage::begin_decisions(const uint8_t* decision_mask, const float* obs,
                                      const float* actions, const float* log_probs,
-                                     const float* values) {
+                                     const float* values, const float* guides) {
   if (step_ >= horizon_) throw std::logic_error("RolloutStorage: more steps than the horizon");
+  if (with_guides_ && !guides) throw std::invalid_argument("RolloutStorage: built with guides but given none");
   for (int env = 0; env < num_envs_; ++env) {
     if (!decision_mask[env]) continue;
     const size_t e = static_cast<size_t>(env);
@@ -78,6 +83,8 @@ void RolloutStorage::begin_decisions(const uint8_t* decision_mask, const float* 
     std::memcpy(observations_.row(s), obs + static_cast<size_t>(env) * obs_dim_, sizeof(float) * obs_dim_);
     std::memcpy(actions_.row(s), actions + static_cast<size_t>(env) * action_dim_,
                 sizeof(float) * action_dim_);
+    if (with_guides_)
+      std::memcpy(guides_.row(s), guides + static_cast<size_t>(env) * action_dim_, sizeof(float) * action_dim_);
     log_probs_[si] = log_probs[env];
     values_[si] = values[env];
     reward_sums_[si] = 0.0f;

@@ -20,7 +20,8 @@ namespace mpyr::rl {
 class RolloutStorage {
  public:
   // horizon: simulator (control) steps per env per rollout; gamma: per-step discount.
-  RolloutStorage(int num_envs, int horizon, int obs_dim, int action_dim, double gamma);
+  // with_guides: also keep a guide action per decision (VecEnvStep::guide_actions).
+  RolloutStorage(int num_envs, int horizon, int obs_dim, int action_dim, double gamma, bool with_guides = false);
 
   // Starts a rollout: decisions completed in the previous one are dropped, a decision still
   // running moves to slot 0 of its env.
@@ -28,9 +29,10 @@ class RolloutStorage {
   // Before step t: every env with decision_mask[e] != 0 closes its running decision (if any; its
   // successor's value becomes its bootstrap value) and opens a new one from row e of the batch
   // arrays obs [num_envs, obs_dim], actions [num_envs, action_dim], log_probs and values
-  // [num_envs]. Rows of other envs are not read.
+  // [num_envs], and guides [num_envs, action_dim] (read only when built with_guides). Rows of
+  // other envs are not read.
   void begin_decisions(const uint8_t* decision_mask, const float* obs, const float* actions,
-                       const float* log_probs, const float* values);
+                       const float* log_probs, const float* values, const float* guides = nullptr);
   // After step t: adds gamma^m * reward to each env's running decision (m = steps it has run).
   // A terminated episode closes it with γ̄ = 0; a truncated one closes it with γ̄ = gamma^m (m
   // now counting this step) and bootstrap value truncation_values[e] = V(final observation),
@@ -65,6 +67,8 @@ class RolloutStorage {
   int slot(int env, int decision) const { return env * slots_per_env_ + decision; }
   const float* observation(int slot) const { return observations_.row(slot); }
   const float* action(int slot) const { return actions_.row(slot); }
+  bool has_guides() const { return with_guides_; }
+  const float* guide(int slot) const { return guides_.row(slot); }  // only when has_guides()
   std::span<const float> log_probs() const { return log_probs_; }
   std::span<const float> values() const { return values_; }
   std::span<const float> reward_sums() const { return reward_sums_; }      // r̄_n
@@ -83,10 +87,12 @@ class RolloutStorage {
 
   int num_envs_, horizon_, obs_dim_, action_dim_, slots_per_env_;
   double gamma_;
+  bool with_guides_;
   int step_ = 0;  // steps taken in this rollout
 
   nn::Tensor<float> observations_;  // [slots, obs_dim]
   nn::Tensor<float> actions_;       // [slots, action_dim]
+  nn::Tensor<float> guides_;        // [slots, action_dim] when with_guides_
   std::vector<float> log_probs_, values_, reward_sums_, discounts_, next_values_;
   std::vector<float> advantages_, returns_;
   std::vector<uint8_t> episode_ends_;

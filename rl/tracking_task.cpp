@@ -104,6 +104,18 @@ void TrackingTask::score(const engine::BatchState<float>& state, const int32_t* 
   }
 }
 
+void TrackingTask::guide_targets(float* targets) const {
+  const int n = reference_.num_envs;
+  const int nu = model_.nu();
+  for (size_t h = 0; h < humanoid::kHingeCount; ++h) {
+    const int u = layout_.actuator[h];
+    if (u < 0) continue;
+    const double qpos0 = model_.qpos0[static_cast<size_t>(layout_.qpos[h])];
+    for (int e = 0; e < n; ++e)
+      targets[static_cast<size_t>(e) * nu + u] = static_cast<float>(reference_.at(reference_.hinge_angle, static_cast<int>(h), e) + qpos0);
+  }
+}
+
 void TrackingTask::save(nn::Checkpoint& checkpoint, const std::string& prefix) const {
   const std::vector<double> clips(clip_.begin(), clip_.end());
   checkpoint.put(prefix + ".clip", {static_cast<int64_t>(clips.size())}, std::span<const double>(clips));

@@ -35,6 +35,9 @@ class TrackingTask final : public HumanoidTask {
                float* observations) override;
   void score(const engine::BatchState<float>& state, const int32_t* episode_step, float* rewards,
              uint8_t* terminated, uint8_t* truncated) override;
+  // The guide is the reference pose of the next control step: PD targets = reference hinge angles.
+  bool provides_guide() const override { return true; }
+  void guide_targets(float* targets) const override;
   void save(nn::Checkpoint& checkpoint, const std::string& prefix) const override;
   void load(const nn::Checkpoint& checkpoint, const std::string& prefix) override;
 

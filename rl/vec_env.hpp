@@ -20,6 +20,10 @@ struct VecEnvStep {
   // [num_envs]: envs that take a new decision before the next step. Always set after reset and
   // after an episode end; otherwise set when the running decision has used up its duration.
   std::span<const uint8_t> decision_mask;
+  // [num_envs, action_dim], or empty when the env has none: an action that imitates a reference
+  // for the next decision (for tracking, the action whose PD targets are the reference pose),
+  // which PPO can use for an auxiliary imitation loss (PpoConfig::imitation_coef).
+  std::span<const float> guide_actions = {};
 };
 
 // One virtual call per batch step, never one per env.
