@@ -12,7 +12,16 @@ std::vector<Command>& registry() {
   return commands;
 }
 
-Args::Args(std::string command, std::vector<std::string> words) : command_(std::move(command)) {
+std::string Args::command_line() const {
+  std::string line = "mpyr " + command_;
+  for (const std::string& w : words_) {
+    const bool plain = !w.empty() && w.find_first_of(" \t\n'\"\\$`") == std::string::npos;
+    line += plain ? " " + w : " '" + w + "'";
+  }
+  return line;
+}
+
+Args::Args(std::string command, std::vector<std::string> words) : command_(std::move(command)), words_(words) {
   for (size_t i = 0; i < words.size(); ++i) {
     const std::string& w = words[i];
     if (w.size() > 2 && w.rfind("--", 0) == 0) {

@@ -23,6 +23,8 @@ class Args {
 
   const std::string& command() const { return command_; }
   const std::vector<std::string>& positional() const { return positional_; }
+  // "mpyr <command> <words as given>", for provenance records (words are quoted when needed).
+  std::string command_line() const;
 
   bool flag(const std::string& name);  // --name without value
   std::string get_string(const std::string& name, const std::string& fallback);
@@ -36,6 +38,7 @@ class Args {
 
  private:
   std::string command_;
+  std::vector<std::string> words_;
   std::vector<std::string> positional_;
   std::map<std::string, std::optional<std::string>> options_;
   std::map<std::string, bool> consumed_;

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "apps/progress.hpp"
+#include "apps/provenance.hpp"
 #include "engine/trajectory.hpp"
 
 namespace mpyr::apps {
@@ -49,13 +50,16 @@ rl::PpoConfig prepare_run_directory(const TrainingRunOptions& options, const rl:
     if (!fs::exists(config_path)) {
       throw std::runtime_error(options.directory + ": not a run directory to resume (no config.txt)");
     }
-    return rl::load_ppo_config(config_path.string());
+    const rl::PpoConfig stored = rl::load_ppo_config(config_path.string());
+    append_invocation(options.directory, options.command_line);
+    return stored;
   }
   if (fs::exists(config_path)) {
     throw std::runtime_error(options.directory + ": holds a run already; use --resume to continue it or another --out");
   }
   fs::create_directories(dir);
   std::ofstream(config_path) << rl::to_string(config);
+  append_invocation(options.directory, options.command_line);
   return config;
 }
 

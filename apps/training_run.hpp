@@ -1,7 +1,7 @@
 // A training run directory and its loop: PPO iterations on a HumanoidEnv with a progress line,
 // a JSONL log (one object per iteration: samples/s split into simulation, inference and update,
 // rewards, episode statistics, losses), and atomic checkpoints that `--resume` continues from
-// bit-exactly. Layout: <dir>/config.txt, <dir>/log.jsonl, <dir>/checkpoint.ckpt.
+// bit-exactly. Layout: <dir>/config.txt, <dir>/invocations.tsv, <dir>/log.jsonl, <dir>/checkpoint.ckpt.
 #pragma once
 
 #include <string>
@@ -17,6 +17,7 @@ struct TrainingRunOptions {
   long iterations = 100;       // total, counting those of the run being resumed
   long checkpoint_every = 10;  // iterations
   std::string label = "train";
+  std::string command_line;  // recorded in <dir>/invocations.tsv with the source commit
   std::string record_path;  // when set, the first record_envs envs of the last iteration's rollout
   int record_envs = 4;
 };
@@ -26,7 +27,8 @@ struct TrainingRunOptions {
 long run_training(rl::HumanoidEnv& env, rl::Ppo& ppo, const TrainingRunOptions& options);
 
 // Prepares the directory: a new run writes config.txt (refusing to overwrite an existing run);
-// a resumed run reads the config back from it, so that both halves use the same settings.
+// a resumed run reads the config back from it, so that both halves use the same settings. Either
+// way the invocation is appended to <dir>/invocations.tsv (apps/provenance.hpp).
 rl::PpoConfig prepare_run_directory(const TrainingRunOptions& options, const rl::PpoConfig& config);
 
 }  // namespace mpyr::apps

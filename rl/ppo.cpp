@@ -261,4 +261,19 @@ void Ppo::load_learner(const nn::Checkpoint& checkpoint) {
   iteration_ = static_cast<int64_t>(iteration);
 }
 
+void Ppo::save_policy(nn::Checkpoint& checkpoint) const {
+  nn::save_mlp(checkpoint, "ppo.actor", actor_);
+  nn::save_normalizer(checkpoint, "ppo.obs_norm", normalizer_);
+  const double iteration = static_cast<double>(iteration_);
+  checkpoint.put("ppo.iteration", {1}, std::span<const double>(&iteration, 1));
+}
+
+void Ppo::load_policy(const nn::Checkpoint& checkpoint) {
+  nn::load_mlp(checkpoint, "ppo.actor", actor_);
+  nn::load_normalizer(checkpoint, "ppo.obs_norm", normalizer_);
+  double iteration = 0.0;
+  checkpoint.get("ppo.iteration", {1}, std::span<double>(&iteration, 1));
+  iteration_ = static_cast<int64_t>(iteration);
+}
+
 }  // namespace mpyr::rl

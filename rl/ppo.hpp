@@ -66,6 +66,10 @@ class Ppo {
   void save_learner(nn::Checkpoint& checkpoint) const;
   // Throws nn::CheckpointError naming the tensor when one is missing or has another shape.
   void load_learner(const nn::Checkpoint& checkpoint);
+  // What acting needs, for shipping a trained policy: ppo.actor.*, the observation statistics and
+  // ppo.iteration. load_policy() reads those from a policy file or a full learner checkpoint.
+  void save_policy(nn::Checkpoint& checkpoint) const;
+  void load_policy(const nn::Checkpoint& checkpoint);
 
   const PpoConfig& config() const { return config_; }
   int64_t iterations() const { return iteration_; }

@@ -36,6 +36,7 @@ int train_stand(cli::Args& args) {
   config.minibatch_size = 2048;
   config.seed = engine.seed;
   if (config_file) config = rl::load_ppo_config(*config_file, config);
+  run.command_line = args.command_line();
   config = prepare_run_directory(run, config);
 
   const engine::Model model = load_model(engine);

@@ -32,6 +32,7 @@ int train_teacher(cli::Args& args) {
   rl::PpoConfig config;
   config.seed = options.engine.seed;
   if (config_file) config = rl::load_ppo_config(*config_file, config);
+  run.command_line = args.command_line();
   config = prepare_run_directory(run, config);
 
   const engine::Model model = load_model(options.engine);

@@ -177,3 +177,35 @@ TEST(PpoLearning, LearnerStateRoundTripsThroughACheckpoint) {
 
 }  // namespace
 }  // namespace mpyr::rl
+
+namespace mpyr::rl {
+namespace {
+
+// A shipped policy holds only what acting needs and acts exactly like the learner it came from.
+TEST(PpoLearning, PolicyFileActsLikeTheLearner) {
+  PendulumBalance env(env_config());
+  Ppo trained(env.obs_dim(), env.action_dim(), env.num_envs(), test_config(4));
+  for (int i = 0; i < 3; ++i) trained.iterate(env);
+  nn::Checkpoint policy;
+  trained.save_policy(policy);
+  EXPECT_FALSE(policy.contains("ppo.critic.w0"));
+  EXPECT_FALSE(policy.contains("ppo.actor_adam.m"));
+  Ppo restored(env.obs_dim(), env.action_dim(), env.num_envs(), test_config(5));
+  restored.load_policy(policy);
+  EXPECT_EQ(restored.iterations(), 3);
+  const std::vector<float> obs = {0.1f, 0.99f, -0.3f, -0.2f, 0.98f, 0.5f};
+  float a[2], b[2];
+  trained.act_deterministic(obs.data(), 2, a);
+  restored.act_deterministic(obs.data(), 2, b);
+  EXPECT_EQ(std::memcmp(a, b, sizeof(a)), 0);
+  // load_policy also reads a full learner checkpoint
+  nn::Checkpoint learner;
+  trained.save_learner(learner);
+  Ppo from_learner(env.obs_dim(), env.action_dim(), env.num_envs(), test_config(6));
+  from_learner.load_policy(learner);
+  from_learner.act_deterministic(obs.data(), 2, b);
+  EXPECT_EQ(std::memcmp(a, b, sizeof(a)), 0);
+}
+
+}  // namespace
+}  // namespace mpyr::rl

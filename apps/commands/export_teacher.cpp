@@ -1,0 +1,113 @@
+// `mpyr export teacher`: turns a teacher run into a shippable model directory — policy.ckpt (the
+// actor and observation statistics only), config.txt, eval.json (the tracking evaluation of the
+// exported policy) and manifest.json (run commands and commits, seed, iterations, samples, wall
+// time, the evaluation, and the regression thresholds the CI test of the committed teacher uses).
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "apps/cli.hpp"
+#include "apps/provenance.hpp"
+#include "apps/tracking_eval.hpp"
+#include "humanoid/tracking.hpp"
+#include "nn/checkpoint.hpp"
+#include "rl/ppo.hpp"
+
+namespace mpyr::apps {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (c == '\n') {
+      out += "\\n";
+      continue;
+    }
+    if (c == '\t') {
+      out += "\\t";
+      continue;
+    }
+    out += c;
+  }
+  return out + "\"";
+}
+
+// What a fresh machine must still reach for the committed teacher to count as tracking: one clip
+// of ten may fail more, and the position error may grow by a quarter (float rounding differs
+// between CPUs, and small engine changes shift rollouts).
+struct RegressionThresholds {
+  double min_success_rate, max_g_mpjpe_mm;
+};
+RegressionThresholds thresholds_for(const TrackingEvaluation& e) {
+  const double one_clip = e.clips.empty() ? 0.0 : 1.0 / static_cast<double>(e.clips.size());
+  return {std::max(0.0, e.success_rate - one_clip - 1e-9), 1.25 * e.g_mpjpe_mm};
+}
+
+int export_teacher(cli::Args& args) {
+  const std::string run = args.get_string("run", "");
+  const std::string out = args.get_string("out", "");
+  TrackingEvalRequest request;
+  request.options = parse_teacher_options(args, 0);
+  args.finish();
+  if (run.empty() || out.empty()) throw cli::UsageError("export teacher: give --run DIR and --out DIR");
+  const fs::path run_dir(run), out_dir(out);
+  const rl::PpoConfig config = rl::load_ppo_config((run_dir / "config.txt").string());
+  const nn::Checkpoint learner = nn::Checkpoint::load(run_dir / "checkpoint.ckpt");
+
+  const engine::Model model = load_model(request.options.engine);
+  rl::Ppo ppo(humanoid::kProprioceptionSize + humanoid::kReferenceObservationSize, model.nu(), 1, config);
+  ppo.load_policy(learner);
+  fs::create_directories(out_dir);
+  nn::Checkpoint policy;
+  ppo.save_policy(policy);
+  policy.save(out_dir / "policy.ckpt");
+  std::ofstream(out_dir / "config.txt") << rl::to_string(config);
+
+  request.checkpoint = (out_dir / "policy.ckpt").string();
+  request.config = config;
+  const TrackingEvaluation evaluation = evaluate_tracking(request);
+  const std::string eval_json = tracking_json(evaluation);
+  std::ofstream(out_dir / "eval.json") << eval_json << "\n";
+
+  double totals[2] = {0.0, 0.0};  // training wall seconds, env-steps
+  if (learner.contains("run.totals")) learner.get("run.totals", {2}, std::span<double>(totals, 2));
+  const RegressionThresholds regression = thresholds_for(evaluation);
+  std::ostringstream manifest;
+  manifest.precision(10);
+  manifest << "{\n  \"model\": \"motion-tracking teacher (PPO, rl/tracking_task.hpp)\",\n"
+           << "  \"files\": {\"policy\": \"policy.ckpt\", \"config\": \"config.txt\", \"eval\": \"eval.json\"},\n"
+           << "  \"source_run\": " << json_string(run) << ",\n  \"invocations\": [";
+  const std::vector<Invocation> invocations = read_invocations(run);
+  for (size_t i = 0; i < invocations.size(); ++i) {
+    manifest << (i ? ",\n    " : "\n    ") << "{\"time\": " << json_string(invocations[i].time)
+             << ", \"commit\": " << json_string(invocations[i].commit)
+             << ", \"command\": " << json_string(invocations[i].command) << "}";
+  }
+  manifest << "\n  ],\n  \"exported_by\": {\"commit\": " << json_string(source_commit())
+           << ", \"command\": " << json_string(args.command_line()) << "},\n"
+           << "  \"seed\": " << config.seed << ",\n  \"iterations\": " << ppo.iterations() << ",\n"
+           << "  \"env_steps\": " << static_cast<long long>(totals[1]) << ",\n  \"wall_s\": " << totals[0] << ",\n"
+           << "  \"gain_scale\": " << request.options.engine.config.gain_scale << ",\n"
+           << "  \"config\": " << json_string(rl::to_string(config)) << ",\n"
+           << "  \"eval\": " << eval_json << ",\n"
+           << "  \"regression\": {\"min_success_rate\": " << regression.min_success_rate
+           << ", \"max_g_mpjpe_mm\": " << regression.max_g_mpjpe_mm << "}\n}\n";
+  std::ofstream(out_dir / "manifest.json") << manifest.str();
+  print_tracking_table(stdout, evaluation);
+  std::printf("exported %s (iteration %lld, %.0f env-steps, %.0f s of training) to %s\n", run.c_str(),
+              static_cast<long long>(ppo.iterations()), totals[1], totals[0], out.c_str());
+  return 0;
+}
+
+const cli::Registrar registrar({"export teacher", "--run DIR --out DIR [--motions SET] [--gain-scale G] [--threads T]",
+                                "write a teacher run's policy, config, evaluation and manifest to a model directory",
+                                export_teacher});
+
+}  // namespace
+}  // namespace mpyr::apps

@@ -1,0 +1,71 @@
+// Provenance records: git commit of the source tree and a run directory's invocation log.
+#include "apps/provenance.hpp"
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+namespace mpyr::apps {
+namespace {
+
+// Output of a shell command without its trailing newline; empty when it fails.
+std::string capture(const std::string& command) {
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
+  if (!pipe) return "";
+  std::string out;
+  std::array<char, 256> buffer{};
+  while (fgets(buffer.data(), buffer.size(), pipe.get())) out += buffer.data();
+  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+  return out;
+}
+
+std::string utc_now() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char text[32];
+  std::strftime(text, sizeof(text), "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return text;
+}
+
+}  // namespace
+
+std::string source_commit() {
+#ifdef MPYR_SOURCE_DIR
+  const std::string git = "git -C '" + std::string(MPYR_SOURCE_DIR) + "' ";
+  const std::string commit = capture(git + "rev-parse --short=12 HEAD 2>/dev/null");
+  if (commit.empty()) return "unknown";
+  const std::string changes = capture(git + "status --porcelain --untracked-files=no 2>/dev/null");
+  return changes.empty() ? commit : commit + "-dirty";
+#else
+  return "unknown";
+#endif
+}
+
+void append_invocation(const std::string& directory, const std::string& command_line) {
+  const std::filesystem::path path = std::filesystem::path(directory) / "invocations.tsv";
+  std::ofstream out(path, std::ios::app);
+  if (!out) throw std::runtime_error(path.string() + ": cannot open for appending");
+  out << utc_now() << '\t' << source_commit() << '\t' << command_line << '\n';
+}
+
+std::vector<Invocation> read_invocations(const std::string& directory) {
+  std::vector<Invocation> result;
+  std::ifstream in(std::filesystem::path(directory) / "invocations.tsv");
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream fields(line);
+    Invocation inv;
+    if (std::getline(fields, inv.time, '\t') && std::getline(fields, inv.commit, '\t') && std::getline(fields, inv.command))
+      result.push_back(inv);
+  }
+  return result;
+}
+
+}  // namespace mpyr::apps

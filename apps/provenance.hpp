@@ -1,0 +1,23 @@
+// Where a result came from: the source commit the program was built from (read from the source
+// tree's git at run time, "-dirty" when tracked files differ, "unknown" without git) and the
+// invocation log of a run directory (one line per train / resume: time, commit, command line).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace mpyr::apps {
+
+std::string source_commit();
+
+struct Invocation {
+  std::string time;  // UTC, ISO 8601
+  std::string commit;
+  std::string command;
+};
+
+// <dir>/invocations.tsv: appends one line for this invocation / reads them all (none when absent).
+void append_invocation(const std::string& directory, const std::string& command_line);
+std::vector<Invocation> read_invocations(const std::string& directory);
+
+}  // namespace mpyr::apps
