@@ -4,7 +4,7 @@
 set(MPYR_NN_GEMM "onednn" CACHE STRING "GEMM backend of nn::gemm (eigen, openblas, blis, onednn)")
 
 add_library(mpyr_nn
-  activation.cpp adam.cpp categorical.cpp checkpoint.cpp gaussian.cpp gemm.cpp gemm_eigen.cpp
+  activation.cpp adam.cpp categorical.cpp checkpoint.cpp gaussian.cpp gemm.cpp gemm_bf16.cpp gemm_eigen.cpp
   grad_clip.cpp level_pass.cpp linear.cpp mlp.cpp mse.cpp normalizer.cpp schedule.cpp smoothness.cpp state_io.cpp
 )
 target_link_libraries(mpyr_nn PUBLIC mpyr_options OpenMP::OpenMP_CXX PRIVATE Eigen3::Eigen)

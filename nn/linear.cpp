@@ -56,6 +56,53 @@ void linear_backward(const T* x, const T* weight, const T* pre, const T* post, i
     gemm(Trans::No, Trans::Yes, batch, in, out, T(1), d_post, out, weight, out, T(0), d_x, in);
 }
 
+void linear_forward_bf16(const bf16* x16, const bf16* weight16, const float* bias, int batch,
+                         int in, int out, Activation activation, float* pre, float* post,
+                         bf16* post16) {
+  gemm_bf16(Trans::No, Trans::No, batch, out, in, x16, in, weight16, out, false, pre, out);
+  const int64_t work = static_cast<int64_t>(batch) * out;
+#pragma omp parallel for schedule(static) if (work > 32768)
+  for (int row = 0; row < batch; ++row) {
+    float* pre_row = pre + static_cast<int64_t>(row) * out;
+    float* post_row = post + static_cast<int64_t>(row) * out;
+    for (int col = 0; col < out; ++col) pre_row[col] += bias[col];
+    activation_forward(activation, pre_row, post_row, out);
+    if (post16 != nullptr) to_bf16_serial(post_row, post16 + static_cast<int64_t>(row) * out, out);
+  }
+}
+
+void linear_backward_bf16(const bf16* x16, const bf16* weight16, const float* pre,
+                          const float* post, int batch, int in, int out, Activation activation,
+                          float* d_post, bf16* d_pre16, float* d_weight, float* d_bias, float* d_x,
+                          bool accumulate) {
+  const int64_t work = static_cast<int64_t>(batch) * out;
+  // The column blocks of linear_backward, which also round each block of d(pre) to bf16.
+  constexpr int kBlock = 256;
+  const int per_thread = (out + omp_get_max_threads() - 1) / omp_get_max_threads();
+  const int block_width = std::clamp((per_thread + 15) / 16 * 16, 16, kBlock);
+  const int blocks = (out + block_width - 1) / block_width;
+#pragma omp parallel for schedule(static) if (work > 32768)
+  for (int block = 0; block < blocks; ++block) {
+    const int col_begin = block * block_width;
+    const int width = std::min(out, col_begin + block_width) - col_begin;
+    float sums[kBlock] = {};
+    for (int row = 0; row < batch; ++row) {
+      const int64_t offset = static_cast<int64_t>(row) * out + col_begin;
+      activation_backward(activation, pre + offset, post + offset, d_post + offset, d_post + offset,
+                          width);
+      const float* d_pre = d_post + offset;
+      for (int c = 0; c < width; ++c) sums[c] += d_pre[c];
+      to_bf16_serial(d_pre, d_pre16 + offset, width);
+    }
+    for (int c = 0; c < width; ++c)
+      d_bias[col_begin + c] = (accumulate ? d_bias[col_begin + c] : 0.0f) + sums[c];
+  }
+  gemm_bf16(Trans::Yes, Trans::No, in, out, batch, x16, in, d_pre16, out, accumulate, d_weight,
+            out);
+  if (d_x != nullptr)
+    gemm_bf16(Trans::No, Trans::Yes, batch, in, out, d_pre16, out, weight16, out, false, d_x, in);
+}
+
 template void linear_forward<float>(const float*, const float*, const float*, int, int, int,
                                     Activation, float*, float*);
 template void linear_forward<double>(const double*, const double*, const double*, int, int, int,

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 #include "nn/linear.hpp"
@@ -67,6 +68,36 @@ void Mlp<T>::reserve(int max_batch) {
   grad_a_.resize(max_batch, widest);
   grad_b_.resize(max_batch, widest);
   capacity_ = max_batch;
+  reserve_bf16();
+}
+
+template <class T>
+void Mlp<T>::reserve_bf16() {
+  if (precision_ != MatmulPrecision::BF16) return;
+  weights16_.resize(parameters_.size());
+  inputs16_.resize(static_cast<size_t>(num_layers()));
+  int widest = 0;
+  for (int layer = 0; layer < num_layers(); ++layer) {
+    inputs16_[static_cast<size_t>(layer)].resize(static_cast<size_t>(capacity_) *
+                                                 static_cast<size_t>(layer_in(layer)));
+    widest = std::max(widest, layer_out(layer));
+  }
+  grad16_.resize(static_cast<size_t>(capacity_) * static_cast<size_t>(widest));
+}
+
+template <class T>
+void Mlp<T>::set_matmul_precision(MatmulPrecision precision) {
+  if (precision == MatmulPrecision::BF16) {
+    if constexpr (!std::is_same_v<T, float>)
+      throw std::invalid_argument("Mlp::set_matmul_precision: BF16 is for Mlp<float> only");
+    if (!bf16_gemm_available())
+      throw std::runtime_error(
+          "Mlp::set_matmul_precision: BF16 needs oneDNN with a native bf16 matmul (AMX or "
+          "AVX512-BF16) on this CPU");
+  }
+  if (precision != precision_) backward_ready_ = false;
+  precision_ = precision;
+  reserve_bf16();
 }
 
 template <class T>
@@ -86,6 +117,28 @@ const T* Mlp<T>::run_forward(const T* input, int batch, bool keep_pre_activation
   input_ = input;
   batch_ = batch;
   backward_ready_ = keep_pre_activations;
+  if constexpr (std::is_same_v<T, float>) {
+    if (precision_ == MatmulPrecision::BF16) {
+      for (int layer = 0; layer < num_layers(); ++layer)
+        to_bf16(weight(layer), weights16_.data() + weight_offset_[static_cast<size_t>(layer)],
+                static_cast<int64_t>(layer_in(layer)) * layer_out(layer));
+      to_bf16(input, inputs16_[0].data(), static_cast<int64_t>(batch) * input_size());
+      const float* x = input;
+      for (int layer = 0; layer < num_layers(); ++layer) {
+        const size_t l = static_cast<size_t>(layer);
+        const Activation activation = layer_activation(layer);
+        float* pre = pre_[l].data();
+        float* post =
+            activation == Activation::Identity || !keep_pre_activations ? pre : post_[l].data();
+        bf16* next16 = layer + 1 < num_layers() ? inputs16_[l + 1].data() : nullptr;
+        linear_forward_bf16(inputs16_[l].data(), weights16_.data() + weight_offset_[l], bias(layer),
+                            batch, layer_in(layer), layer_out(layer), activation, pre, post,
+                            next16);
+        x = post;
+      }
+      return x;
+    }
+  }
   const T* x = input;
   for (int layer = 0; layer < num_layers(); ++layer) {
     const size_t l = static_cast<size_t>(layer);
@@ -118,6 +171,15 @@ void Mlp<T>::backward(const T* d_output, T* d_input, bool accumulate) {
     const T* pre = pre_[l].data();
     const T* post = activation == Activation::Identity ? pre : post_[l].data();
     T* d_x = layer == 0 ? d_input : d_other;
+    if constexpr (std::is_same_v<T, float>) {
+      if (precision_ == MatmulPrecision::BF16) {
+        linear_backward_bf16(inputs16_[l].data(), weights16_.data() + weight_offset_[l], pre, post,
+                             batch_, layer_in(layer), layer_out(layer), activation, d_current,
+                             grad16_.data(), weight_grad(layer), bias_grad(layer), d_x, accumulate);
+        std::swap(d_current, d_other);
+        continue;
+      }
+    }
     linear_backward(x, weight(layer), pre, post, batch_, layer_in(layer), layer_out(layer),
                     activation, d_current, weight_grad(layer), bias_grad(layer), d_x, accumulate);
     std::swap(d_current, d_other);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "nn/activation.hpp"
+#include "nn/gemm_bf16.hpp"
 #include "nn/tensor.hpp"
 
 namespace mpyr::nn {
@@ -40,6 +41,17 @@ class Mlp {
   // zero_grad pass); writes dL/d(input) to d_input unless it is null.
   void backward(const T* d_output, T* d_input = nullptr, bool accumulate = true);
   void zero_grad();
+
+  // GEMM precision of forward, infer and backward (docs/nn.md, "bf16 matmul mode"). F32, the
+  // default, is the plain fp32 path. BF16 (Mlp<float> only) runs every GEMM on bf16 copies of
+  // its operands with fp32 accumulation and outputs; parameters, gradients, biases, activations
+  // and the optimiser stay fp32 (the weights are rounded to bf16 once per forward / infer, and
+  // backward uses that copy). Results stay bit-identical run to run, across nn::set_num_threads
+  // and per row across batch sizes, but differ from F32 by about bf16's rounding (2^-8
+  // relative per operand). Throws std::invalid_argument for Mlp<double> and
+  // std::runtime_error where bf16_gemm_available() is false. Takes effect at the next forward.
+  void set_matmul_precision(MatmulPrecision precision);
+  MatmulPrecision matmul_precision() const { return precision_; }
 
   int input_size() const { return config_.sizes.front(); }
   int output_size() const { return config_.sizes.back(); }
@@ -87,6 +99,14 @@ class Mlp {
   Tensor<T> grad_a_;  // ping-pong buffers for dL/d(activation) between layers
   Tensor<T> grad_b_;
   const T* run_forward(const T* input, int batch, bool keep_pre_activations);
+  void reserve_bf16();
+
+  // MatmulPrecision::BF16 workspaces (empty in F32): the weights in bf16 at the offsets of
+  // parameters(), each layer's input in bf16, and one layer's dL/d(pre) in bf16.
+  MatmulPrecision precision_ = MatmulPrecision::F32;
+  AlignedVector<bf16> weights16_;
+  std::vector<AlignedVector<bf16>> inputs16_;
+  AlignedVector<bf16> grad16_;
 
   const T* input_ = nullptr;
   bool backward_ready_ = false;

@@ -1,6 +1,7 @@
 # tests/nn: unit tests of the nn library (gradient checks in double, optimiser, checkpoints, ...).
 mpyr_add_test(nn_tests
   SOURCES
+    test_bf16.cpp
     test_checkpoint.cpp
     test_distributions.cpp
     test_gemm.cpp
