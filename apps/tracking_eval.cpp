@@ -57,6 +57,7 @@ TrackingEvaluation evaluate_tracking(const TrackingEvalRequest& request) {
   const int clips = motions->clip_count();
   rl::TrackingTaskConfig task_config;
   task_config.keep_scored_frames = true;
+  task_config.reward.termination_distance = request.termination_distance;
   for (int c = 0; c < clips; ++c) task_config.fixed_clips.push_back(c);
   auto task = std::make_shared<rl::TrackingTask>(model, motions, task_config);
   double longest = 0.0;
@@ -67,6 +68,7 @@ TrackingEvaluation evaluate_tracking(const TrackingEvalRequest& request) {
   policy.load_policy(nn::Checkpoint::load(request.checkpoint));
 
   TrackingEvaluation result;
+  result.termination_distance = request.termination_distance;
   result.clips.resize(static_cast<size_t>(clips));
   std::vector<ClipSums> sums(static_cast<size_t>(clips));
   for (int c = 0; c < clips; ++c) result.clips[c].name = motions->clip(c).name;
@@ -141,8 +143,9 @@ std::string tracking_json(const TrackingEvaluation& r) {
   char buffer[512];
   std::snprintf(buffer, sizeof(buffer),
                 "{\"overall\": {\"success_rate\": %.4f, \"g_mpjpe_mm\": %.2f, \"g_rot_deg\": %.3f, \"l_rot_deg\": %.3f, "
-                "\"j_norm\": %.3f, \"clips\": %d}, \"clips\": [",
-                r.success_rate, r.g_mpjpe_mm, r.g_rot_deg, r.l_rot_deg, r.j_norm, static_cast<int>(r.clips.size()));
+                "\"j_norm\": %.3f, \"clips\": %d, \"termination_distance_m\": %.3f}, \"clips\": [",
+                r.success_rate, r.g_mpjpe_mm, r.g_rot_deg, r.l_rot_deg, r.j_norm, static_cast<int>(r.clips.size()),
+                r.termination_distance);
   std::string out = buffer;
   for (size_t c = 0; c < r.clips.size(); ++c) {
     const ClipTracking& clip = r.clips[c];
@@ -163,8 +166,9 @@ void print_tracking_table(std::FILE* out, const TrackingEvaluation& r) {
     std::fprintf(out, "%-12s %5s %6d %10.1f %9.2f %9.2f %8.2f\n", c.name.c_str(), c.success ? "yes" : "no", c.steps,
                  c.g_mpjpe_mm, c.g_rot_deg, c.l_rot_deg, c.j_norm);
   }
-  std::fprintf(out, "%-12s %4.1f%% %6s %10.1f %9.2f %9.2f %8.2f\n", "overall", 100.0 * r.success_rate, "", r.g_mpjpe_mm,
-               r.g_rot_deg, r.l_rot_deg, r.j_norm);
+  std::fprintf(out, "%-12s %4.1f%% %6s %10.1f %9.2f %9.2f %8.2f   (failure: a body > %.2f m from its reference)\n",
+               "overall", 100.0 * r.success_rate, "", r.g_mpjpe_mm, r.g_rot_deg, r.l_rot_deg, r.j_norm,
+               r.termination_distance);
 }
 
 }  // namespace mpyr::apps

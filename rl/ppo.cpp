@@ -46,6 +46,8 @@ Ppo::Ppo(int obs_dim, int action_dim, int num_envs, PpoConfig config)
       storage_(num_envs, config_.horizon, obs_dim, action_dim, config_.gamma, config_.uses_imitation()) {
   actor_.init(stream_key(kActorInit, config_.seed, 0));
   critic_.init(stream_key(kCriticInit, config_.seed, 0));
+  actor_.set_matmul_precision(config_.matmul_precision);  // throws where the CPU has no bf16 matmul
+  critic_.set_matmul_precision(config_.matmul_precision);
   const int max_decisions = num_envs * storage_.slots_per_env();
   const int max_minibatch = std::min(config_.minibatch_size, max_decisions);
   actor_.reserve(std::max(num_envs, max_minibatch));

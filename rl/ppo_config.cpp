@@ -98,6 +98,11 @@ const std::map<std::string, Setter>& setters() {
       {"actor_hidden", [](PpoConfig& c, const std::string& v) { c.actor_hidden = parse_sizes(v); }},
       {"critic_hidden", [](PpoConfig& c, const std::string& v) { c.critic_hidden = parse_sizes(v); }},
       {"imitation_coef", [](PpoConfig& c, const std::string& v) { c.imitation_coef = nn::parse_schedule(v); }},
+      {"matmul_precision", [](PpoConfig& c, const std::string& v) {
+         if (v == "f32") c.matmul_precision = nn::MatmulPrecision::F32;
+         else if (v == "bf16") c.matmul_precision = nn::MatmulPrecision::BF16;
+         else throw std::invalid_argument("expected f32 or bf16, got \"" + v + "\"");
+       }},
       {"normalize_advantage", [](PpoConfig& c, const std::string& v) { c.normalize_advantage = parse_bool(v); }},
       {"seed", [](PpoConfig& c, const std::string& v) {
          const int64_t seed = parse_integer(v);
@@ -150,18 +155,25 @@ PpoConfig load_ppo_config(const std::string& path, PpoConfig defaults) {
 }
 
 std::string to_string(const PpoConfig& c) {
+  // shortest text that reads back to the same double (0.99, not 0.98999999999999999)
+  auto num = [](double value) {
+    char text[32];
+    const auto result = std::to_chars(text, text + sizeof(text), value);
+    return std::string(text, result.ptr);
+  };
   std::ostringstream out;
-  out.precision(17);
-  out << "gamma = " << c.gamma << "\nlambda = " << c.lambda << "\nhorizon = " << c.horizon
+  out << "gamma = " << num(c.gamma) << "\nlambda = " << num(c.lambda) << "\nhorizon = " << c.horizon
       << "\nepochs = " << c.epochs << "\nminibatch_size = " << c.minibatch_size
-      << "\nclip_ratio = " << c.loss.clip_ratio << "\nclip_value = " << (c.loss.clip_value ? "true" : "false")
-      << "\nvalue_clip = " << c.loss.value_clip << "\nvalue_coef = " << c.loss.value_coef
-      << "\nentropy_coef = " << c.loss.entropy_coef << "\nactor_lr = " << nn::to_string(c.actor_lr)
-      << "\ncritic_lr = " << nn::to_string(c.critic_lr) << "\nmax_grad_norm = " << c.max_grad_norm
-      << "\nobs_clip = " << c.obs_clip << "\nlog_std = " << c.log_std
+      << "\nclip_ratio = " << num(c.loss.clip_ratio) << "\nclip_value = " << (c.loss.clip_value ? "true" : "false")
+      << "\nvalue_clip = " << num(c.loss.value_clip) << "\nvalue_coef = " << num(c.loss.value_coef)
+      << "\nentropy_coef = " << num(c.loss.entropy_coef) << "\nactor_lr = " << nn::to_string(c.actor_lr)
+      << "\ncritic_lr = " << nn::to_string(c.critic_lr) << "\nmax_grad_norm = " << num(c.max_grad_norm)
+      << "\nobs_clip = " << num(c.obs_clip) << "\nlog_std = " << num(c.log_std)
       << "\nactor_hidden = " << join(c.actor_hidden) << "\ncritic_hidden = " << join(c.critic_hidden)
       << "\nnormalize_advantage = " << (c.normalize_advantage ? "true" : "false")
-      << "\nimitation_coef = " << nn::to_string(c.imitation_coef) << "\nseed = " << c.seed << "\n";
+      << "\nimitation_coef = " << nn::to_string(c.imitation_coef)
+      << "\nmatmul_precision = " << (c.matmul_precision == nn::MatmulPrecision::BF16 ? "bf16" : "f32")
+      << "\nseed = " << c.seed << "\n";
   return out.str();
 }
 

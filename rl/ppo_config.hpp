@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "nn/gemm_bf16.hpp"
 #include "nn/schedule.hpp"
 #include "rl/ppo_loss.hpp"
 
@@ -27,6 +28,10 @@ struct PpoConfig {
   std::vector<int> actor_hidden = {2048, 1024, 512};   // appendix; SiLU
   std::vector<int> critic_hidden = {2048, 1024, 512};
   bool normalize_advantage = true;
+  // GEMM precision of actor and critic (nn/gemm_bf16.hpp): f32, or bf16 operands with fp32
+  // accumulation on CPUs with native bf16 matmul (AMX), about 3x faster updates; parameters,
+  // gradients and Adam stay fp32. Deterministic either way.
+  nn::MatmulPrecision matmul_precision = nn::MatmulPrecision::F32;
   // Weight of the auxiliary imitation loss (rl/imitation_loss.hpp) on the env's guide actions,
   // per update; 0 (the default) turns it off. Not in the paper: our teacher's warm start.
   nn::Schedule imitation_coef = nn::Schedule::constant(0.0);

@@ -9,7 +9,7 @@ PACKAGES=(
   libbenchmark-dev libgtest-dev libgmock-dev
   libpng-dev zlib1g-dev libzip-dev
   libopenblas-dev
-  python3-torch libblis-dev libdnnl-dev
+  python3-torch python3-matplotlib libblis-dev libdnnl-dev
   chromium
 )
 

@@ -1,7 +1,8 @@
 // `mpyr export teacher`: turns a teacher run into a shippable model directory — policy.ckpt (the
 // actor and observation statistics only), config.txt, eval.json (the tracking evaluation of the
 // exported policy) and manifest.json (run commands and commits, seed, iterations, samples, wall
-// time, the evaluation, and the regression thresholds the CI test of the committed teacher uses).
+// time, the evaluation (PHC's 0.5 m protocol, and the 0.25 m training rule as eval_strict), and
+// the regression thresholds the CI test of the committed teacher uses).
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -74,6 +75,8 @@ int export_teacher(cli::Args& args) {
   const TrackingEvaluation evaluation = evaluate_tracking(request);
   const std::string eval_json = tracking_json(evaluation);
   std::ofstream(out_dir / "eval.json") << eval_json << "\n";
+  request.termination_distance = humanoid::TrackingRewardConfig{}.termination_distance;  // the training rule
+  const TrackingEvaluation strict = evaluate_tracking(request);
 
   double totals[2] = {0.0, 0.0};  // training wall seconds, env-steps
   if (learner.contains("run.totals")) learner.get("run.totals", {2}, std::span<double>(totals, 2));
@@ -96,10 +99,12 @@ int export_teacher(cli::Args& args) {
            << "  \"gain_scale\": " << request.options.engine.config.gain_scale << ",\n"
            << "  \"config\": " << json_string(rl::to_string(config)) << ",\n"
            << "  \"eval\": " << eval_json << ",\n"
+           << "  \"eval_strict\": " << tracking_json(strict) << ",\n"
            << "  \"regression\": {\"min_success_rate\": " << regression.min_success_rate
            << ", \"max_g_mpjpe_mm\": " << regression.max_g_mpjpe_mm << "}\n}\n";
   std::ofstream(out_dir / "manifest.json") << manifest.str();
   print_tracking_table(stdout, evaluation);
+  print_tracking_table(stdout, strict);
   std::printf("exported %s (iteration %lld, %.0f env-steps, %.0f s of training) to %s\n", run.c_str(),
               static_cast<long long>(ppo.iterations()), totals[1], totals[0], out.c_str());
   return 0;

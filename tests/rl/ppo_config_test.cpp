@@ -52,9 +52,15 @@ TEST(PpoConfig, RoundTripsThroughText) {
   c.loss.value_coef = 1.25;
   c.critic_hidden = {32, 16};
   c.critic_lr = nn::Schedule::cosine(1e-3, 1e-5, 10);
+  c.imitation_coef = nn::Schedule::linear(1.0, 0.0, 150);
+  c.matmul_precision = nn::MatmulPrecision::BF16;
   const PpoConfig back = parse_ppo_config(to_string(c), "<round trip>");
   EXPECT_EQ(to_string(back), to_string(c));
   EXPECT_EQ(back.gamma, 0.97);
+  EXPECT_EQ(back.matmul_precision, nn::MatmulPrecision::BF16);
+  EXPECT_EQ(back.imitation_coef.value(75), 0.5);
+  // numbers are written in their shortest exact form
+  EXPECT_EQ(to_string(c).rfind("gamma = 0.97\nlambda = 0.95\n", 0), 0u) << to_string(c);
   EXPECT_EQ(back.critic_hidden, (std::vector<int>{32, 16}));
 }
 
@@ -76,6 +82,7 @@ TEST(PpoConfig, ErrorsNameFileLineAndKey) {
   EXPECT_EQ(error_of("just words\n"), "bad.cfg:1: expected \"key = value\", got \"just words\"");
   EXPECT_NE(error_of("actor_hidden = 64,,64\n").find("bad.cfg:1: actor_hidden: "), std::string::npos);
   EXPECT_NE(error_of("actor_lr = fast\n").find("bad.cfg:1: actor_lr: "), std::string::npos);
+  EXPECT_EQ(error_of("matmul_precision = fp16\n"), "bad.cfg:1: matmul_precision: expected f32 or bf16, got \"fp16\"");
   const std::string unknown = error_of("gama = 0.9\n");
   EXPECT_EQ(unknown.rfind("bad.cfg:1: gama: unknown key (known: ", 0), 0u) << unknown;
 }
