@@ -10,6 +10,7 @@
 
 #include "engine/block_data.hpp"
 #include "engine/kinematics.hpp"
+#include "engine/lane.hpp"
 #include "engine/random.hpp"
 #include "engine/tree_layout.hpp"
 #include "humanoid/hinge_layout.hpp"
@@ -23,11 +24,118 @@ constexpr int kBodies = kSmplJointCount;
 
 Quat load_quat(const double* q) { return {q[0], q[1], q[2], q[3]}; }
 
+// Frames::arc_angle and arc_toward from the body rotations (n frames).
+void derive_rotation_arcs(MotionLibrary::Frames& fr, std::size_t n) {
+  fr.arc_angle.assign(n * kBodies, 0.0);
+  fr.arc_toward.assign(n * kBodies * 4, 0.0);
+  for (std::size_t f = 0; f + 1 < n; ++f) {
+    for (std::size_t b = 0; b < kBodies; ++b) {
+      const Quat a = load_quat(&fr.body_rotation[(f * kBodies + b) * 4]);
+      Quat next = load_quat(&fr.body_rotation[((f + 1) * kBodies + b) * 4]);
+      // The short way round, as quat_slerp takes it.
+      if (a[0] * next[0] + a[1] * next[1] + a[2] * next[2] + a[3] * next[3] < 0) next = {-next[0], -next[1], -next[2], -next[3]};
+      const Quat rel = quat_multiply(quat_conjugate(a), next);
+      const double s = std::sqrt(rel[1] * rel[1] + rel[2] * rel[2] + rel[3] * rel[3]);
+      // Below this quat_slerp moves less than 1e-12 from q_f: a still arc.
+      if (s < 1e-12) continue;
+      fr.arc_angle[f * kBodies + b] = std::atan2(s, rel[0]);
+      // a * (0, axis): the direction in which a slerp leaves a (unit, orthogonal to a).
+      const Quat toward = quat_multiply(a, {0.0, rel[1] / s, rel[2] / s, rel[3] / s});
+      for (std::size_t k = 0; k < 4; ++k) fr.arc_toward[(f * kBodies + b) * 4 + k] = toward[k];
+    }
+  }
+}
+
+// Where one env samples its clip: between frames f0 and f1 (= f0 + 1, or f0 at the end), t of the
+// way from f0.
+struct SamplePoint {
+  const MotionLibrary::Frames* frames = nullptr;
+  std::size_t f0 = 0, f1 = 0;
+  double t = 0.0;
+  int env = 0;
+};
+
+SamplePoint locate(const MotionLibrary::Frames& fr, double time, int env) {
+  const int frames = fr.clip.frame_count;
+  const double at = std::clamp(time * fr.clip.fps, 0.0, static_cast<double>(frames - 1));
+  const int i0 = std::min(static_cast<int>(at), frames - 1), i1 = std::min(i0 + 1, frames - 1);
+  return {&fr, static_cast<std::size_t>(i0), static_cast<std::size_t>(i1), at - i0, env};
+}
+
+// A sampled env's coordinates, the batch's fields one after another in this order. Sampling only
+// the first `bodies` bodies (the root alone for a reference state) leaves the rest of each body
+// field unwritten.
+constexpr std::size_t kFieldWidths[] = {kHingeCount, kHingeCount, 3 * kBodies, 3 * kBodies, 3 * kBodies, 4 * kBodies};
+constexpr std::size_t kSampleWidth = 2 * kHingeCount + 13 * kBodies;
+
+std::size_t field_count(std::size_t field, std::size_t bodies) { return field < 2 ? kHingeCount : kFieldWidths[field] / kBodies * bodies; }
+
+MotionFrameBatch::Field* batch_field(MotionFrameBatch& out, std::size_t field) {
+  MotionFrameBatch::Field* fields[] = {&out.hinge_angle,          &out.hinge_velocity,        &out.body_position,
+                                       &out.body_linear_velocity, &out.body_angular_velocity, &out.body_rotation};
+  return fields[field];
+}
+
+// Lerps the first `count` of the `width` per-frame coordinates of `frames` into v.
+double* lerp(const SamplePoint& p, const std::vector<double>& frames, std::size_t width, std::size_t count, double* v) {
+  const double* from = &frames[p.f0 * width];
+  const double* to = &frames[p.f1 * width];
+  for (std::size_t c = 0; c < count; ++c) v[c] = from[c] + p.t * (to[c] - from[c]);
+  return v + width;
+}
+
+// quat_slerp(q_f0, q_f1, t) of the first `bodies` bodies along their arcs; unit up to rounding, as
+// cos and sin weigh two orthonormal quaternions.
+void slerp(const SamplePoint& p, std::size_t bodies, double* v) {
+  const MotionLibrary::Frames& fr = *p.frames;
+  const double* from = &fr.body_rotation[p.f0 * kBodies * 4];
+  const double* toward = &fr.arc_toward[p.f0 * kBodies * 4];
+  // sin and cos of 8 bodies at a time (the simd versions agree with std::sin and cos to an ulp).
+  using Pack = engine::stdx::fixed_size_simd<double, 8>;
+  static_assert(kBodies % Pack::size() == 0);
+  double cos_t[kBodies], sin_t[kBodies];
+  for (std::size_t b = 0; b < bodies; b += Pack::size()) {
+    const Pack angle = Pack(p.t) * Pack(&fr.arc_angle[p.f0 * kBodies + b], engine::stdx::element_aligned);
+    engine::stdx::cos(angle).copy_to(cos_t + b, engine::stdx::element_aligned);
+    engine::stdx::sin(angle).copy_to(sin_t + b, engine::stdx::element_aligned);
+  }
+  for (std::size_t b = 0; b < bodies; ++b) {
+    for (std::size_t k = 4 * b; k < 4 * b + 4; ++k) v[k] = cos_t[b] * from[k] + sin_t[b] * toward[k];
+  }
+}
+
+void sample_point(const SamplePoint& p, std::size_t bodies, double* v) {
+  const MotionLibrary::Frames& fr = *p.frames;
+  v = lerp(p, fr.clip.hinge_angle, kHingeCount, kHingeCount, v);
+  v = lerp(p, fr.hinge_velocity, kHingeCount, kHingeCount, v);
+  v = lerp(p, fr.body_position, 3 * kBodies, 3 * bodies, v);
+  v = lerp(p, fr.body_linear_velocity, 3 * kBodies, 3 * bodies, v);
+  v = lerp(p, fr.body_angular_velocity, 3 * kBodies, 3 * bodies, v);
+  slerp(p, bodies, v);
+}
+
+// Envs are sampled in blocks of 8 and written to the batch coordinate by coordinate: 8 consecutive
+// envs share a cache line of each coordinate, which written env by env would be visited 8 times
+// with some 450 other lines in between (measured 1.4x slower).
+constexpr std::size_t kBlock = 8;
+
+void store_block(std::span<const SamplePoint> points, std::size_t bodies, const double (*values)[kSampleWidth], MotionFrameBatch& out) {
+  std::size_t offset = 0;
+  for (std::size_t f = 0; f < std::size(kFieldWidths); offset += kFieldWidths[f], ++f) {
+    MotionFrameBatch::Field& field = *batch_field(out, f);
+    for (std::size_t c = 0; c < field_count(f, bodies); ++c) {
+      double* row = &out.at(field, static_cast<int>(c), 0);
+      for (std::size_t i = 0; i < points.size(); ++i) row[points[i].env] = values[i][offset + c];
+    }
+  }
+}
+
 }  // namespace
 
 void MotionFrameBatch::resize(int envs) {
   num_envs = envs;
-  const auto n = static_cast<std::size_t>(envs);
+  stride = (envs + 7) / 8 * 8 + 8;
+  const auto n = static_cast<std::size_t>(stride);
   hinge_angle.assign(kHingeCount * n, 0.0);
   hinge_velocity.assign(kHingeCount * n, 0.0);
   body_position.assign(3 * kBodies * n, 0.0);
@@ -97,6 +205,7 @@ MotionLibrary::MotionLibrary(MotionSet set, const engine::Model& model) {
     }
     total_weight += clip.weight;
     cumulative_weight_.push_back(total_weight);
+    derive_rotation_arcs(fr, un);
     fr.clip = std::move(clip);
     clips_.push_back(std::move(fr));
   }
@@ -106,36 +215,31 @@ void MotionLibrary::sample(std::span<const int> clips, std::span<const double> t
   if (clips.size() != times.size()) throw std::invalid_argument("MotionLibrary::sample: clips and times differ in size");
   const int n = static_cast<int>(clips.size());
   if (out.num_envs != n) out.resize(n);
-  for (int e = 0; e < n; ++e) {
-    const int c = clips[static_cast<std::size_t>(e)];
-    if (c < 0 || c >= clip_count())
-      throw std::out_of_range("MotionLibrary::sample: env " + std::to_string(e) + " asks for clip " + std::to_string(c) +
-                              " of " + std::to_string(clip_count()));
-    const Frames& fr = clips_[static_cast<std::size_t>(c)];
-    const int frames = fr.clip.frame_count;
-    const double at = std::clamp(times[static_cast<std::size_t>(e)] * fr.clip.fps, 0.0, static_cast<double>(frames - 1));
-    const int i0 = std::min(static_cast<int>(at), frames - 1), i1 = std::min(i0 + 1, frames - 1);
-    const double t = at - i0;
-    const auto u0 = static_cast<std::size_t>(i0), u1 = static_cast<std::size_t>(i1);
-    const auto lerp = [t](double a, double b) { return a + t * (b - a); };
-    for (int h = 0; h < kHingeCount; ++h) {
-      const auto uh = static_cast<std::size_t>(h);
-      out.at(out.hinge_angle, h, e) = lerp(fr.clip.hinge_angle[u0 * kHingeCount + uh], fr.clip.hinge_angle[u1 * kHingeCount + uh]);
-      out.at(out.hinge_velocity, h, e) = lerp(fr.hinge_velocity[u0 * kHingeCount + uh], fr.hinge_velocity[u1 * kHingeCount + uh]);
+  std::vector<int> envs(clips.size());
+  for (int e = 0; e < n; ++e) envs[static_cast<std::size_t>(e)] = e;
+  sample_into(envs, clips, times, out);
+}
+
+void MotionLibrary::sample_into(std::span<const int> envs, std::span<const int> clips, std::span<const double> times,
+                                MotionFrameBatch& out, Fields fields) const {
+  const std::size_t bodies = fields == Fields::all ? kBodies : 1;
+  if (clips.size() != envs.size() || times.size() != envs.size())
+    throw std::invalid_argument("MotionLibrary::sample_into: envs, clips and times differ in size");
+  for (std::size_t first = 0; first < envs.size(); first += kBlock) {
+    const std::size_t count = std::min(kBlock, envs.size() - first);
+    SamplePoint points[kBlock];
+    double values[kBlock][kSampleWidth];
+    for (std::size_t i = 0; i < count; ++i) {
+      const int e = envs[first + i], c = clips[first + i];
+      if (c < 0 || c >= clip_count())
+        throw std::out_of_range("MotionLibrary::sample: env " + std::to_string(e) + " asks for clip " + std::to_string(c) + " of " +
+                                std::to_string(clip_count()));
+      if (e < 0 || e >= out.num_envs)
+        throw std::out_of_range("MotionLibrary::sample: env " + std::to_string(e) + " of a batch of " + std::to_string(out.num_envs));
+      points[i] = locate(clips_[static_cast<std::size_t>(c)], times[first + i], e);
+      sample_point(points[i], bodies, values[i]);
     }
-    for (int b = 0; b < kBodies; ++b) {
-      const auto ub = static_cast<std::size_t>(b);
-      for (int k = 0; k < 3; ++k) {
-        const std::size_t i = ub * 3 + static_cast<std::size_t>(k);
-        const std::size_t a0 = u0 * kBodies * 3 + i, a1 = u1 * kBodies * 3 + i;
-        out.at(out.body_position, 3 * b + k, e) = lerp(fr.body_position[a0], fr.body_position[a1]);
-        out.at(out.body_linear_velocity, 3 * b + k, e) = lerp(fr.body_linear_velocity[a0], fr.body_linear_velocity[a1]);
-        out.at(out.body_angular_velocity, 3 * b + k, e) = lerp(fr.body_angular_velocity[a0], fr.body_angular_velocity[a1]);
-      }
-      const Quat q = quat_slerp(load_quat(&fr.body_rotation[(u0 * kBodies + ub) * 4]),
-                                load_quat(&fr.body_rotation[(u1 * kBodies + ub) * 4]), t);
-      for (int k = 0; k < 4; ++k) out.at(out.body_rotation, 4 * b + k, e) = q[static_cast<std::size_t>(k)];
-    }
+    store_block(std::span<const SamplePoint>(points, count), bodies, values, out);
   }
 }
 

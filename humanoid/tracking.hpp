@@ -17,6 +17,10 @@ constexpr int kReferenceObservationSize = 24 * 3 + 24 * 6 + 24 * 3 + 24 * 3 + 24
 void proprioception(const MotionFrameBatch& humanoid, std::span<float> out);
 // out: num_envs x 576, row-major; `reference` is the reference at the next control step.
 void reference_observation(const MotionFrameBatch& humanoid, const MotionFrameBatch& reference, std::span<float> out);
+// Both for the envs with mask[e] != 0 (every env when mask is null), into rows of 934 floats:
+// proprioception, then the reference observation; row e at out + e * 934, other rows untouched.
+constexpr int kTrackingObservationSize = kProprioceptionSize + kReferenceObservationSize;  // 934
+void tracking_observation(const MotionFrameBatch& humanoid, const MotionFrameBatch& reference, const std::uint8_t* mask, float* out);
 
 struct TrackingRewardConfig {
   double weight_position = 0.5, weight_rotation = 0.3, weight_velocity = 0.1, weight_angular_velocity = 0.1;

@@ -2,7 +2,8 @@
 #include "rl/tracking_task.hpp"
 
 #include <algorithm>
-#include <cstring>
+#include <limits>
+#include <numeric>
 #include <stdexcept>
 
 #include "humanoid/body_state.hpp"
@@ -23,11 +24,30 @@ double TrackingTask::time_of(int env, int episode_step) const {
   return start_time_[static_cast<size_t>(env)] + episode_step * config_.control_dt;
 }
 
-void TrackingTask::sample_reference(const int32_t* episode_step, int step_offset) {
+void TrackingTask::update_reference(const int32_t* episode_step, int step_offset, const uint8_t* mask) {
   const size_t n = clip_.size();
-  times_.resize(n);
-  for (size_t e = 0; e < n; ++e) times_[e] = time_of(static_cast<int>(e), episode_step[e] + step_offset);
-  motions_->sample(clip_, times_, reference_);
+  if (static_cast<size_t>(reference_.num_envs) != n || reference_time_.size() != n) {
+    reference_.resize(static_cast<int>(n));
+    reference_time_.assign(n, std::numeric_limits<double>::quiet_NaN());
+  }
+  std::vector<int> envs, clips;
+  std::vector<double> times;
+  for (size_t e = 0; e < n; ++e) {
+    if (mask && !mask[e]) continue;
+    const int env = static_cast<int>(e);
+    const double time = time_of(env, episode_step[e] + step_offset);
+    if (time == reference_time_[e]) continue;  // NaN never matches
+    envs.push_back(env);
+    clips.push_back(clip_[e]);
+    times.push_back(time);
+    reference_time_[e] = time;
+  }
+  motions_->sample_into(envs, clips, times, reference_);
+}
+
+void TrackingTask::invalidate_reference(int env) {
+  if (static_cast<size_t>(env) < reference_time_.size())
+    reference_time_[static_cast<size_t>(env)] = std::numeric_limits<double>::quiet_NaN();
 }
 
 void TrackingTask::begin_episodes(const uint8_t* start, const int64_t* episode_index, engine::BatchState<float>& state) {
@@ -57,33 +77,25 @@ void TrackingTask::begin_episodes(const uint8_t* start, const int64_t* episode_i
   for (size_t i = 0; i < envs.size(); ++i) {
     clip_[static_cast<size_t>(envs[i])] = clips[i];
     start_time_[static_cast<size_t>(envs[i])] = times[i];
+    invalidate_reference(envs[i]);
   }
-  motions_->sample(clips, times, initial_);
+  // Into entries 0, 1, ... of a batch that keeps its size, so that it is not reallocated at every
+  // restart, and only what set_reference_state reads.
+  if (initial_.num_envs != n) initial_.resize(n);
+  std::vector<int> entries(envs.size());
+  std::iota(entries.begin(), entries.end(), 0);
+  motions_->sample_into(entries, clips, times, initial_, humanoid::MotionLibrary::Fields::root_and_hinges);
   humanoid::set_reference_state(model_, layout_, initial_, envs, state);
   humanoid_fresh_ = false;
 }
 
 void TrackingTask::observe(const engine::BatchState<float>& state, const int32_t* episode_step, const uint8_t* mask,
                            float* observations) {
-  const int n = state.num_envs;
-  // score() of this step already read the same state, unless episodes restarted since
-  if (!humanoid_fresh_) humanoid::body_state_from_engine(model_, layout_, state, humanoid_);
+  // score() of this step already read the same state; after restarts only the masked envs changed.
+  if (mask || !humanoid_fresh_) humanoid::body_state_from_engine(model_, layout_, state, humanoid_, mask);
   humanoid_fresh_ = false;
-  sample_reference(episode_step, 1);  // the reference at the next control step
-  proprioception_.resize(static_cast<size_t>(n) * humanoid::kProprioceptionSize);
-  reference_observation_.resize(static_cast<size_t>(n) * humanoid::kReferenceObservationSize);
-  humanoid::proprioception(humanoid_, proprioception_);
-  humanoid::reference_observation(humanoid_, reference_, reference_observation_);
-  const size_t dim = obs_dim();
-  for (int e = 0; e < n; ++e) {
-    if (mask && !mask[e]) continue;
-    float* row = observations + static_cast<size_t>(e) * dim;
-    std::memcpy(row, proprioception_.data() + static_cast<size_t>(e) * humanoid::kProprioceptionSize,
-                humanoid::kProprioceptionSize * sizeof(float));
-    std::memcpy(row + humanoid::kProprioceptionSize,
-                reference_observation_.data() + static_cast<size_t>(e) * humanoid::kReferenceObservationSize,
-                humanoid::kReferenceObservationSize * sizeof(float));
-  }
+  update_reference(episode_step, 1, mask);  // the reference at the next control step
+  humanoid::tracking_observation(humanoid_, reference_, mask, observations);
 }
 
 void TrackingTask::score(const engine::BatchState<float>& state, const int32_t* episode_step, float* rewards,
@@ -91,7 +103,7 @@ void TrackingTask::score(const engine::BatchState<float>& state, const int32_t* 
   const int n = state.num_envs;
   humanoid::body_state_from_engine(model_, layout_, state, humanoid_);
   humanoid_fresh_ = true;
-  sample_reference(episode_step, 0);
+  update_reference(episode_step, 0, nullptr);
   humanoid::tracking_reward(humanoid_, reference_, std::span<float>(rewards, n), std::span<uint8_t>(terminated, n),
                             config_.reward);
   if (config_.keep_scored_frames) {
@@ -129,6 +141,7 @@ void TrackingTask::load(const nn::Checkpoint& checkpoint, const std::string& pre
   clip_.assign(clips.begin(), clips.end());
   start_time_.resize(static_cast<size_t>(n));
   checkpoint.get(prefix + ".start_time", {n}, std::span<double>(start_time_));
+  reference_time_.assign(static_cast<size_t>(n), std::numeric_limits<double>::quiet_NaN());  // of other episodes
 }
 
 }  // namespace mpyr::rl

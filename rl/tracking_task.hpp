@@ -29,7 +29,7 @@ class TrackingTask final : public HumanoidTask {
  public:
   TrackingTask(const engine::Model& model, std::shared_ptr<const humanoid::MotionLibrary> motions,
                TrackingTaskConfig config);
-  int obs_dim() const override { return humanoid::kProprioceptionSize + humanoid::kReferenceObservationSize; }
+  int obs_dim() const override { return humanoid::kTrackingObservationSize; }
   void begin_episodes(const uint8_t* start, const int64_t* episode_index, engine::BatchState<float>& state) override;
   void observe(const engine::BatchState<float>& state, const int32_t* episode_step, const uint8_t* mask,
                float* observations) override;
@@ -49,7 +49,11 @@ class TrackingTask final : public HumanoidTask {
   double time_of(int env, int episode_step) const;
 
  private:
-  void sample_reference(const int32_t* episode_step, int step_offset);
+  // Makes reference_ hold, for every env with mask[e] != 0 (every env when null), the reference
+  // at control step episode_step[e] + step_offset; only envs whose entry is of another time are
+  // sampled.
+  void update_reference(const int32_t* episode_step, int step_offset, const uint8_t* mask);
+  void invalidate_reference(int env);
 
   engine::Model model_;
   humanoid::HingeLayout layout_;
@@ -58,10 +62,12 @@ class TrackingTask final : public HumanoidTask {
   std::vector<int> clip_;
   std::vector<double> start_time_;
   humanoid::MotionFrameBatch humanoid_, reference_, scored_humanoid_, scored_reference_, initial_;
+  // Time of each env's entry of reference_, NaN where it has none or its episode restarted since.
+  // score() asks for the time that the last observe() sampled (the next control step), so it
+  // finds its reference here; sampling is a pure function of (clip, time), so reusing an entry
+  // gives exactly what sampling again would.
+  std::vector<double> reference_time_;
   bool humanoid_fresh_ = false;  // humanoid_ reflects the current state (set by score)
-  std::vector<int> all_clips_;
-  std::vector<double> times_;
-  std::vector<float> proprioception_, reference_observation_;
 };
 
 }  // namespace mpyr::rl

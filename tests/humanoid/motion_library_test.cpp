@@ -4,6 +4,7 @@
 // start sampling.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -140,6 +141,69 @@ TEST(MotionLibrary, SamplesHandComputedValues) {
   const auto& lib_frames = library.frames(0);
   const double ankle_dx = lib_frames.body_position[(2 * kSmplJointCount + 3) * 3 + 1] - lib_frames.body_position[(1 * kSmplJointCount + 3) * 3 + 1];
   EXPECT_NEAR(out.at(out.body_linear_velocity, 3 * 3 + 1, 0), 30.0 * ankle_dx, 1e-9);
+}
+
+// sample() slerps along arcs precomputed per frame pair; it must agree with quat_slerp of the
+// two neighbouring frames at times between, on and past the frames; sampling envs one at a time
+// into a batch (sample_into) must give the same batch, and sampling the root and hinges only the
+// same numbers for those.
+TEST(MotionLibrary, SampledRotationsAreTheSlerpOfNeighbouringFrames) {
+  const MotionLibrary library(load_motion_set(std::string(MPYR_SOURCE_DIR) + "/data/motions/cmu.motionset"), humanoid_model());
+  std::vector<int> clips;
+  std::vector<double> times;
+  for (int c = 0; c < library.clip_count(); ++c) {
+    for (double u : {0.0, 0.013, 0.25, 0.5, 0.77, 0.999, 1.0, 1.5}) {
+      clips.push_back(c);
+      times.push_back(u * library.duration(c));
+    }
+  }
+  MotionFrameBatch out, one;
+  library.sample(clips, times, out);
+  one.resize(static_cast<int>(clips.size()));
+  double worst = 0;
+  for (int e = 0; e < out.num_envs; ++e) {
+    const auto ue = static_cast<std::size_t>(e);
+    library.sample_into(std::vector<int>{e}, std::vector<int>{clips[ue]}, std::vector<double>{times[ue]}, one);
+    const MotionLibrary::Frames& fr = library.frames(clips[ue]);
+    const int last = fr.clip.frame_count - 1;
+    const double at = std::clamp(times[ue] * fr.clip.fps, 0.0, static_cast<double>(last));
+    const int i0 = std::min(static_cast<int>(at), last), i1 = std::min(i0 + 1, last);
+    for (int b = 0; b < kSmplJointCount; ++b) {
+      const auto frame_quat = [&](int f) {
+        const double* q = &fr.body_rotation[(static_cast<std::size_t>(f) * kSmplJointCount + static_cast<std::size_t>(b)) * 4];
+        return Quat{q[0], q[1], q[2], q[3]};
+      };
+      const Quat expected = quat_slerp(frame_quat(i0), frame_quat(i1), at - i0);
+      for (int k = 0; k < 4; ++k) {
+        worst = std::max(worst, std::abs(out.at(out.body_rotation, 4 * b + k, e) - expected[static_cast<std::size_t>(k)]));
+        EXPECT_EQ(one.at(one.body_rotation, 4 * b + k, e), out.at(out.body_rotation, 4 * b + k, e));
+      }
+    }
+    for (int c = 0; c < 3 * kSmplJointCount; ++c) EXPECT_EQ(one.at(one.body_position, c, e), out.at(out.body_position, c, e));
+  }
+  EXPECT_LT(worst, 1e-12);
+  EXPECT_EQ(one.body_rotation, out.body_rotation);
+  EXPECT_EQ(one.body_angular_velocity, out.body_angular_velocity);
+  EXPECT_EQ(one.hinge_velocity, out.hinge_velocity);
+  EXPECT_THROW(library.sample_into(std::vector<int>{out.num_envs}, std::vector<int>{0}, std::vector<double>{0.0}, one), std::out_of_range);
+
+  // Only what a reference state needs: hinges and the Pelvis, the same numbers; the rest untouched.
+  MotionFrameBatch root;
+  root.resize(out.num_envs);
+  std::vector<int> envs(clips.size());
+  for (int e = 0; e < out.num_envs; ++e) envs[static_cast<std::size_t>(e)] = e;
+  library.sample_into(envs, clips, times, root, MotionLibrary::Fields::root_and_hinges);
+  EXPECT_EQ(root.hinge_angle, out.hinge_angle);
+  EXPECT_EQ(root.hinge_velocity, out.hinge_velocity);
+  for (int e = 0; e < out.num_envs; ++e) {
+    for (int c = 0; c < 4 * kSmplJointCount; ++c)
+      EXPECT_EQ(root.at(root.body_rotation, c, e), c < 4 ? out.at(out.body_rotation, c, e) : 0.0);
+    for (int c = 0; c < 3 * kSmplJointCount; ++c) {
+      EXPECT_EQ(root.at(root.body_position, c, e), c < 3 ? out.at(out.body_position, c, e) : 0.0);
+      EXPECT_EQ(root.at(root.body_linear_velocity, c, e), c < 3 ? out.at(out.body_linear_velocity, c, e) : 0.0);
+      EXPECT_EQ(root.at(root.body_angular_velocity, c, e), c < 3 ? out.at(out.body_angular_velocity, c, e) : 0.0);
+    }
+  }
 }
 
 TEST(MotionLibrary, StartsFollowWeightsAndAreCounterBased) {

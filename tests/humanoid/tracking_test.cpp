@@ -3,6 +3,7 @@
 // invariance under a world rotation about z, and engine state <-> reference round trip.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -111,7 +112,7 @@ TEST(Tracking, ProprioceptionOfATurnedRoot) {
 MotionFrameBatch turned(MotionFrameBatch s, double angle) {
   const Quat r = quat_from_axis_rotation(2, angle);
   for (int b = 0; b < 24; ++b) {
-    const auto rot3 = [&](std::vector<double>& field, double dx, double dy) {
+    const auto rot3 = [&](MotionFrameBatch::Field& field, double dx, double dy) {
       const Vec3 v = quat_rotate(r, {s.at(field, 3 * b, 0), s.at(field, 3 * b + 1, 0), s.at(field, 3 * b + 2, 0)});
       s.at(field, 3 * b, 0) = v[0] + dx, s.at(field, 3 * b + 1, 0) = v[1] + dy, s.at(field, 3 * b + 2, 0) = v[2];
     };
@@ -142,6 +143,71 @@ TEST(Tracking, ObservationsAreHeadingInvariant) {
   double sum = 0;
   for (int i = 0; i < 72; ++i) sum += std::abs(r0[static_cast<std::size_t>(i)]);
   EXPECT_GT(sum, 0.01);
+}
+
+// Float states go through the engine's float SIMD kinematics (16 envs per lane block), double
+// states one env at a time in double: the same state gives the same frames to float precision.
+// With a mask only the masked envs are written, exactly as without one.
+TEST(BodyState, FloatLanesAgreeWithDoubleAndMasksPickEnvs) {
+  const engine::Model& model = humanoid_model();
+  const HingeLayout layout = HingeLayout::build(model);
+  const int n = 19;  // one full and one partial lane block
+  engine::Simulator<float> float_sim(model, engine::StepConfig{});
+  engine::Simulator<double> double_sim(model, engine::StepConfig{});
+  auto float_state = float_sim.make_state(n);
+  auto double_state = double_sim.make_state(n);
+  std::vector<int> clips, envs;
+  std::vector<double> times;
+  for (int e = 0; e < n; ++e) {
+    clips.push_back(e % bundled().clip_count());
+    times.push_back(0.1 + 0.07 * e);
+    envs.push_back(e);
+  }
+  MotionFrameBatch ref, from_float, from_double;
+  bundled().sample(clips, times, ref);
+  set_reference_state(model, layout, ref, envs, float_state);
+  for (int e = 0; e < n; ++e) {  // the very same (float) numbers in both states
+    for (int i = 0; i < model.nq; ++i) double_state.q(i, e) = float_state.q(i, e);
+    for (int i = 0; i < model.nv; ++i) double_state.v(i, e) = float_state.v(i, e);
+  }
+  body_state_from_engine(model, layout, float_state, from_float);
+  body_state_from_engine(model, layout, double_state, from_double);
+  double worst_position = 0, worst_rotation = 0, worst_velocity = 0;
+  for (int e = 0; e < n; ++e) {
+    for (int c = 0; c < 72; ++c) {
+      worst_position = std::max(worst_position, std::abs(from_float.at(from_float.body_position, c, e) - from_double.at(from_double.body_position, c, e)));
+      for (const MotionFrameBatch::Field MotionFrameBatch::*field : {&MotionFrameBatch::body_linear_velocity, &MotionFrameBatch::body_angular_velocity}) {
+        const double a = from_float.at(from_float.*field, c, e), b = from_double.at(from_double.*field, c, e);
+        worst_velocity = std::max(worst_velocity, std::abs(a - b) / (1.0 + std::abs(b)));
+      }
+    }
+    for (int c = 0; c < 96; ++c)
+      worst_rotation = std::max(worst_rotation, std::abs(from_float.at(from_float.body_rotation, c, e) - from_double.at(from_double.body_rotation, c, e)));
+    for (int h = 0; h < kHingeCount; ++h) {
+      EXPECT_EQ(from_float.at(from_float.hinge_angle, h, e), from_double.at(from_double.hinge_angle, h, e));
+      EXPECT_EQ(from_float.at(from_float.hinge_velocity, h, e), from_double.at(from_double.hinge_velocity, h, e));
+    }
+  }
+  // float rounding over the 24-body chain: measured 4e-7 m, 2e-7 and 1e-6 relative
+  EXPECT_LT(worst_position, 1e-5);
+  EXPECT_LT(worst_rotation, 1e-5);
+  EXPECT_LT(worst_velocity, 1e-5);
+  std::printf("float vs double lanes: position %.2g m, rotation %.2g, velocity %.2g relative\n", worst_position, worst_rotation, worst_velocity);
+
+  MotionFrameBatch masked;
+  masked.resize(n);
+  std::fill(masked.body_position.begin(), masked.body_position.end(), 7.0);
+  std::vector<std::uint8_t> mask(n, 0);
+  for (int e : {0, 3, 4, 17}) mask[static_cast<std::size_t>(e)] = 1;
+  body_state_from_engine(model, layout, float_state, masked, mask.data());
+  for (int e = 0; e < n; ++e) {
+    for (int c = 0; c < 72; ++c) {
+      EXPECT_EQ(masked.at(masked.body_position, c, e), mask[static_cast<std::size_t>(e)] ? from_float.at(from_float.body_position, c, e) : 7.0);
+      if (mask[static_cast<std::size_t>(e)]) {
+        EXPECT_EQ(masked.at(masked.body_angular_velocity, c, e), from_float.at(from_float.body_angular_velocity, c, e));
+      }
+    }
+  }
 }
 
 TEST(BodyState, EngineStateFromTheReferenceReproducesIt) {

@@ -1,14 +1,20 @@
 // TrackingTask on the bundled CMU motion set: reference-state initialisation puts the humanoid on
 // its reference (reward 1 before any physics), observations have the documented size, episodes
-// end by clip end or the 0.25 m rule, and evaluation mode pins clips to envs.
+// end by clip end or the 0.25 m rule, evaluation mode pins clips to envs, and the work saved per
+// step (references reused across score and observe, only restarted envs recomputed) changes
+// nothing.
 #include "rl/tracking_task.hpp"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
 
 #include "engine/mjcf_loader.hpp"
 #include "engine/trajectory.hpp"
 #include "humanoid/motion_set_file.hpp"
 #include "humanoid/trajectory_poses.hpp"
+#include "nn/checkpoint.hpp"
 
 namespace mpyr::rl {
 namespace {
@@ -68,6 +74,64 @@ TEST(TrackingTask, EvaluationModePinsClipsFromTimeZero) {
     EXPECT_EQ(task->clip_of(e), e % 3);
     EXPECT_DOUBLE_EQ(task->time_of(e, 0), 0.0);
   }
+}
+
+// Episode steps of the envs as a checkpoint of the env holds them.
+std::vector<int32_t> episode_steps(const nn::Checkpoint& c, int envs) {
+  std::vector<double> steps(static_cast<size_t>(envs));
+  c.get("env.episode_step", {envs}, std::span<double>(steps));
+  return std::vector<int32_t>(steps.begin(), steps.end());
+}
+
+// The task reuses the reference that observe() sampled for the next score(), and after episode
+// restarts recomputes only the restarted envs (their body frames in packed lanes, their
+// reference). After every step, a fresh task on the same state (its episodes loaded from a
+// checkpoint of the env) must compute exactly the observations and guide targets the env holds,
+// and a fresh task with the episodes of before the step the same rewards for the envs that went
+// on. 20 envs: lane blocks of 8 and 16 are partly filled.
+TEST(TrackingTask, ReusedAndMaskedComputationsEqualAFreshFullOne) {
+  Fixture f;
+  TrackingTaskConfig config;
+  config.seed = 5;
+  auto task = std::make_shared<TrackingTask>(f.model, f.motions, config);
+  HumanoidEnvConfig env_config;
+  env_config.num_envs = 20;
+  HumanoidEnv env(f.model, env_config, task);
+  env.reset(5);
+  const int n = env_config.num_envs, nu = env.action_dim();
+  std::vector<float> actions(static_cast<size_t>(n) * nu), observations(static_cast<size_t>(n) * env.obs_dim());
+  std::vector<float> rewards(n), guide(static_cast<size_t>(n) * nu), fresh_guide(guide.size());
+  std::vector<uint8_t> terminated(n), truncated(n);
+  int restarts = 0;
+  for (int t = 0; t < 12; ++t) {
+    nn::Checkpoint before, after;
+    env.save(before, "env");
+    for (size_t i = 0; i < actions.size(); ++i) actions[i] = 0.05f * std::sin(0.37f * static_cast<float>(i) + 0.9f * static_cast<float>(t));
+    const VecEnvStep s = env.step(actions.data());
+    env.save(after, "env");
+
+    TrackingTask observer(f.model, f.motions, config);
+    observer.load(after, "env.task");
+    observer.observe(env.state(), episode_steps(after, n).data(), nullptr, observations.data());
+    EXPECT_TRUE(std::equal(observations.begin(), observations.end(), s.observations.begin())) << "step " << t;
+    task->guide_targets(guide.data());
+    observer.guide_targets(fresh_guide.data());
+    EXPECT_EQ(guide, fresh_guide) << "step " << t;
+
+    TrackingTask scorer(f.model, f.motions, config);
+    scorer.load(before, "env.task");
+    std::vector<int32_t> steps = episode_steps(before, n);
+    for (int32_t& k : steps) k += 1;
+    scorer.score(env.state(), steps.data(), rewards.data(), terminated.data(), truncated.data());
+    for (int e = 0; e < n; ++e) {
+      if (s.terminated[e] || s.truncated[e]) {
+        ++restarts;  // its state is the new episode's now
+        continue;
+      }
+      EXPECT_EQ(rewards[e], s.rewards[e]) << "step " << t << " env " << e;
+    }
+  }
+  EXPECT_GT(restarts, 0);
 }
 
 // Reference frames laid out per model body for trajectory ghosts: the Pelvis pose lands on the
