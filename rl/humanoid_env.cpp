@@ -28,6 +28,7 @@ HumanoidEnv::HumanoidEnv(const engine::Model& model, HumanoidEnvConfig config, s
   episode_step_.assign(n, 0);
   episode_index_.assign(n, 0);
   episode_return_.assign(n, 0.0);
+  reset_envs_.reserve(n);
   has_guide_ = task_->provides_guide();
   if (has_guide_) {
     guide_targets_.assign(n * actions_.size(), 0.0f);
@@ -38,9 +39,7 @@ HumanoidEnv::HumanoidEnv(const engine::Model& model, HumanoidEnvConfig config, s
 void HumanoidEnv::update_guide_actions() {
   if (!has_guide_) return;
   task_->guide_targets(guide_targets_.data());
-  const int nu = actions_.size();
-  for (size_t i = 0; i < guide_actions_.size(); ++i)
-    guide_actions_[i] = actions_.action_for(static_cast<int>(i % nu), guide_targets_[i]);
+  actions_.actions_for(guide_targets_.data(), config_.num_envs, guide_actions_.data());
 }
 
 VecEnvStep HumanoidEnv::view() const {
@@ -91,6 +90,7 @@ VecEnvStep HumanoidEnv::step(const float* actions) {
   }
   task_->observe(state_, episode_step_.data(), nullptr, observations_.data());
   bool any_ended = false;
+  reset_envs_.clear();
   const size_t dim = task_->obs_dim();
   for (int e = 0; e < n; ++e) {
     const bool flagged = state_.flagged[e] != 0;
@@ -107,12 +107,13 @@ VecEnvStep HumanoidEnv::step(const float* actions) {
     stats_.flagged += flagged;
     stats_.length_sum += episode_step_[e];
     stats_.return_sum += episode_return_[e];
-    simulator_.reset(state_, {e});
+    reset_envs_.push_back(e);
     episode_step_[e] = 0;
     episode_index_[e] += 1;
     episode_return_[e] = 0.0;
   }
   if (any_ended) {
+    simulator_.reset(state_, reset_envs_);
     task_->begin_episodes(ended_.data(), episode_index_.data(), state_);
     task_->observe(state_, episode_step_.data(), ended_.data(), observations_.data());
   }

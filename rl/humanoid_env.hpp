@@ -100,6 +100,7 @@ class HumanoidEnv final : public VecEnv {
   std::vector<uint8_t> terminated_, truncated_, decision_mask_, ended_;
   std::vector<int32_t> episode_step_;
   std::vector<int64_t> episode_index_;
+  std::vector<int> reset_envs_;  // envs whose episode ended in this step
   std::vector<double> episode_return_;
   EpisodeStats stats_;
   double physics_seconds_ = 0.0, task_seconds_ = 0.0;

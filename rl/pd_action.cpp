@@ -26,6 +26,8 @@ PdActionMap PdActionMap::from_model(const engine::Model& model, double scale_fac
     map.offset[u] = model.qpos0[model.joint_qpos_adr[j]];
     map.scale[u] = scale_factor * std::min(1.2 * body_extent[model.joint_body[j]], std::numbers::pi);
   }
+  map.inverse_scale.resize(nu);
+  for (int u = 0; u < nu; ++u) map.inverse_scale[u] = 1.0 / map.scale[u];
   return map;
 }
 
@@ -35,7 +37,18 @@ double PdActionMap::target(int actuator, float action) const {
 }
 
 float PdActionMap::action_for(int actuator, double target) const {
-  return static_cast<float>(std::clamp((target - offset[actuator]) / scale[actuator], -1.0, 1.0));
+  return static_cast<float>(std::clamp((target - offset[actuator]) * inverse_scale[actuator], -1.0, 1.0));
+}
+
+void PdActionMap::actions_for(const float* targets, int rows, float* actions) const {
+  const int nu = size();
+  const double* off = offset.data();
+  const double* inv = inverse_scale.data();
+  for (int r = 0; r < rows; ++r) {
+    const float* t = targets + static_cast<size_t>(r) * nu;
+    float* a = actions + static_cast<size_t>(r) * nu;
+    for (int u = 0; u < nu; ++u) a[u] = static_cast<float>(std::clamp((t[u] - off[u]) * inv[u], -1.0, 1.0));
+  }
 }
 
 }  // namespace mpyr::rl

@@ -12,6 +12,7 @@ namespace mpyr::rl {
 struct PdActionMap {
   std::vector<double> offset;  // per actuator (rad)
   std::vector<double> scale;   // per actuator (rad per unit action)
+  std::vector<double> inverse_scale;  // 1 / scale
 
   static PdActionMap from_model(const engine::Model& model, double scale_factor = 1.0);
   int size() const { return static_cast<int>(scale.size()); }
@@ -20,6 +21,8 @@ struct PdActionMap {
   // The action in [-1, 1] whose target is closest to `target` (the inverse of target() inside
   // the range, clamped outside it).
   float action_for(int actuator, double target) const;
+  // action_for() over rows of size() targets: actions[r * size() + u] for targets[r * size() + u].
+  void actions_for(const float* targets, int rows, float* actions) const;
 };
 
 }  // namespace mpyr::rl
