@@ -43,6 +43,20 @@ void finish_clip(const ClipSums& sums, ClipTracking& clip) {
 
 }  // namespace
 
+humanoid::TrackingRewardConfig failure_config(FailureRule rule) {
+  humanoid::TrackingRewardConfig config;  // training: any body > 0.25 m
+  if (rule == FailureRule::Phc) {
+    config.termination_distance = 0.5;
+    config.termination_by_mean = true;
+  }
+  return config;
+}
+
+const char* describe(FailureRule rule) {
+  return rule == FailureRule::Phc ? "mean body distance > 0.5 m (PHC's evaluation)"
+                                  : "any body > 0.25 m (the training rule)";
+}
+
 rl::PpoConfig config_for_checkpoint(const std::string& checkpoint, const std::optional<std::string>& override_path) {
   namespace fs = std::filesystem;
   const std::string path = override_path ? *override_path : (fs::path(checkpoint).parent_path() / "config.txt").string();
@@ -57,7 +71,7 @@ TrackingEvaluation evaluate_tracking(const TrackingEvalRequest& request) {
   const int clips = motions->clip_count();
   rl::TrackingTaskConfig task_config;
   task_config.keep_scored_frames = true;
-  task_config.reward.termination_distance = request.termination_distance;
+  task_config.reward = failure_config(request.failure);
   for (int c = 0; c < clips; ++c) task_config.fixed_clips.push_back(c);
   auto task = std::make_shared<rl::TrackingTask>(model, motions, task_config);
   double longest = 0.0;
@@ -68,7 +82,7 @@ TrackingEvaluation evaluate_tracking(const TrackingEvalRequest& request) {
   policy.load_policy(nn::Checkpoint::load(request.checkpoint));
 
   TrackingEvaluation result;
-  result.termination_distance = request.termination_distance;
+  result.failure = request.failure;
   result.clips.resize(static_cast<size_t>(clips));
   std::vector<ClipSums> sums(static_cast<size_t>(clips));
   for (int c = 0; c < clips; ++c) result.clips[c].name = motions->clip(c).name;
@@ -143,9 +157,9 @@ std::string tracking_json(const TrackingEvaluation& r) {
   char buffer[512];
   std::snprintf(buffer, sizeof(buffer),
                 "{\"overall\": {\"success_rate\": %.4f, \"g_mpjpe_mm\": %.2f, \"g_rot_deg\": %.3f, \"l_rot_deg\": %.3f, "
-                "\"j_norm\": %.3f, \"clips\": %d, \"termination_distance_m\": %.3f}, \"clips\": [",
+                "\"j_norm\": %.3f, \"clips\": %d, \"failure_rule\": \"%s\"}, \"clips\": [",
                 r.success_rate, r.g_mpjpe_mm, r.g_rot_deg, r.l_rot_deg, r.j_norm, static_cast<int>(r.clips.size()),
-                r.termination_distance);
+                r.failure == FailureRule::Phc ? "phc" : "strict");
   std::string out = buffer;
   for (size_t c = 0; c < r.clips.size(); ++c) {
     const ClipTracking& clip = r.clips[c];
@@ -166,9 +180,8 @@ void print_tracking_table(std::FILE* out, const TrackingEvaluation& r) {
     std::fprintf(out, "%-12s %5s %6d %10.1f %9.2f %9.2f %8.2f\n", c.name.c_str(), c.success ? "yes" : "no", c.steps,
                  c.g_mpjpe_mm, c.g_rot_deg, c.l_rot_deg, c.j_norm);
   }
-  std::fprintf(out, "%-12s %4.1f%% %6s %10.1f %9.2f %9.2f %8.2f   (failure: a body > %.2f m from its reference)\n",
-               "overall", 100.0 * r.success_rate, "", r.g_mpjpe_mm, r.g_rot_deg, r.l_rot_deg, r.j_norm,
-               r.termination_distance);
+  std::fprintf(out, "%-12s %4.1f%% %6s %10.1f %9.2f %9.2f %8.2f   (failure: %s)\n", "overall",
+               100.0 * r.success_rate, "", r.g_mpjpe_mm, r.g_rot_deg, r.l_rot_deg, r.j_norm, describe(r.failure));
 }
 
 }  // namespace mpyr::apps

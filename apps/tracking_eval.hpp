@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "apps/teacher_setup.hpp"
+#include "humanoid/tracking.hpp"
 #include "rl/ppo_config.hpp"
 
 namespace mpyr::apps {
@@ -22,12 +23,15 @@ struct ClipTracking {
   double g_mpjpe_mm = 0.0, g_rot_deg = 0.0, l_rot_deg = 0.0, j_norm = 0.0;
 };
 
-// PHC's evaluation protocol (the paper's Succ follows it): while evaluating, an episode fails when
-// a body is more than 0.5 m from its reference (UHC's distance); training terminates at 0.25 m.
-inline constexpr double kEvalTerminationDistance = 0.5;
+// When an evaluation rollout fails. PHC's evaluator (the paper's Succ follows PHC) ends a clip
+// when the bodies are on average more than 0.5 m from the reference (UHC's condition); training
+// ends episodes when any body is more than 0.25 m away, the strict rule.
+enum class FailureRule { Phc, Strict };
+humanoid::TrackingRewardConfig failure_config(FailureRule rule);
+const char* describe(FailureRule rule);
 
 struct TrackingEvaluation {
-  double termination_distance = kEvalTerminationDistance;  // m
+  FailureRule failure = FailureRule::Phc;
   std::vector<ClipTracking> clips;
   // means over the clips; success_rate in [0, 1]
   double success_rate = 0.0, g_mpjpe_mm = 0.0, g_rot_deg = 0.0, l_rot_deg = 0.0, j_norm = 0.0;
@@ -37,7 +41,7 @@ struct TrackingEvalRequest {
   std::string checkpoint;  // a run's checkpoint.ckpt or an exported policy.ckpt
   rl::PpoConfig config;    // the run's config (network shapes, seed)
   TeacherOptions options;  // motions, engine options (gain scale)
-  double termination_distance = kEvalTerminationDistance;  // m; 0.25 for the training rule
+  FailureRule failure = FailureRule::Phc;
   std::optional<std::string> record_path;
   int record_clips = 4;
 };
@@ -45,7 +49,7 @@ struct TrackingEvalRequest {
 TrackingEvaluation evaluate_tracking(const TrackingEvalRequest& request);
 
 // {"overall": {"success_rate", "g_mpjpe_mm", "g_rot_deg", "l_rot_deg", "j_norm", "clips",
-//  "termination_distance_m"}, "clips": [...]}
+//  "failure_rule"}, "clips": [...]}
 std::string tracking_json(const TrackingEvaluation& evaluation);
 void print_tracking_table(std::FILE* out, const TrackingEvaluation& evaluation);
 

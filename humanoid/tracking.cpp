@@ -251,11 +251,12 @@ void tracking_reward(const MotionFrameBatch& humanoid, const MotionFrameBatch& r
     throw std::invalid_argument("tracking_reward: batches and outputs differ in size");
   for_each_group(humanoid.num_envs, nullptr, [&](const EnvGroup& g) {
     const Frame f{humanoid, g}, r{reference, g};
-    Lanes e_pos = 0, e_rot = 0, e_vel = 0, e_ang = 0, worst = 0;
+    Lanes e_pos = 0, e_rot = 0, e_vel = 0, e_ang = 0, worst = 0, distance_sum = 0;
     for (int b = 0; b < kBodies; ++b) {
       const Lanes d2 = norm2(sub(r.position(b), f.position(b)));
       e_pos += d2;
       worst = stdx::max(worst, d2);
+      if (c.termination_by_mean) distance_sum += stdx::sqrt(d2);
       const Lanes angle = angle_between(r.quaternion(b), f.quaternion(b));
       e_rot += angle * angle;
       e_vel += norm2(sub(r.linear(b), f.linear(b)));
@@ -268,7 +269,8 @@ void tracking_reward(const MotionFrameBatch& humanoid, const MotionFrameBatch& r
                                      c.weight_rotation * std::exp(-c.scale_rotation * e_rot[l]) +
                                      c.weight_velocity * std::exp(-c.scale_velocity * e_vel[l]) +
                                      c.weight_angular_velocity * std::exp(-c.scale_angular_velocity * e_ang[l]));
-      terminated[e] = worst[l] > c.termination_distance * c.termination_distance ? 1 : 0;
+      terminated[e] = c.termination_by_mean ? (distance_sum[l] / kBodies > c.termination_distance ? 1 : 0)
+                                            : (worst[l] > c.termination_distance * c.termination_distance ? 1 : 0);
     }
   });
 }

@@ -19,7 +19,7 @@ int eval_tracking(cli::Args& args) {
   request.record_clips = static_cast<int>(args.get_int("record-clips", 4, 1, 1 << 16));
   const double min_success = args.get_double("min-success", 0.0, 0.0, 1.0);
   const double max_g_mpjpe = args.get_double("max-g-mpjpe", 1e30, 0.0, 1e30);
-  request.termination_distance = args.get_double("termination-distance", kEvalTerminationDistance, 0.01, 100.0);
+  request.failure = args.get_choice("failure", "phc", {"phc", "strict"}) == "phc" ? FailureRule::Phc : FailureRule::Strict;
   request.options = parse_teacher_options(args, 0);
   args.finish();
   if (request.checkpoint.empty()) throw cli::UsageError("eval tracking: give --checkpoint FILE");
@@ -46,7 +46,7 @@ int eval_tracking(cli::Args& args) {
 const cli::Registrar registrar(
     {"eval tracking",
      "--checkpoint FILE [--config FILE] [--motions SET] [--json] [--record FILE.traj [--record-clips K]] "
-     "[--termination-distance M (0.5, PHC's evaluation; 0.25 = the training rule)] [--min-success R] "
+     "[--failure phc|strict (mean body distance > 0.5 m | any body > 0.25 m)] [--min-success R] "
      "[--max-g-mpjpe MM] [--threads T] [--gain-scale G]",
      "the paper's tracking table (Succ, E_g-mpjpe, E_g-rot, E_l-rot, J_norm) per clip and overall", eval_tracking});
 

@@ -1,7 +1,7 @@
 // `mpyr export teacher`: turns a teacher run into a shippable model directory — policy.ckpt (the
 // actor and observation statistics only), config.txt, eval.json (the tracking evaluation of the
 // exported policy) and manifest.json (run commands and commits, seed, iterations, samples, wall
-// time, the evaluation (PHC's 0.5 m protocol, and the 0.25 m training rule as eval_strict), and
+// time, the evaluation (PHC's rule, and the 0.25 m training rule as eval_strict), and
 // the regression thresholds the CI test of the committed teacher uses).
 #include <algorithm>
 #include <cstdio>
@@ -75,7 +75,7 @@ int export_teacher(cli::Args& args) {
   const TrackingEvaluation evaluation = evaluate_tracking(request);
   const std::string eval_json = tracking_json(evaluation);
   std::ofstream(out_dir / "eval.json") << eval_json << "\n";
-  request.termination_distance = humanoid::TrackingRewardConfig{}.termination_distance;  // the training rule
+  request.failure = FailureRule::Strict;  // the training rule
   const TrackingEvaluation strict = evaluate_tracking(request);
 
   double totals[2] = {0.0, 0.0};  // training wall seconds, env-steps

@@ -82,6 +82,32 @@ TEST(Tracking, KnownOffsetsGiveKnownRewards) {
   EXPECT_NEAR(reward_of(sim, ref), 0.5 + 0.3 * std::exp(-0.4) + 0.1 * std::exp(-0.1) + 0.1 * std::exp(-0.4), 1e-6);
 }
 
+// PHC's evaluation rule compares the mean body distance: one body 0.6 m off fails the strict
+// rule at 0.5 m but not the mean; every body 0.6 m off fails both.
+TEST(Tracking, MeanDistanceTerminationForEvaluation) {
+  const MotionFrameBatch ref = sample(0, 1.0);
+  TrackingRewardConfig phc;
+  phc.termination_distance = 0.5;
+  phc.termination_by_mean = true;
+  TrackingRewardConfig strict = phc;
+  strict.termination_by_mean = false;
+  auto terminated = [&](const MotionFrameBatch& sim, const TrackingRewardConfig& c) {
+    std::vector<float> reward(1);
+    std::vector<std::uint8_t> done(1);
+    tracking_reward(sim, ref, reward, done, c);
+    return done[0];
+  };
+  MotionFrameBatch sim = ref;
+  sim.at(sim.body_position, 3 * 13 + 2, 0) += 0.6;
+  EXPECT_EQ(terminated(sim, strict), 1);
+  EXPECT_EQ(terminated(sim, phc), 0);
+  for (int b = 0; b < 24; ++b) sim.at(sim.body_position, 3 * b, 0) += 0.6;  // the head now ~0.85 m off
+  EXPECT_EQ(terminated(sim, phc), 1);
+  sim = ref;
+  for (int b = 0; b < 24; ++b) sim.at(sim.body_position, 3 * b + 1, 0) += 0.49;  // mean 0.49 m: not yet
+  EXPECT_EQ(terminated(sim, phc), 0);
+}
+
 TEST(Tracking, ProprioceptionOfATurnedRoot) {
   MotionFrameBatch s;
   s.resize(1);
