@@ -126,7 +126,7 @@ long run_training(rl::HumanoidEnv& env, rl::Ppo& ppo, const TrainingRunOptions& 
                   "\"terminated\": %lld, \"truncated\": %lld, \"flagged\": %lld, \"success_rate\": %.4f, "
                   "\"policy_loss\": %.6g, \"value_loss\": %.6g, \"entropy\": %.6g, \"approx_kl\": %.6g, "
                   "\"clip_fraction\": %.4f, \"grad_norm\": %.6g, \"imitation_coef\": %.4g, \"imitation_loss\": %.6g, "
-                  "\"imitation_rms\": %.5f}\n",
+                  "\"imitation_rms\": %.5f, \"lr_factor\": %.4g}\n",
                   static_cast<long long>(ppo.iterations()), totals.env_steps, totals.wall_s, steps, steps / (rollout_seconds + update_seconds), physics,
                   task, inference, update_seconds, stats.mean_reward, static_cast<long long>(episodes.episodes),
                   episodes.episodes ? episodes.length_sum / episodes.episodes : 0.0,
@@ -137,7 +137,7 @@ long run_training(rl::HumanoidEnv& env, rl::Ppo& ppo, const TrainingRunOptions& 
                   episodes.episodes ? static_cast<double>(episodes.truncated) / episodes.episodes : 0.0,
                   stats.loss.policy, stats.loss.value, stats.loss.entropy, stats.loss.approx_kl,
                   stats.loss.clip_fraction, stats.grad_norm, stats.imitation_coef, stats.imitation.loss,
-                  stats.imitation.rms_error);
+                  stats.imitation.rms_error, stats.lr_factor);
     log << line << std::flush;
     ++done;
     progress.update(done);

@@ -211,8 +211,13 @@ PpoUpdateStats Ppo::update() {
       actor_.backward(d_mean_.data(), nullptr, false);
       critic_.backward(d_value_.data(), nullptr, false);
       const double norm = nn::clip_grad_norm<float>({actor_.gradients(), critic_.gradients()}, config_.max_grad_norm);
-      actor_adam_.step(actor_.parameters(), actor_.gradients(), actor_lr);
-      critic_adam_.step(critic_.parameters(), critic_.gradients(), critic_lr);
+      actor_adam_.step(actor_.parameters(), actor_.gradients(), actor_lr * lr_factor_);
+      critic_adam_.step(critic_.parameters(), critic_.gradients(), critic_lr * lr_factor_);
+      if (config_.desired_kl > 0.0) {
+        if (terms.approx_kl > 2.0 * config_.desired_kl) lr_factor_ /= 1.5;
+        else if (terms.approx_kl < 0.5 * config_.desired_kl) lr_factor_ *= 1.5;
+        lr_factor_ = std::clamp(lr_factor_, 0.01, 100.0);
+      }
 
       const double w = 1.0 / (config_.epochs * minibatches);
       stats.loss.policy += w * terms.policy;
@@ -227,6 +232,7 @@ PpoUpdateStats Ppo::update() {
       ++stats.minibatches;
     }
   }
+  stats.lr_factor = lr_factor_;
   ++iteration_;
   return stats;
 }
@@ -250,6 +256,7 @@ void Ppo::save_learner(nn::Checkpoint& checkpoint) const {
   nn::save_normalizer(checkpoint, "ppo.obs_norm", normalizer_);
   const double iteration = static_cast<double>(iteration_);
   checkpoint.put("ppo.iteration", {1}, std::span<const double>(&iteration, 1));
+  checkpoint.put("ppo.lr_factor", {1}, std::span<const double>(&lr_factor_, 1));
 }
 
 void Ppo::load_learner(const nn::Checkpoint& checkpoint) {
@@ -261,6 +268,8 @@ void Ppo::load_learner(const nn::Checkpoint& checkpoint) {
   double iteration = 0.0;
   checkpoint.get("ppo.iteration", {1}, std::span<double>(&iteration, 1));
   iteration_ = static_cast<int64_t>(iteration);
+  lr_factor_ = 1.0;  // learners saved before the adaptive rate existed ran at factor 1
+  if (checkpoint.contains("ppo.lr_factor")) checkpoint.get("ppo.lr_factor", {1}, std::span<double>(&lr_factor_, 1));
 }
 
 void Ppo::save_policy(nn::Checkpoint& checkpoint) const {

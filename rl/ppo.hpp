@@ -28,6 +28,7 @@ struct PpoUpdateStats {
   double mean_reward = 0.0;    // mean per-step reward of the rollout
   ImitationTerms imitation;    // means over the minibatches (zero without imitation)
   double imitation_coef = 0.0; // its weight in this update
+  double lr_factor = 1.0;      // the adaptive learning-rate factor after this update (desired_kl)
 };
 
 // Actor: MLP (SiLU) from the normalised observation to the Gaussian mean; the log-std is the
@@ -72,6 +73,7 @@ class Ppo {
   void load_policy(const nn::Checkpoint& checkpoint);
 
   const PpoConfig& config() const { return config_; }
+  double lr_factor() const { return lr_factor_; }
   int64_t iterations() const { return iteration_; }
   nn::Mlp<float>& actor() { return actor_; }
   nn::Mlp<float>& critic() { return critic_; }
@@ -94,6 +96,7 @@ class Ppo {
   bool started_ = false;
   VecEnvStep current_;
   int64_t iteration_ = 0;
+  double lr_factor_ = 1.0;  // adaptive learning-rate factor (config.desired_kl), in the checkpoint
   double rollout_reward_sum_ = 0.0;
 
   // Rollout buffers: per env [num_envs, ...] and gathered over the envs that act at a step.

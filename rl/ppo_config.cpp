@@ -92,6 +92,7 @@ const std::map<std::string, Setter>& setters() {
       {"entropy_coef", [](PpoConfig& c, const std::string& v) { c.loss.entropy_coef = in_range(parse_double(v), -1e9, 1e9, "a coefficient"); }},
       {"actor_lr", [](PpoConfig& c, const std::string& v) { c.actor_lr = nn::parse_schedule(v); }},
       {"critic_lr", [](PpoConfig& c, const std::string& v) { c.critic_lr = nn::parse_schedule(v); }},
+      {"desired_kl", [](PpoConfig& c, const std::string& v) { c.desired_kl = in_range(parse_double(v), 0, 1e3, "a KL target"); }},
       {"max_grad_norm", [](PpoConfig& c, const std::string& v) { c.max_grad_norm = in_range(parse_double(v), 0, 1e30, "a norm"); }},
       {"obs_clip", [](PpoConfig& c, const std::string& v) { c.obs_clip = static_cast<float>(in_range(parse_double(v), 0, 1e30, "a clip")); }},
       {"log_std", [](PpoConfig& c, const std::string& v) { c.log_std = in_range(parse_double(v), -20, 5, "a log-std"); }},
@@ -168,6 +169,7 @@ std::string to_string(const PpoConfig& c) {
       << "\nvalue_clip = " << num(c.loss.value_clip) << "\nvalue_coef = " << num(c.loss.value_coef)
       << "\nentropy_coef = " << num(c.loss.entropy_coef) << "\nactor_lr = " << nn::to_string(c.actor_lr)
       << "\ncritic_lr = " << nn::to_string(c.critic_lr) << "\nmax_grad_norm = " << num(c.max_grad_norm)
+      << "\ndesired_kl = " << num(c.desired_kl)
       << "\nobs_clip = " << num(c.obs_clip) << "\nlog_std = " << num(c.log_std)
       << "\nactor_hidden = " << join(c.actor_hidden) << "\ncritic_hidden = " << join(c.critic_hidden)
       << "\nnormalize_advantage = " << (c.normalize_advantage ? "true" : "false")

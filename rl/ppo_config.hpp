@@ -23,6 +23,11 @@ struct PpoConfig {
   nn::Schedule actor_lr = nn::Schedule::constant(2e-5);   // per update step; PHC and appendix table
   nn::Schedule critic_lr = nn::Schedule::constant(2e-5);
   double max_grad_norm = 50.0;     // global over actor and critic (appendix)
+  // Adaptive learning rate (rl_games' / legged_gym's "adaptive" schedule) when > 0: after every
+  // minibatch step both rates are divided by 1.5 when its approx_kl exceeded 2 * desired_kl and
+  // multiplied by 1.5 when it fell below desired_kl / 2, the factor kept in [0.01, 100] and
+  // applied on top of actor_lr / critic_lr. Off (0) by default, as in PHC.
+  double desired_kl = 0.0;
   float obs_clip = 5.0f;           // normalised observations clipped to [-5, 5] (appendix)
   double log_std = -2.9;           // fixed policy log-std (PHC teacher; -1.0 for latent interfaces)
   std::vector<int> actor_hidden = {2048, 1024, 512};   // appendix; SiLU

@@ -2,6 +2,8 @@
 // steps across envs), seeded; two runs with the same seed end with bit-identical parameters.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -205,6 +207,44 @@ TEST(PpoLearning, PolicyFileActsLikeTheLearner) {
   from_learner.load_policy(learner);
   from_learner.act_deterministic(obs.data(), 2, b);
   EXPECT_EQ(std::memcmp(a, b, sizeof(a)), 0);
+}
+
+}  // namespace
+}  // namespace mpyr::rl
+
+namespace mpyr::rl {
+namespace {
+
+// The adaptive rate moves by 1.5 per minibatch step in the direction the KL asks for, stays in
+// [0.01, 100], is logged, and survives a checkpoint round trip.
+TEST(PpoLearning, AdaptiveLearningRateFollowsTheKl) {
+  PendulumBalance env(env_config());
+  PpoConfig shrink = test_config(4);
+  shrink.desired_kl = 1e-12;  // every step's KL is above twice this: the factor only shrinks
+  Ppo a(env.obs_dim(), env.action_dim(), env.num_envs(), shrink);
+  // The first minibatch of the first update has KL exactly 0 (every ratio is 1), so the factor
+  // first grows once, then shrinks at each of the other steps, down to the clamp.
+  const PpoUpdateStats first_update = a.iterate(env);
+  const int m = first_update.minibatches;
+  ASSERT_GT(m, 2);
+  EXPECT_DOUBLE_EQ(first_update.lr_factor, std::max(0.01, std::pow(1.5, 2 - m)));
+  for (int i = 0; i < 20; ++i) a.iterate(env);
+  EXPECT_DOUBLE_EQ(a.lr_factor(), 0.01);  // clamped
+
+  PpoConfig grow = test_config(4);
+  grow.desired_kl = 1e3;  // every KL is below half of this: the factor only grows
+  Ppo b(env.obs_dim(), env.action_dim(), env.num_envs(), grow);
+  const PpoUpdateStats first = b.iterate(env);
+  EXPECT_DOUBLE_EQ(first.lr_factor, std::min(100.0, std::pow(1.5, first.minibatches)));
+
+  nn::Checkpoint checkpoint;
+  a.save_learner(checkpoint);
+  Ppo restored(env.obs_dim(), env.action_dim(), env.num_envs(), shrink);
+  restored.load_learner(checkpoint);
+  EXPECT_DOUBLE_EQ(restored.lr_factor(), 0.01);
+
+  Ppo fixed(env.obs_dim(), env.action_dim(), env.num_envs(), test_config(4));  // desired_kl 0: off
+  EXPECT_DOUBLE_EQ(fixed.iterate(env).lr_factor, 1.0);
 }
 
 }  // namespace
