@@ -29,15 +29,14 @@ HumanoidEnv::HumanoidEnv(const engine::Model& model, HumanoidEnvConfig config, s
   episode_index_.assign(n, 0);
   episode_return_.assign(n, 0.0);
   reset_envs_.reserve(n);
-  has_guide_ = task_->provides_guide();
-  if (has_guide_) {
+  if (task_->provides_guide()) {
     guide_targets_.assign(n * actions_.size(), 0.0f);
     guide_actions_.assign(n * actions_.size(), 0.0f);
   }
 }
 
 void HumanoidEnv::update_guide_actions() {
-  if (!has_guide_) return;
+  if (guide_actions_.empty()) return;
   task_->guide_targets(guide_targets_.data());
   actions_.actions_for(guide_targets_.data(), config_.num_envs, guide_actions_.data());
 }
@@ -89,7 +88,6 @@ VecEnvStep HumanoidEnv::step(const float* actions) {
     recorder_->capture_channel("reward", std::span<const float>(rewards_.data(), recorded));
   }
   task_->observe(state_, episode_step_.data(), nullptr, observations_.data());
-  bool any_ended = false;
   reset_envs_.clear();
   const size_t dim = task_->obs_dim();
   for (int e = 0; e < n; ++e) {
@@ -99,7 +97,6 @@ VecEnvStep HumanoidEnv::step(const float* actions) {
     episode_return_[e] += rewards_[e];
     ended_[e] = terminated_[e] || truncated_[e];
     if (!ended_[e]) continue;
-    any_ended = true;
     std::memcpy(final_observations_.data() + e * dim, observations_.data() + e * dim, dim * sizeof(float));
     stats_.episodes += 1;
     stats_.terminated += terminated_[e] && !flagged;
@@ -112,7 +109,7 @@ VecEnvStep HumanoidEnv::step(const float* actions) {
     episode_index_[e] += 1;
     episode_return_[e] = 0.0;
   }
-  if (any_ended) {
+  if (!reset_envs_.empty()) {
     simulator_.reset(state_, reset_envs_);
     task_->begin_episodes(ended_.data(), episode_index_.data(), state_);
     task_->observe(state_, episode_step_.data(), ended_.data(), observations_.data());
@@ -158,7 +155,7 @@ void HumanoidEnv::save(nn::Checkpoint& c, const std::string& prefix) const {
   put_doubles(".physics_steps", as_doubles(s.steps));
   put_floats(".observations", observations_);
   put_floats(".final_observations", final_observations_);
-  if (has_guide_) put_floats(".guide_actions", guide_actions_);
+  if (!guide_actions_.empty()) put_floats(".guide_actions", guide_actions_);
   put_floats(".rewards", rewards_);
   put_doubles(".terminated", as_doubles(terminated_));
   put_doubles(".truncated", as_doubles(truncated_));
@@ -193,7 +190,7 @@ void HumanoidEnv::load(const nn::Checkpoint& c, const std::string& prefix) {
   from_doubles(get_doubles(".physics_steps", s.steps.size()), s.steps);
   get_floats(".observations", observations_);
   get_floats(".final_observations", final_observations_);
-  if (has_guide_) get_floats(".guide_actions", guide_actions_);
+  if (!guide_actions_.empty()) get_floats(".guide_actions", guide_actions_);
   get_floats(".rewards", rewards_);
   from_doubles(get_doubles(".terminated", terminated_.size()), terminated_);
   from_doubles(get_doubles(".truncated", truncated_.size()), truncated_);

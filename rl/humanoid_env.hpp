@@ -96,7 +96,6 @@ class HumanoidEnv final : public VecEnv {
   uint64_t seed_ = 0;
   std::vector<float> observations_, final_observations_, rewards_;
   std::vector<float> guide_targets_, guide_actions_;  // empty when the task gives no guide
-  bool has_guide_ = false;
   std::vector<uint8_t> terminated_, truncated_, decision_mask_, ended_;
   std::vector<int32_t> episode_step_;
   std::vector<int64_t> episode_index_;

@@ -36,10 +36,6 @@ double PdActionMap::target(int actuator, float action) const {
   return offset[actuator] + scale[actuator] * a;
 }
 
-float PdActionMap::action_for(int actuator, double target) const {
-  return static_cast<float>(std::clamp((target - offset[actuator]) * inverse_scale[actuator], -1.0, 1.0));
-}
-
 void PdActionMap::actions_for(const float* targets, int rows, float* actions) const {
   const int nu = size();
   const double* off = offset.data();

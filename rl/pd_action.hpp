@@ -18,10 +18,8 @@ struct PdActionMap {
   int size() const { return static_cast<int>(scale.size()); }
   // target[u] = offset[u] + scale[u] * clamp(action[u], -1, 1)
   double target(int actuator, float action) const;
-  // The action in [-1, 1] whose target is closest to `target` (the inverse of target() inside
-  // the range, clamped outside it).
-  float action_for(int actuator, double target) const;
-  // action_for() over rows of size() targets: actions[r * size() + u] for targets[r * size() + u].
+  // Rows of size() targets to the actions in [-1, 1] whose targets are closest to them (the
+  // inverse of target() inside the range, clamped outside it).
   void actions_for(const float* targets, int rows, float* actions) const;
 };
 

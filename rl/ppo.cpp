@@ -249,25 +249,18 @@ void Ppo::act_deterministic(const float* raw_obs, int batch, float* actions) {
 }
 
 void Ppo::save_learner(nn::Checkpoint& checkpoint) const {
-  nn::save_mlp(checkpoint, "ppo.actor", actor_);
+  save_policy(checkpoint);
   nn::save_mlp(checkpoint, "ppo.critic", critic_);
   nn::save_adam(checkpoint, "ppo.actor_adam", actor_adam_);
   nn::save_adam(checkpoint, "ppo.critic_adam", critic_adam_);
-  nn::save_normalizer(checkpoint, "ppo.obs_norm", normalizer_);
-  const double iteration = static_cast<double>(iteration_);
-  checkpoint.put("ppo.iteration", {1}, std::span<const double>(&iteration, 1));
   checkpoint.put("ppo.lr_factor", {1}, std::span<const double>(&lr_factor_, 1));
 }
 
 void Ppo::load_learner(const nn::Checkpoint& checkpoint) {
-  nn::load_mlp(checkpoint, "ppo.actor", actor_);
+  load_policy(checkpoint);
   nn::load_mlp(checkpoint, "ppo.critic", critic_);
   nn::load_adam(checkpoint, "ppo.actor_adam", actor_adam_);
   nn::load_adam(checkpoint, "ppo.critic_adam", critic_adam_);
-  nn::load_normalizer(checkpoint, "ppo.obs_norm", normalizer_);
-  double iteration = 0.0;
-  checkpoint.get("ppo.iteration", {1}, std::span<double>(&iteration, 1));
-  iteration_ = static_cast<int64_t>(iteration);
   lr_factor_ = 1.0;  // learners saved before the adaptive rate existed ran at factor 1
   if (checkpoint.contains("ppo.lr_factor")) checkpoint.get("ppo.lr_factor", {1}, std::span<double>(&lr_factor_, 1));
 }

@@ -67,8 +67,7 @@ class RolloutStorage {
   int slot(int env, int decision) const { return env * slots_per_env_ + decision; }
   const float* observation(int slot) const { return observations_.row(slot); }
   const float* action(int slot) const { return actions_.row(slot); }
-  bool has_guides() const { return with_guides_; }
-  const float* guide(int slot) const { return guides_.row(slot); }  // only when has_guides()
+  const float* guide(int slot) const { return guides_.row(slot); }  // only when built with_guides
   std::span<const float> log_probs() const { return log_probs_; }
   std::span<const float> values() const { return values_; }
   std::span<const float> reward_sums() const { return reward_sums_; }      // r̄_n
