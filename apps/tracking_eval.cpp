@@ -8,6 +8,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "apps/json_text.hpp"
 #include "engine/trajectory.hpp"
 #include "humanoid/hinge_layout.hpp"
 #include "humanoid/tracking_metrics.hpp"
@@ -17,15 +18,6 @@
 
 namespace mpyr::apps {
 namespace {
-
-std::string json_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out;
-}
 
 // Sums over a clip's steps until divided by finish_clip.
 struct ClipSums {
@@ -164,9 +156,9 @@ std::string tracking_json(const TrackingEvaluation& r) {
   for (size_t c = 0; c < r.clips.size(); ++c) {
     const ClipTracking& clip = r.clips[c];
     std::snprintf(buffer, sizeof(buffer),
-                  "%s{\"name\": \"%s\", \"success\": %s, \"steps\": %d, \"g_mpjpe_mm\": %.2f, \"g_rot_deg\": %.3f, "
+                  "%s{\"name\": %s, \"success\": %s, \"steps\": %d, \"g_mpjpe_mm\": %.2f, \"g_rot_deg\": %.3f, "
                   "\"l_rot_deg\": %.3f, \"j_norm\": %.3f}",
-                  c ? ", " : "", json_escape(clip.name).c_str(), clip.success ? "true" : "false", clip.steps,
+                  c ? ", " : "", json_string(clip.name).c_str(), clip.success ? "true" : "false", clip.steps,
                   clip.g_mpjpe_mm, clip.g_rot_deg, clip.l_rot_deg, clip.j_norm);
     out += buffer;
   }

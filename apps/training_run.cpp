@@ -26,12 +26,6 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
-// Totals over every part of a run (resumed ones included), kept in the checkpoint.
-struct RunTotals {
-  double wall_s = 0.0;      // training wall time
-  double env_steps = 0.0;   // control steps, all envs
-};
-
 void save_checkpoint(const fs::path& directory, const rl::HumanoidEnv& env, const rl::Ppo& ppo, const RunTotals& totals) {
   nn::Checkpoint checkpoint;
   ppo.save_learner(checkpoint);
@@ -42,6 +36,16 @@ void save_checkpoint(const fs::path& directory, const rl::HumanoidEnv& env, cons
 }
 
 }  // namespace
+
+RunTotals load_run_totals(const nn::Checkpoint& checkpoint) {
+  RunTotals totals;
+  if (!checkpoint.contains("run.totals")) return totals;
+  double values[2];
+  checkpoint.get("run.totals", {2}, std::span<double>(values, 2));
+  totals.wall_s = values[0];
+  totals.env_steps = values[1];
+  return totals;
+}
 
 rl::PpoConfig prepare_run_directory(const TrainingRunOptions& options, const rl::PpoConfig& config) {
   const fs::path dir(options.directory);
@@ -71,12 +75,7 @@ long run_training(rl::HumanoidEnv& env, rl::Ppo& ppo, const TrainingRunOptions& 
     ppo.load_learner(checkpoint);
     env.load(checkpoint, "env");
     ppo.resume(env.current());
-    if (checkpoint.contains("run.totals")) {
-      double values[2];
-      checkpoint.get("run.totals", {2}, std::span<double>(values, 2));
-      totals.wall_s = values[0];
-      totals.env_steps = values[1];
-    }
+    totals = load_run_totals(checkpoint);
     std::fprintf(stderr, "%s: resumed %s at iteration %lld\n", options.label.c_str(), options.directory.c_str(),
                  static_cast<long long>(ppo.iterations()));
   }

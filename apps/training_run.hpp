@@ -22,6 +22,14 @@ struct TrainingRunOptions {
   int record_envs = 4;
 };
 
+// Totals over every part of a run (resumed ones included), kept in its checkpoint as run.totals.
+struct RunTotals {
+  double wall_s = 0.0;     // training wall time
+  double env_steps = 0.0;  // control steps, all envs
+};
+// Zeros for checkpoints written before the totals were kept.
+RunTotals load_run_totals(const nn::Checkpoint& checkpoint);
+
 // Runs until `iterations` PPO iterations are done (or SIGINT, after which the current iteration
 // finishes and a checkpoint is written). Returns the number of iterations done in this call.
 long run_training(rl::HumanoidEnv& env, rl::Ppo& ppo, const TrainingRunOptions& options);

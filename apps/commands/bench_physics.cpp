@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "apps/cli.hpp"
+#include "apps/json_text.hpp"
 #include "apps/engine_setup.hpp"
 #include "engine/pd_scenario.hpp"
 #include "engine/random.hpp"
@@ -49,23 +50,6 @@ int substeps_per_control(double dt) {
 }
 
 // ---- tiny JSON writer: flat enough that a string builder is clearer than a library ----
-std::string json_string(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char escaped[8];
-      std::snprintf(escaped, sizeof escaped, "\\u%04x", static_cast<unsigned>(c));
-      out += escaped;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
 std::string json_number(double value) {
   if (!std::isfinite(value)) return "null";
   char text[40];

@@ -11,8 +11,10 @@
 #include <stdexcept>
 
 #include "apps/cli.hpp"
+#include "apps/json_text.hpp"
 #include "apps/provenance.hpp"
 #include "apps/tracking_eval.hpp"
+#include "apps/training_run.hpp"
 #include "humanoid/tracking.hpp"
 #include "nn/checkpoint.hpp"
 #include "rl/ppo.hpp"
@@ -21,23 +23,6 @@ namespace mpyr::apps {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (c == '\n') {
-      out += "\\n";
-      continue;
-    }
-    if (c == '\t') {
-      out += "\\t";
-      continue;
-    }
-    out += c;
-  }
-  return out + "\"";
-}
 
 // What a fresh machine must still reach for the committed teacher to count as tracking: one clip
 // of ten may fail more, and the position error may grow by a quarter (float rounding differs
@@ -78,8 +63,7 @@ int export_teacher(cli::Args& args) {
   request.failure = FailureRule::Strict;  // the training rule
   const TrackingEvaluation strict = evaluate_tracking(request);
 
-  double totals[2] = {0.0, 0.0};  // training wall seconds, env-steps
-  if (learner.contains("run.totals")) learner.get("run.totals", {2}, std::span<double>(totals, 2));
+  const RunTotals totals = load_run_totals(learner);
   const RegressionThresholds regression = thresholds_for(evaluation);
   std::ostringstream manifest;
   manifest.precision(10);
@@ -95,7 +79,7 @@ int export_teacher(cli::Args& args) {
   manifest << "\n  ],\n  \"exported_by\": {\"commit\": " << json_string(source_commit())
            << ", \"command\": " << json_string(args.command_line()) << "},\n"
            << "  \"seed\": " << config.seed << ",\n  \"iterations\": " << ppo.iterations() << ",\n"
-           << "  \"env_steps\": " << static_cast<long long>(totals[1]) << ",\n  \"wall_s\": " << totals[0] << ",\n"
+           << "  \"env_steps\": " << static_cast<long long>(totals.env_steps) << ",\n  \"wall_s\": " << totals.wall_s << ",\n"
            << "  \"gain_scale\": " << request.options.engine.config.gain_scale << ",\n"
            << "  \"config\": " << json_string(rl::to_string(config)) << ",\n"
            << "  \"eval\": " << eval_json << ",\n"
@@ -106,7 +90,7 @@ int export_teacher(cli::Args& args) {
   print_tracking_table(stdout, evaluation);
   print_tracking_table(stdout, strict);
   std::printf("exported %s (iteration %lld, %.0f env-steps, %.0f s of training) to %s\n", run.c_str(),
-              static_cast<long long>(ppo.iterations()), totals[1], totals[0], out.c_str());
+              static_cast<long long>(ppo.iterations()), totals.env_steps, totals.wall_s, out.c_str());
   return 0;
 }
 
