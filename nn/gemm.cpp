@@ -1,8 +1,14 @@
 // Dispatch of nn::gemm to the selected backend, and the thread count every backend follows.
+//
+// Threads never change a float result: the backends' own threading decides reduction orders by
+// thread count (oneDNN's sgemm splits the weight gradient's batch reduction over its threads),
+// so nn::gemm cuts C into row parts whose size depends on the shape alone and computes each
+// part with one backend thread, the parts spread over nn's threads.
 #include "nn/gemm.hpp"
 
 #include <omp.h>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cstdlib>
@@ -59,12 +65,48 @@ const bool threads_initialised = [] {
   return true;
 }();
 
+// The backends' own thread pools (OpenBLAS, BLIS; Eigen runs a call inside a parallel region
+// on the calling thread anyway).
+void set_backend_threads(int threads) {
+  detail::eigen_set_threads(threads);
+#ifdef MPYR_NN_HAVE_OPENBLAS
+  detail::openblas_set_threads(threads);
+#endif
+#ifdef MPYR_NN_HAVE_BLIS
+  detail::blis_set_threads(threads);
+#endif
+}
+
+// Rows of C per part: about kTargetParts parts (enough for the threads of the machines nn runs
+// on), at least kMinRows so a part still feeds a GEMM kernel, at most kMaxRows.
+constexpr int kTargetParts = 16, kMinRows = 16, kMaxRows = 512;
+// Below this many multiply-adds one thread is faster than waking a team.
+constexpr double kParallelFlops = 1 << 18;
+
+int rows_per_part(int m) {
+  const int rows = (m + kTargetParts - 1) / kTargetParts;
+  return std::clamp((rows + kMinRows - 1) / kMinRows * kMinRows, kMinRows, kMaxRows);
+}
+
 }  // namespace
 
 void gemm(Trans trans_a, Trans trans_b, int m, int n, int k, float alpha, const float* a, int lda,
           const float* b, int ldb, float beta, float* c, int ldc) {
-  active_backend.load(std::memory_order_relaxed)
-      ->sgemm(trans_a, trans_b, m, n, k, alpha, a, lda, b, ldb, beta, c, ldc);
+  const SgemmFn sgemm = active_backend.load(std::memory_order_relaxed)->sgemm;
+  const int threads = thread_count.load(std::memory_order_relaxed);
+  const int part_rows = rows_per_part(m);
+  const int parts = (m + part_rows - 1) / part_rows;
+  const double flops = static_cast<double>(m) * n * k;
+  const int team = std::min(threads, parts);
+#pragma omp parallel for num_threads(team) schedule(static) if (team > 1 && flops >= kParallelFlops)
+  for (int part = 0; part < parts; ++part) {
+    // One backend thread per part, inside the team or not: the part's bits follow its shape.
+    if (omp_get_max_threads() != 1) omp_set_num_threads(1);
+    const int row0 = part * part_rows, rows = std::min(part_rows, m - row0);
+    const float* a_part = trans_a == Trans::Yes ? a + row0 : a + static_cast<ptrdiff_t>(row0) * lda;
+    sgemm(trans_a, trans_b, rows, n, k, alpha, a_part, lda, b, ldb, beta,
+          c + static_cast<ptrdiff_t>(row0) * ldc, ldc);
+  }
 }
 
 void gemm(Trans trans_a, Trans trans_b, int m, int n, int k, double alpha, const double* a, int lda,
@@ -88,13 +130,8 @@ void set_num_threads(int threads) {
   (void)threads_initialised;
   thread_count.store(threads);
   omp_set_num_threads(threads);
-  detail::eigen_set_threads(threads);
-#ifdef MPYR_NN_HAVE_OPENBLAS
-  detail::openblas_set_threads(threads);
-#endif
-#ifdef MPYR_NN_HAVE_BLIS
-  detail::blis_set_threads(threads);
-#endif
+  // GEMM parts run one backend thread each (above); nn's threads spread them.
+  set_backend_threads(1);
 }
 
 int num_threads() { return thread_count.load(); }

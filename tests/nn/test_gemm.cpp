@@ -1,8 +1,11 @@
 // Every compiled GEMM backend against a naive double triple loop, over all transpose cases,
-// padded leading dimensions and beta values.
+// padded leading dimensions and beta values; nn::gemm's row parts against the same loop, and its
+// float results bit for bit across thread counts.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cmath>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -23,7 +26,8 @@ double stored(const std::vector<float>& values, Trans trans, int ld, int row, in
                              : values[static_cast<size_t>(row * ld + col)];
 }
 
-void check_backend(const GemmBackend& backend, const Case& c) {
+template <class Call>
+void check_product(const std::string& what, const Case& c, Call call) {
   Random random(7);
   // Leading dimensions wider than the stored rows exercise the stride arguments.
   const int a_rows = c.ta == Trans::Yes ? c.k : c.m, a_cols = c.ta == Trans::Yes ? c.m : c.k;
@@ -35,8 +39,7 @@ void check_backend(const GemmBackend& backend, const Case& c) {
   for (float& v : b) v = static_cast<float>(random.uniform(-1, 1));
   for (float& v : out) v = static_cast<float>(random.uniform(-1, 1));
   const std::vector<float> initial = out;
-  backend.sgemm(c.ta, c.tb, c.m, c.n, c.k, c.alpha, a.data(), lda, b.data(), ldb, c.beta,
-                out.data(), ldc);
+  call(c, a.data(), lda, b.data(), ldb, out.data(), ldc);
   for (int i = 0; i < c.m; ++i) {
     for (int j = 0; j < c.n; ++j) {
       double expected = 0.0;
@@ -44,9 +47,23 @@ void check_backend(const GemmBackend& backend, const Case& c) {
         expected += stored(a, c.ta, lda, i, p) * stored(b, c.tb, ldb, p, j);
       expected = c.alpha * expected + c.beta * initial[static_cast<size_t>(i * ldc + j)];
       ASSERT_NEAR(out[static_cast<size_t>(i * ldc + j)], expected, 1e-4 * (1.0 + c.k))
-          << std::string(backend.name) << " at (" << i << "," << j << ")";
+          << what << " at (" << i << "," << j << ")";
     }
   }
+}
+
+void check_backend(const GemmBackend& backend, const Case& c) {
+  check_product(std::string(backend.name), c,
+                [&](const Case& cs, const float* a, int lda, const float* b, int ldb, float* out,
+                    int ldc) {
+                  backend.sgemm(cs.ta, cs.tb, cs.m, cs.n, cs.k, cs.alpha, a, lda, b, ldb, cs.beta,
+                                out, ldc);
+                });
+}
+
+void call_nn_gemm(const Case& c, const float* a, int lda, const float* b, int ldb, float* out,
+                  int ldc) {
+  gemm(c.ta, c.tb, c.m, c.n, c.k, c.alpha, a, lda, b, ldb, c.beta, out, ldc);
 }
 
 TEST(Gemm, EveryBackendMatchesNaiveProduct) {
@@ -60,6 +77,60 @@ TEST(Gemm, EveryBackendMatchesNaiveProduct) {
   ASSERT_FALSE(gemm_backends().empty());
   for (const GemmBackend& backend : gemm_backends())
     for (const Case& c : cases) check_backend(backend, c);
+}
+
+// Shapes that nn::gemm cuts into several row parts (a short last one included), with strides.
+const std::vector<Case> kPartedCases = {
+    {Trans::No, Trans::No, 300, 45, 70, 1.0f, 0.0f},
+    {Trans::No, Trans::Yes, 517, 33, 20, 0.5f, 1.0f},
+    {Trans::Yes, Trans::No, 70, 29, 600, 1.0f, 1.0f},  // a weight gradient: k = batch rows
+    {Trans::Yes, Trans::Yes, 129, 17, 40, 2.0f, 0.5f},
+};
+
+TEST(Gemm, RowPartsMatchNaiveProductAtAnyThreadCount) {
+  for (int threads : {1, 2, 3}) {
+    set_num_threads(threads);
+    for (const Case& c : kPartedCases)
+      check_product("nn::gemm, " + std::to_string(threads) + " threads", c, call_nn_gemm);
+    EXPECT_EQ(omp_get_max_threads(), threads) << "gemm must leave the caller's team size alone";
+  }
+  set_num_threads(1);
+}
+
+// The teacher's update shapes (minibatch 4096, 934 -> 256 -> 256 -> 69): forward, input
+// gradient and the deep weight-gradient reductions, bit for bit at 1, 2 and 3 threads.
+TEST(Gemm, FloatResultsAreBitIdenticalAcrossThreadCounts) {
+  const std::vector<Case> cases = {
+      {Trans::No, Trans::No, 4096, 256, 934, 1.0f, 0.0f},
+      {Trans::No, Trans::Yes, 4096, 256, 256, 1.0f, 0.0f},
+      {Trans::Yes, Trans::No, 934, 256, 4096, 1.0f, 1.0f},
+      {Trans::Yes, Trans::No, 256, 69, 4096, 1.0f, 1.0f},
+      {Trans::Yes, Trans::No, 256, 1, 4096, 1.0f, 0.0f},  // oneDNN alone: differs at 2 threads
+      {Trans::No, Trans::Yes, 256, 256, 4096, 1.0f, 0.0f},  // oneDNN alone: differs at 2 threads
+      {Trans::No, Trans::No, 1, 256, 934, 1.0f, 0.0f},
+  };
+  Random random(11);
+  for (const Case& c : cases) {
+    const int a_size = c.m * c.k, b_size = c.k * c.n;
+    std::vector<float> a(static_cast<size_t>(a_size)), b(static_cast<size_t>(b_size)),
+        start(static_cast<size_t>(c.m * c.n));
+    for (float& v : a) v = static_cast<float>(random.uniform(-1, 1));
+    for (float& v : b) v = static_cast<float>(random.uniform(-1, 1));
+    for (float& v : start) v = static_cast<float>(random.uniform(-1, 1));
+    const int lda = c.ta == Trans::Yes ? c.m : c.k, ldb = c.tb == Trans::Yes ? c.k : c.n;
+    std::vector<std::vector<float>> results;
+    for (int threads : {1, 2, 3}) {
+      set_num_threads(threads);
+      std::vector<float> out = start;
+      gemm(c.ta, c.tb, c.m, c.n, c.k, c.alpha, a.data(), lda, b.data(), ldb, c.beta, out.data(),
+           c.n);
+      results.push_back(std::move(out));
+    }
+    for (size_t i = 1; i < results.size(); ++i)
+      EXPECT_EQ(0, std::memcmp(results[0].data(), results[i].data(), results[0].size() * 4))
+          << "m " << c.m << ", n " << c.n << ", k " << c.k << ": thread count changed the bits";
+  }
+  set_num_threads(1);
 }
 
 TEST(Gemm, BetaZeroIgnoresNanInOutput) {
