@@ -8,17 +8,15 @@
 #include <cmath>
 #include <numbers>
 
-#include "engine/mjcf_loader.hpp"
+#include "bundled_assets.hpp"
 #include "rl/ppo.hpp"
 #include "rl/stand_task.hpp"
 
 namespace mpyr::rl {
 namespace {
 
-engine::Model humanoid() { return engine::load_mjcf(std::string(MPYR_SOURCE_DIR) + "/assets/smpl_humanoid.xml"); }
-
 TEST(PdActionMap, ScalesFollowPhcRule) {
-  const engine::Model model = humanoid();
+  const engine::Model model = testing_assets::bundled_humanoid();
   const PdActionMap map = PdActionMap::from_model(model);
   ASSERT_EQ(map.size(), 69);
   const int hip_x = model.find_joint("L_Hip_x"), knee_y = model.find_joint("L_Knee_y");
@@ -38,7 +36,7 @@ TEST(PdActionMap, ScalesFollowPhcRule) {
 }
 
 TEST(HumanoidEnv, ResetsEndedEpisodesAndCountsThem) {
-  const engine::Model model = humanoid();
+  const engine::Model model = testing_assets::bundled_humanoid();
   HumanoidEnvConfig config;
   config.num_envs = 32;
   config.max_episode_steps = 20;
@@ -65,7 +63,7 @@ TEST(HumanoidEnv, ResetsEndedEpisodesAndCountsThem) {
 }
 
 TEST(HumanoidEnv, SameSeedSameRollout) {
-  const engine::Model model = humanoid();
+  const engine::Model model = testing_assets::bundled_humanoid();
   HumanoidEnvConfig config;
   config.num_envs = 16;
   auto run = [&](uint64_t seed) {
@@ -84,7 +82,7 @@ TEST(HumanoidEnv, SameSeedSameRollout) {
 }
 
 TEST(HumanoidEnv, PpoIteratesOnTheHumanoid) {
-  const engine::Model model = humanoid();
+  const engine::Model model = testing_assets::bundled_humanoid();
   HumanoidEnvConfig config;
   config.num_envs = 32;
   HumanoidEnv env(model, config, std::make_shared<StandTask>(model, 1));
@@ -106,7 +104,7 @@ TEST(HumanoidEnv, PpoIteratesOnTheHumanoid) {
 // A run checkpointed after two iterations and resumed in fresh objects ends bit-identical to an
 // uninterrupted run of four: learner, environment and task state all round-trip.
 TEST(HumanoidEnv, ResumeFromCheckpointIsBitExact) {
-  const engine::Model model = humanoid();
+  const engine::Model model = testing_assets::bundled_humanoid();
   HumanoidEnvConfig config;
   config.num_envs = 16;
   config.max_episode_steps = 12;  // several resets inside the run

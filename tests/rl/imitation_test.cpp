@@ -8,9 +8,8 @@
 #include <cmath>
 #include <vector>
 
-#include "engine/mjcf_loader.hpp"
+#include "bundled_assets.hpp"
 #include "humanoid/hinge_layout.hpp"
-#include "humanoid/motion_set_file.hpp"
 #include "nn/gaussian.hpp"
 #include "nn/random.hpp"
 #include "rl/ppo.hpp"
@@ -134,9 +133,8 @@ TEST(PpoImitation, RefusesAnEnvWithoutGuideActions) {
 }
 
 TEST(TrackingGuide, GuideActionsTargetTheNextReferencePose) {
-  const engine::Model model = engine::load_mjcf(std::string(MPYR_SOURCE_DIR) + "/assets/smpl_humanoid.xml");
-  auto motions = std::make_shared<const humanoid::MotionLibrary>(
-      humanoid::load_motion_set(std::string(MPYR_SOURCE_DIR) + "/data/motions/cmu.motionset"), model);
+  const engine::Model model = testing_assets::bundled_humanoid();
+  const auto motions = testing_assets::bundled_motions(model);
   auto task = std::make_shared<TrackingTask>(model, motions, TrackingTaskConfig{});
   HumanoidEnvConfig config;
   config.num_envs = 16;

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -143,10 +144,18 @@ TEST(PpoLearning, StoredDecisionsReproduceTheBehaviourLogProbs) {
   EXPECT_EQ(stats.minibatches, 6 * ((count + 511) / 512));
 }
 
+// A learner after three iterations of seed 4, and an observation of two envs to act on.
+std::unique_ptr<Ppo> trained_three_iterations(PendulumBalance& env) {
+  auto ppo = std::make_unique<Ppo>(env.obs_dim(), env.action_dim(), env.num_envs(), test_config(4));
+  for (int i = 0; i < 3; ++i) ppo->iterate(env);
+  return ppo;
+}
+const std::vector<float> kTwoObservations = {0.1f, 0.99f, -0.3f, -0.2f, 0.98f, 0.5f};
+
 TEST(PpoLearning, LearnerStateRoundTripsThroughACheckpoint) {
   PendulumBalance env(env_config());
-  Ppo trained(env.obs_dim(), env.action_dim(), env.num_envs(), test_config(4));
-  for (int i = 0; i < 3; ++i) trained.iterate(env);
+  const std::unique_ptr<Ppo> owned = trained_three_iterations(env);
+  Ppo& trained = *owned;
   nn::Checkpoint checkpoint;
   trained.save_learner(checkpoint);
   const std::string path = testing::TempDir() + "ppo_learner_test.ckpt";
@@ -160,7 +169,7 @@ TEST(PpoLearning, LearnerStateRoundTripsThroughACheckpoint) {
   };
   EXPECT_TRUE(same(trained.actor().parameters(), restored.actor().parameters()));
   EXPECT_TRUE(same(trained.critic().parameters(), restored.critic().parameters()));
-  const std::vector<float> obs = {0.1f, 0.99f, -0.3f, -0.2f, 0.98f, 0.5f};
+  const std::vector<float>& obs = kTwoObservations;
   float a[2], b[2];
   trained.act_deterministic(obs.data(), 2, a);
   restored.act_deterministic(obs.data(), 2, b);
@@ -177,17 +186,11 @@ TEST(PpoLearning, LearnerStateRoundTripsThroughACheckpoint) {
   }
 }
 
-}  // namespace
-}  // namespace mpyr::rl
-
-namespace mpyr::rl {
-namespace {
-
 // A shipped policy holds only what acting needs and acts exactly like the learner it came from.
 TEST(PpoLearning, PolicyFileActsLikeTheLearner) {
   PendulumBalance env(env_config());
-  Ppo trained(env.obs_dim(), env.action_dim(), env.num_envs(), test_config(4));
-  for (int i = 0; i < 3; ++i) trained.iterate(env);
+  const std::unique_ptr<Ppo> owned = trained_three_iterations(env);
+  Ppo& trained = *owned;
   nn::Checkpoint policy;
   trained.save_policy(policy);
   EXPECT_FALSE(policy.contains("ppo.critic.w0"));
@@ -195,7 +198,7 @@ TEST(PpoLearning, PolicyFileActsLikeTheLearner) {
   Ppo restored(env.obs_dim(), env.action_dim(), env.num_envs(), test_config(5));
   restored.load_policy(policy);
   EXPECT_EQ(restored.iterations(), 3);
-  const std::vector<float> obs = {0.1f, 0.99f, -0.3f, -0.2f, 0.98f, 0.5f};
+  const std::vector<float>& obs = kTwoObservations;
   float a[2], b[2];
   trained.act_deterministic(obs.data(), 2, a);
   restored.act_deterministic(obs.data(), 2, b);
@@ -208,12 +211,6 @@ TEST(PpoLearning, PolicyFileActsLikeTheLearner) {
   from_learner.act_deterministic(obs.data(), 2, b);
   EXPECT_EQ(std::memcmp(a, b, sizeof(a)), 0);
 }
-
-}  // namespace
-}  // namespace mpyr::rl
-
-namespace mpyr::rl {
-namespace {
 
 // The adaptive rate moves by 1.5 per minibatch step in the direction the KL asks for, stays in
 // [0.01, 100], is logged, and survives a checkpoint round trip.

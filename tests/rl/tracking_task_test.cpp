@@ -10,9 +10,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "engine/mjcf_loader.hpp"
+#include "bundled_assets.hpp"
 #include "engine/trajectory.hpp"
-#include "humanoid/motion_set_file.hpp"
 #include "humanoid/trajectory_poses.hpp"
 #include "nn/checkpoint.hpp"
 
@@ -20,9 +19,8 @@ namespace mpyr::rl {
 namespace {
 
 struct Fixture {
-  engine::Model model = engine::load_mjcf(std::string(MPYR_SOURCE_DIR) + "/assets/smpl_humanoid.xml");
-  std::shared_ptr<const humanoid::MotionLibrary> motions = std::make_shared<const humanoid::MotionLibrary>(
-      humanoid::load_motion_set(std::string(MPYR_SOURCE_DIR) + "/data/motions/cmu.motionset"), model);
+  engine::Model model = testing_assets::bundled_humanoid();
+  std::shared_ptr<const humanoid::MotionLibrary> motions = testing_assets::bundled_motions(model);
 };
 
 TEST(TrackingTask, ReferenceStateInitialisationStartsOnTheReference) {
