@@ -71,7 +71,11 @@ TrackingEvaluation evaluate_tracking(const TrackingEvalRequest& request) {
   options.max_episode_steps = static_cast<int>(longest * 30.0) + 2;
   rl::HumanoidEnv env(model, tracking_env_config(options, clips), task);
   rl::Ppo policy(env.obs_dim(), env.action_dim(), clips, request.config);
-  policy.load_policy(nn::Checkpoint::load(request.checkpoint));
+  if (request.policy != nullptr) {
+    policy.load_policy(*request.policy);
+  } else {
+    policy.load_policy(nn::Checkpoint::load(request.checkpoint));
+  }
 
   TrackingEvaluation result;
   result.failure = request.failure;
@@ -163,6 +167,15 @@ std::string tracking_json(const TrackingEvaluation& r) {
     out += buffer;
   }
   return out + "]}";
+}
+
+std::string tracking_overall_json(const TrackingEvaluation& r) {
+  char buffer[256];
+  std::snprintf(buffer, sizeof(buffer),
+                "{\"success_rate\": %.4f, \"g_mpjpe_mm\": %.2f, \"g_rot_deg\": %.3f, \"l_rot_deg\": %.3f, "
+                "\"j_norm\": %.3f}",
+                r.success_rate, r.g_mpjpe_mm, r.g_rot_deg, r.l_rot_deg, r.j_norm);
+  return buffer;
 }
 
 void print_tracking_table(std::FILE* out, const TrackingEvaluation& r) {

@@ -12,6 +12,7 @@
 
 #include "apps/teacher_setup.hpp"
 #include "humanoid/tracking.hpp"
+#include "nn/checkpoint.hpp"
 #include "rl/ppo_config.hpp"
 
 namespace mpyr::apps {
@@ -39,6 +40,7 @@ struct TrackingEvaluation {
 
 struct TrackingEvalRequest {
   std::string checkpoint;  // a run's checkpoint.ckpt or an exported policy.ckpt
+  const nn::Checkpoint* policy = nullptr;  // or a policy in memory (then `checkpoint` only labels it)
   rl::PpoConfig config;    // the run's config (network shapes, seed)
   TeacherOptions options;  // motions, engine options (gain scale)
   FailureRule failure = FailureRule::Phc;
@@ -51,6 +53,8 @@ TrackingEvaluation evaluate_tracking(const TrackingEvalRequest& request);
 // {"overall": {"success_rate", "g_mpjpe_mm", "g_rot_deg", "l_rot_deg", "j_norm", "clips",
 //  "failure_rule"}, "clips": [...]}
 std::string tracking_json(const TrackingEvaluation& evaluation);
+// {"success_rate", "g_mpjpe_mm", "g_rot_deg", "l_rot_deg", "j_norm"}: the overall figures alone.
+std::string tracking_overall_json(const TrackingEvaluation& evaluation);
 void print_tracking_table(std::FILE* out, const TrackingEvaluation& evaluation);
 
 // The config next to a checkpoint (its run's or export's config.txt), or `override_path`.

@@ -83,6 +83,12 @@ long run_training(rl::HumanoidEnv& env, rl::Ppo& ppo, const TrainingRunOptions& 
   auto previous_handler = std::signal(SIGINT, on_interrupt);
   std::ofstream log(dir / "log.jsonl", std::ios::app);
   if (!log) throw std::runtime_error((dir / "log.jsonl").string() + ": cannot open for appending");
+  const bool evaluating = options.evaluate_every > 0 && options.evaluate;
+  std::ofstream eval_log;
+  if (evaluating) {
+    eval_log.open(dir / "eval.jsonl", std::ios::app);
+    if (!eval_log) throw std::runtime_error((dir / "eval.jsonl").string() + ": cannot open for appending");
+  }
 
   const long start_iteration = ppo.iterations();
   ProgressBar progress(options.label, options.iterations - start_iteration);
@@ -141,6 +147,16 @@ long run_training(rl::HumanoidEnv& env, rl::Ppo& ppo, const TrainingRunOptions& 
     ++done;
     progress.update(done);
     if (ppo.iterations() % options.checkpoint_every == 0) save_checkpoint(dir, env, ppo, totals);
+    if (evaluating && ppo.iterations() % options.evaluate_every == 0) {
+      t0 = std::chrono::steady_clock::now();
+      nn::Checkpoint policy;
+      ppo.save_policy(policy);
+      const std::string members = options.evaluate(policy);
+      char head[160];
+      std::snprintf(head, sizeof(head), "{\"iteration\": %lld, \"total_env_steps\": %.0f, \"wall_s\": %.1f, \"eval_s\": %.2f, ",
+                    static_cast<long long>(ppo.iterations()), totals.env_steps, totals.wall_s, seconds_since(t0));
+      eval_log << head << members << "}\n" << std::flush;
+    }
   }
   save_checkpoint(dir, env, ppo, totals);
   progress.finish();

@@ -1,9 +1,11 @@
 // A training run directory and its loop: PPO iterations on a HumanoidEnv with a progress line,
 // a JSONL log (one object per iteration: samples/s split into simulation, inference and update,
 // rewards, episode statistics, losses), and atomic checkpoints that `--resume` continues from
-// bit-exactly. Layout: <dir>/config.txt, <dir>/invocations.tsv, <dir>/log.jsonl, <dir>/checkpoint.ckpt.
+// bit-exactly. Layout: <dir>/config.txt, <dir>/invocations.tsv, <dir>/log.jsonl, <dir>/checkpoint.ckpt,
+// and <dir>/eval.jsonl when the run evaluates its policy periodically.
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "rl/humanoid_env.hpp"
@@ -20,6 +22,12 @@ struct TrainingRunOptions {
   std::string command_line;  // recorded in <dir>/invocations.tsv with the source commit
   std::string record_path;  // when set, the first record_envs envs of the last iteration's rollout
   int record_envs = 4;
+  // Every evaluate_every iterations (0: never) evaluate(policy) gives the JSON members (without
+  // braces) of one <dir>/eval.jsonl line, after "iteration", "total_env_steps", "wall_s" and
+  // "eval_s". It sees a copy of the policy: training continues exactly as without it, and its
+  // time is not training wall time.
+  long evaluate_every = 0;
+  std::function<std::string(const nn::Checkpoint& policy)> evaluate;
 };
 
 // Totals over every part of a run (resumed ones included), kept in its checkpoint as run.totals.

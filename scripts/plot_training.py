@@ -1,6 +1,8 @@
 #!/usr/bin/python3
 """Plots a training run's log.jsonl (mpyr train teacher / train stand): mean reward, mean episode
-length and the share of episodes that ended without failing, over environment steps.
+length and the share of episodes that ended without failing, over environment steps; and, when the
+run has an eval.jsonl (train teacher --eval-every), the tracking evaluation's success rate under
+both failure rules.
 
 usage: scripts/plot_training.py RUN_DIR [--out FILE.png] [--title TEXT]
 Needs Debian's python3-matplotlib (installed by scripts/setup.sh).
@@ -16,8 +18,10 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
-def read_log(path):
+def read_log(path, required=True):
     rows = []
+    if not required and not path.exists():
+        return rows
     for number, line in enumerate(path.read_text().splitlines(), 1):
         if not line.strip():
             continue
@@ -25,7 +29,7 @@ def read_log(path):
             rows.append(json.loads(line))
         except json.JSONDecodeError as error:
             sys.exit(f"{path}:{number}: not a JSON object ({error.msg})")
-    if not rows:
+    if not rows and required:
         sys.exit(f"{path}: no iterations logged yet")
     return rows
 
@@ -46,10 +50,22 @@ def main():
         ("mean episode length (control steps)", "mean_episode_length"),
         ("episodes ended without failing", "success_rate"),
     ]
-    figure, axes = plt.subplots(len(series), 1, figsize=(7, 7.5), sharex=True)
+    evals = read_log(args.run / "eval.jsonl", required=False)
+    panels = len(series) + (1 if evals else 0)
+    figure, axes = plt.subplots(panels, 1, figsize=(7, 2.5 * panels), sharex=True)
     for axis, (label, key) in zip(axes, series):
         axis.plot(steps, [row.get(key, float("nan")) for row in rows], linewidth=1.0)
         axis.set_ylabel(label, fontsize=8)
+        axis.grid(alpha=0.3)
+    if evals:
+        axis = axes[-1]
+        eval_steps = [row["total_env_steps"] / 1e6 for row in evals]
+        for rule, label in (("phc", "PHC rule (mean > 0.5 m)"), ("strict", "strict (any body > 0.25 m)")):
+            axis.plot(eval_steps, [row[rule]["success_rate"] for row in evals], marker=".", markersize=3,
+                      linewidth=0.8, label=label)
+        axis.set_ylabel("evaluation: clips tracked to the end", fontsize=8)
+        axis.set_ylim(-0.02, 1.02)
+        axis.legend(fontsize=7, loc="upper left")
         axis.grid(alpha=0.3)
     axes[-1].set_xlabel("environment steps (millions)")
     wall = rows[-1].get("wall_s")

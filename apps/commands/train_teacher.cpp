@@ -1,11 +1,14 @@
 // `mpyr train teacher`: PPO on the motion-tracking task over the bundled (or given) motion set —
 // the paper's teacher (PHC-style). Run directory, JSONL log, checkpoints and --resume as in
-// apps/training_run.hpp.
+// apps/training_run.hpp; every --eval-every iterations the tracking evaluation of `mpyr eval
+// tracking` (both failure rules) goes to <run>/eval.jsonl.
 #include <cstdio>
 #include <memory>
+#include <string>
 
 #include "apps/cli.hpp"
 #include "apps/teacher_setup.hpp"
+#include "apps/tracking_eval.hpp"
 #include "apps/training_run.hpp"
 #include "rl/tracking_task.hpp"
 
@@ -25,6 +28,7 @@ int train_teacher(cli::Args& args) {
   const auto config_file = args.get_optional("config");
   run.record_path = args.get_string("record", "");
   run.record_envs = static_cast<int>(args.get_int("record-envs", 4, 1, 64));
+  run.evaluate_every = args.get_int("eval-every", 50, 0, 100000000);
   const TeacherOptions options = parse_teacher_options(args, 1024);
   args.finish();
   if (run.directory.empty()) throw cli::UsageError("train teacher: give --out DIR (new run) or --resume DIR");
@@ -42,6 +46,20 @@ int train_teacher(cli::Args& args) {
   auto task = std::make_shared<rl::TrackingTask>(model, motions, task_config);
   rl::HumanoidEnv env(model, tracking_env_config(options, options.envs), task);
   rl::Ppo ppo(env.obs_dim(), env.action_dim(), options.envs, config);
+  run.evaluate = [&](const nn::Checkpoint& policy) {
+    TrackingEvalRequest request;
+    request.checkpoint = run.directory + " (training)";
+    request.policy = &policy;
+    request.config = config;
+    request.options = options;
+    std::string members;
+    for (const FailureRule rule : {FailureRule::Phc, FailureRule::Strict}) {
+      request.failure = rule;
+      members += std::string(members.empty() ? "" : ", ") + (rule == FailureRule::Phc ? "\"phc\": " : "\"strict\": ") +
+                 tracking_overall_json(evaluate_tracking(request));
+    }
+    return members;
+  };
   std::fprintf(stderr, "train teacher: %d envs, %d clips, obs %d, actions %d, gain scale %.2f, %d threads\n",
                options.envs, motions->clip_count(), env.obs_dim(), env.action_dim(), options.engine.config.gain_scale,
                options.engine.threads);
@@ -54,7 +72,7 @@ int train_teacher(cli::Args& args) {
 const cli::Registrar registrar(
     {"train teacher",
      "--out DIR | --resume DIR [--config FILE] [--iterations N] [--envs N] [--motions SET] [--episode-steps N] "
-     "[--checkpoint-every K] [--record FILE [--record-envs E]] [--threads T] [--seed K] [--gain-scale G]",
+     "[--checkpoint-every K] [--eval-every K (50; 0: off)] [--record FILE [--record-envs E]] [--threads T] [--seed K] [--gain-scale G]",
      "train the motion-tracking teacher with PPO (resumable run directory)", train_teacher});
 
 }  // namespace

@@ -25,3 +25,11 @@ if(EXISTS ${TEACHER_DIR}/manifest.json)
   set_tests_properties(teacher_check_can_fail PROPERTIES LABELS unit TIMEOUT 300
                        PASS_REGULAR_EXPRESSION "E_g-mpjpe [0-9.]+ mm is above the allowed 0.00 mm")
 endif()
+
+# Training end to end: resume is bit-exact and periodic evaluation leaves training untouched, at
+# one thread against two (train_resume_check.cmake).
+add_test(NAME train_teacher_resume_and_eval
+         COMMAND ${CMAKE_COMMAND} -DMPYR=$<TARGET_FILE:mpyr> -DCONFIG=${CMAKE_CURRENT_SOURCE_DIR}/small_teacher.cfg
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/train_resume_check
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/train_resume_check.cmake)
+set_tests_properties(train_teacher_resume_and_eval PROPERTIES LABELS unit TIMEOUT 600)

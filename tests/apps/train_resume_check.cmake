@@ -1,0 +1,56 @@
+# `mpyr train teacher` end to end: a run stopped after 2 iterations and resumed to 4 (1 thread, no
+# evaluation) logs exactly what an uninterrupted 4-iteration run (2 threads, evaluating every 2
+# iterations) logs, timing fields aside; the evaluating run writes one eval.jsonl line per
+# evaluation with both failure rules.
+# cmake -DMPYR=<mpyr> -DCONFIG=<small_teacher.cfg> -DWORK=<scratch dir> -P train_resume_check.cmake
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+set(common train teacher --envs 48 --checkpoint-every 2 --seed 5)
+set(new_run --config ${CONFIG})
+
+function(run)
+  execute_process(COMMAND ${MPYR} ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "mpyr ${ARGN}: exit ${status}\n${out}\n${err}")
+  endif()
+endfunction()
+
+run(${common} ${new_run} --out ${WORK}/whole --iterations 4 --threads 2 --eval-every 2)
+run(${common} ${new_run} --out ${WORK}/halves --iterations 2 --threads 1 --eval-every 0)
+run(${common} --resume ${WORK}/halves --iterations 4 --threads 1 --eval-every 0)
+
+# the log without the fields that measure time
+function(deterministic_log dir out_var)
+  file(READ ${dir}/log.jsonl text)
+  string(REGEX REPLACE "\"(wall_s|samples_per_s|simulation_s|task_s|inference_s|update_s)\": [-+0-9.eE]+" "" text "${text}")
+  set(${out_var} "${text}" PARENT_SCOPE)
+endfunction()
+deterministic_log(${WORK}/whole whole)
+deterministic_log(${WORK}/halves halves)
+string(REGEX MATCHALL "\"iteration\": [0-9]+" iterations "${whole}")
+list(LENGTH iterations logged)
+if(NOT logged EQUAL 4)
+  message(FATAL_ERROR "the uninterrupted run logged ${logged} iterations, not 4:\n${whole}")
+endif()
+if(NOT whole STREQUAL halves)
+  message(FATAL_ERROR "resumed run differs from the uninterrupted one\nwhole:\n${whole}\nhalves:\n${halves}")
+endif()
+
+if(EXISTS ${WORK}/halves/eval.jsonl)
+  message(FATAL_ERROR "--eval-every 0 still wrote eval.jsonl")
+endif()
+file(STRINGS ${WORK}/whole/eval.jsonl evals)
+list(LENGTH evals count)
+if(NOT count EQUAL 2)
+  message(FATAL_ERROR "expected 2 evaluations (iterations 2 and 4), eval.jsonl has ${count}")
+endif()
+foreach(line IN LISTS evals)
+  foreach(rule phc strict)
+    string(JSON rate GET "${line}" ${rule} success_rate)
+    string(JSON error GET "${line}" ${rule} g_mpjpe_mm)
+    if(rate LESS 0 OR rate GREATER 1 OR error LESS_EQUAL 0)
+      message(FATAL_ERROR "eval.jsonl: ${rule} success_rate ${rate}, g_mpjpe_mm ${error} out of range: ${line}")
+    endif()
+  endforeach()
+endforeach()
+message(STATUS "4 iterations whole == 2 + resumed 2; evaluations: ${evals}")
