@@ -146,7 +146,7 @@ long run_training(rl::HumanoidEnv& env, rl::Ppo& ppo, const TrainingRunOptions& 
     log << line << std::flush;
     ++done;
     progress.update(done);
-    if (ppo.iterations() % options.checkpoint_every == 0) save_checkpoint(dir, env, ppo, totals);
+    // evaluation first: it may change what the checkpoint holds (train teacher --focus-failures)
     if (evaluating && ppo.iterations() % options.evaluate_every == 0) {
       t0 = std::chrono::steady_clock::now();
       nn::Checkpoint policy;
@@ -157,6 +157,7 @@ long run_training(rl::HumanoidEnv& env, rl::Ppo& ppo, const TrainingRunOptions& 
                     static_cast<long long>(ppo.iterations()), totals.env_steps, totals.wall_s, seconds_since(t0));
       eval_log << head << members << "}\n" << std::flush;
     }
+    if (ppo.iterations() % options.checkpoint_every == 0) save_checkpoint(dir, env, ppo, totals);
   }
   save_checkpoint(dir, env, ppo, totals);
   progress.finish();

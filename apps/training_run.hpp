@@ -24,8 +24,9 @@ struct TrainingRunOptions {
   int record_envs = 4;
   // Every evaluate_every iterations (0: never) evaluate(policy) gives the JSON members (without
   // braces) of one <dir>/eval.jsonl line, after "iteration", "total_env_steps", "wall_s" and
-  // "eval_s". It sees a copy of the policy: training continues exactly as without it, and its
-  // time is not training wall time.
+  // "eval_s". It sees a copy of the policy, so training continues exactly as without it unless
+  // evaluate itself changes the env (it runs before that iteration's checkpoint); its time is not
+  // training wall time.
   long evaluate_every = 0;
   std::function<std::string(const nn::Checkpoint& policy)> evaluate;
 };

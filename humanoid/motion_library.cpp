@@ -245,14 +245,39 @@ void MotionLibrary::sample_into(std::span<const int> envs, std::span<const int> 
 
 void MotionLibrary::sample_starts(std::uint64_t seed, std::span<const int> envs, std::span<const std::uint64_t> episodes,
                                   std::span<int> clip_out, std::span<double> time_out) const {
+  draw_starts(seed, envs, episodes, cumulative_weight_, clip_out, time_out);
+}
+
+void MotionLibrary::sample_starts(std::uint64_t seed, std::span<const int> envs, std::span<const std::uint64_t> episodes,
+                                  std::span<const double> clip_weights, std::span<int> clip_out,
+                                  std::span<double> time_out) const {
+  if (clip_weights.size() != clips_.size())
+    throw std::invalid_argument("MotionLibrary::sample_starts: " + std::to_string(clip_weights.size()) +
+                                " clip weights for " + std::to_string(clips_.size()) + " clips");
+  std::vector<double> cumulative;
+  double total = 0.0;
+  for (const double w : clip_weights) {
+    if (!(w >= 0.0 && std::isfinite(w)))
+      throw std::invalid_argument("MotionLibrary::sample_starts: clip weight " + std::to_string(w) + " is not finite and >= 0");
+    total += w;
+    cumulative.push_back(total);
+  }
+  if (!(total > 0.0)) throw std::invalid_argument("MotionLibrary::sample_starts: clip weights sum to 0");
+  draw_starts(seed, envs, episodes, cumulative, clip_out, time_out);
+}
+
+void MotionLibrary::draw_starts(std::uint64_t seed, std::span<const int> envs, std::span<const std::uint64_t> episodes,
+                                std::span<const double> cumulative_weight, std::span<int> clip_out,
+                                std::span<double> time_out) const {
   if (envs.size() != episodes.size() || clip_out.size() != envs.size() || time_out.size() != envs.size())
     throw std::invalid_argument("MotionLibrary::sample_starts: spans differ in size");
   if (clips_.empty()) throw std::invalid_argument("MotionLibrary::sample_starts: the library has no clips");
   for (std::size_t i = 0; i < envs.size(); ++i) {
     const auto env = static_cast<std::uint64_t>(envs[i]);
-    const double u = engine::random_uniform(seed, env, episodes[i], 0) * cumulative_weight_.back();
-    const auto it = std::upper_bound(cumulative_weight_.begin(), cumulative_weight_.end(), u);
-    const int c = std::min(static_cast<int>(it - cumulative_weight_.begin()), clip_count() - 1);
+    const double u = engine::random_uniform(seed, env, episodes[i], 0) * cumulative_weight.back();
+    // a clip of weight 0 owns an empty interval and is never drawn
+    const auto it = std::upper_bound(cumulative_weight.begin(), cumulative_weight.end(), u);
+    const int c = std::min(static_cast<int>(it - cumulative_weight.begin()), clip_count() - 1);
     clip_out[i] = c;
     // random_uniform is never 1, so the start is strictly before the clip's end.
     time_out[i] = engine::random_uniform(seed, env, episodes[i], 1) * duration(c);

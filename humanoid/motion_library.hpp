@@ -64,6 +64,10 @@ class MotionLibrary {
   // weight and a start time uniform in [0, duration), as pure functions of (seed, env, episode).
   void sample_starts(std::uint64_t seed, std::span<const int> envs, std::span<const std::uint64_t> episodes,
                      std::span<int> clip_out, std::span<double> time_out) const;
+  // The same with other clip weights (one per clip, >= 0, positive sum; std::invalid_argument
+  // otherwise) in place of the library's: the same draws pick clips by these weights instead.
+  void sample_starts(std::uint64_t seed, std::span<const int> envs, std::span<const std::uint64_t> episodes,
+                     std::span<const double> clip_weights, std::span<int> clip_out, std::span<double> time_out) const;
 
   // Per-frame derived data of one clip, frames x (24 x 3 | 24 x 4 | 69), for reports and tests.
   struct Frames {
@@ -80,6 +84,8 @@ class MotionLibrary {
  private:
   std::vector<Frames> clips_;
   std::vector<double> cumulative_weight_;
+  void draw_starts(std::uint64_t seed, std::span<const int> envs, std::span<const std::uint64_t> episodes,
+                   std::span<const double> cumulative_weight, std::span<int> clip_out, std::span<double> time_out) const;
 };
 
 }  // namespace mpyr::humanoid

@@ -66,7 +66,9 @@ void TrackingTask::begin_episodes(const uint8_t* start, const int64_t* episode_i
   if (envs.empty()) return;
   std::vector<int> clips(envs.size());
   std::vector<double> times(envs.size());
-  if (config_.fixed_clips.empty()) {
+  if (config_.fixed_clips.empty() && !clip_weights_.empty()) {
+    motions_->sample_starts(config_.seed, envs, episodes, clip_weights_, clips, times);
+  } else if (config_.fixed_clips.empty()) {
     motions_->sample_starts(config_.seed, envs, episodes, clips, times);
   } else {
     for (size_t i = 0; i < envs.size(); ++i) {
@@ -128,10 +130,23 @@ void TrackingTask::guide_targets(float* targets) const {
   }
 }
 
+void TrackingTask::set_clip_weights(std::vector<double> weights) {
+  if (!weights.empty()) {  // the library validates; draw once so a bad vector fails here, not at a reset
+    int clip = 0;
+    double time = 0.0;
+    motions_->sample_starts(config_.seed, std::vector<int>{0}, std::vector<std::uint64_t>{0}, weights,
+                            std::span<int>(&clip, 1), std::span<double>(&time, 1));
+  }
+  clip_weights_ = std::move(weights);
+}
+
 void TrackingTask::save(nn::Checkpoint& checkpoint, const std::string& prefix) const {
   const std::vector<double> clips(clip_.begin(), clip_.end());
   checkpoint.put(prefix + ".clip", {static_cast<int64_t>(clips.size())}, std::span<const double>(clips));
   checkpoint.put(prefix + ".start_time", {static_cast<int64_t>(start_time_.size())}, std::span<const double>(start_time_));
+  if (!clip_weights_.empty())
+    checkpoint.put(prefix + ".clip_weights", {static_cast<int64_t>(clip_weights_.size())},
+                   std::span<const double>(clip_weights_));
 }
 
 void TrackingTask::load(const nn::Checkpoint& checkpoint, const std::string& prefix) {
@@ -142,6 +157,12 @@ void TrackingTask::load(const nn::Checkpoint& checkpoint, const std::string& pre
   start_time_.resize(static_cast<size_t>(n));
   checkpoint.get(prefix + ".start_time", {n}, std::span<double>(start_time_));
   reference_time_.assign(static_cast<size_t>(n), std::numeric_limits<double>::quiet_NaN());  // of other episodes
+  std::vector<double> weights;
+  if (checkpoint.contains(prefix + ".clip_weights")) {
+    weights.resize(static_cast<size_t>(motions_->clip_count()));
+    checkpoint.get(prefix + ".clip_weights", {static_cast<int64_t>(weights.size())}, std::span<double>(weights));
+  }
+  set_clip_weights(std::move(weights));
 }
 
 }  // namespace mpyr::rl

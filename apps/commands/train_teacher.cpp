@@ -1,10 +1,13 @@
 // `mpyr train teacher`: PPO on the motion-tracking task over the bundled (or given) motion set —
 // the paper's teacher (PHC-style). Run directory, JSONL log, checkpoints and --resume as in
 // apps/training_run.hpp; every --eval-every iterations the tracking evaluation of `mpyr eval
-// tracking` (both failure rules) goes to <run>/eval.jsonl.
+// tracking` (both failure rules) goes to <run>/eval.jsonl. With --focus-failures each evaluation
+// also sets the clip weights of episode starts, PHC's hard-negative mining: a clip the policy fails
+// under PHC's rule weighs kFailedClipWeight, a tracked one kTrackedClipWeight.
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "apps/cli.hpp"
 #include "apps/teacher_setup.hpp"
@@ -14,6 +17,8 @@
 
 namespace mpyr::apps {
 namespace {
+
+constexpr double kTrackedClipWeight = 0.25, kFailedClipWeight = 1.25;
 
 int train_teacher(cli::Args& args) {
   TrainingRunOptions run;
@@ -29,9 +34,12 @@ int train_teacher(cli::Args& args) {
   run.record_path = args.get_string("record", "");
   run.record_envs = static_cast<int>(args.get_int("record-envs", 4, 1, 64));
   run.evaluate_every = args.get_int("eval-every", 50, 0, 100000000);
+  const bool focus_failures = args.flag("focus-failures");
   const TeacherOptions options = parse_teacher_options(args, 1024);
   args.finish();
   if (run.directory.empty()) throw cli::UsageError("train teacher: give --out DIR (new run) or --resume DIR");
+  if (focus_failures && run.evaluate_every == 0)
+    throw cli::UsageError("train teacher: --focus-failures takes its clip weights from the evaluations; give --eval-every K > 0");
 
   rl::PpoConfig config;
   config.seed = options.engine.seed;
@@ -53,10 +61,26 @@ int train_teacher(cli::Args& args) {
     request.config = config;
     request.options = options;
     std::string members;
+    std::vector<double> weights;
     for (const FailureRule rule : {FailureRule::Phc, FailureRule::Strict}) {
       request.failure = rule;
+      const TrackingEvaluation evaluation = evaluate_tracking(request);
       members += std::string(members.empty() ? "" : ", ") + (rule == FailureRule::Phc ? "\"phc\": " : "\"strict\": ") +
-                 tracking_overall_json(evaluate_tracking(request));
+                 tracking_overall_json(evaluation);
+      if (rule == FailureRule::Phc)
+        for (const ClipTracking& clip : evaluation.clips)
+          weights.push_back(clip.success ? kTrackedClipWeight : kFailedClipWeight);
+    }
+    // a run that focused once keeps focusing when resumed (its checkpoint holds the weights)
+    if (focus_failures || !task->clip_weights().empty()) {
+      task->set_clip_weights(weights);
+      members += ", \"clip_weights\": [";
+      for (size_t c = 0; c < weights.size(); ++c) {
+        char weight[32];
+        std::snprintf(weight, sizeof(weight), "%s%.2f", c ? ", " : "", weights[c]);
+        members += weight;
+      }
+      members += "]";
     }
     return members;
   };
@@ -72,7 +96,7 @@ int train_teacher(cli::Args& args) {
 const cli::Registrar registrar(
     {"train teacher",
      "--out DIR | --resume DIR [--config FILE] [--iterations N] [--envs N] [--motions SET] [--episode-steps N] "
-     "[--checkpoint-every K] [--eval-every K (50; 0: off)] [--record FILE [--record-envs E]] [--threads T] [--seed K] [--gain-scale G]",
+     "[--checkpoint-every K] [--eval-every K (50; 0: off) [--focus-failures]] [--record FILE [--record-envs E]] [--threads T] [--seed K] [--gain-scale G]",
      "train the motion-tracking teacher with PPO (resumable run directory)", train_teacher});
 
 }  // namespace

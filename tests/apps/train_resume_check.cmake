@@ -1,7 +1,7 @@
 # `mpyr train teacher` end to end: a run stopped after 2 iterations and resumed to 4 (1 thread, no
 # evaluation) logs exactly what an uninterrupted 4-iteration run (2 threads, evaluating every 2
 # iterations) logs, timing fields aside; the evaluating run writes one eval.jsonl line per
-# evaluation with both failure rules.
+# evaluation with both failure rules. The same for runs that focus on failed clips.
 # cmake -DMPYR=<mpyr> -DCONFIG=<small_teacher.cfg> -DWORK=<scratch dir> -P train_resume_check.cmake
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
@@ -53,4 +53,25 @@ foreach(line IN LISTS evals)
     endif()
   endforeach()
 endforeach()
-message(STATUS "4 iterations whole == 2 + resumed 2; evaluations: ${evals}")
+
+# Focusing on failed clips changes training, but deterministically: an uninterrupted run and one
+# resumed at iteration 2 (without repeating the flag: the checkpoint's weights keep it focusing)
+# log the same, and every evaluation line carries the weights it set.
+run(${common} ${new_run} --out ${WORK}/focus_whole --iterations 4 --threads 2 --eval-every 2 --focus-failures)
+run(${common} ${new_run} --out ${WORK}/focus_halves --iterations 2 --threads 1 --eval-every 2 --focus-failures)
+run(${common} --resume ${WORK}/focus_halves --iterations 4 --threads 1 --eval-every 2)
+deterministic_log(${WORK}/focus_whole focus_whole)
+deterministic_log(${WORK}/focus_halves focus_halves)
+if(NOT focus_whole STREQUAL focus_halves)
+  message(FATAL_ERROR "resumed focused run differs\nwhole:\n${focus_whole}\nhalves:\n${focus_halves}")
+endif()
+foreach(dir focus_whole focus_halves)
+  file(STRINGS ${WORK}/${dir}/eval.jsonl focus_evals)
+  foreach(line IN LISTS focus_evals)
+    string(JSON weights ERROR_VARIABLE missing GET "${line}" clip_weights)
+    if(missing)
+      message(FATAL_ERROR "${dir}/eval.jsonl: no clip_weights in ${line}")
+    endif()
+  endforeach()
+endforeach()
+message(STATUS "4 iterations whole == 2 + resumed 2, plain and focused on failures; evaluations: ${evals}")

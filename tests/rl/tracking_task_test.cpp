@@ -74,6 +74,35 @@ TEST(TrackingTask, EvaluationModePinsClipsFromTimeZero) {
   }
 }
 
+// Clip weights steer the starts, survive a checkpoint round trip, and bad ones are refused.
+TEST(TrackingTask, ClipWeightsSteerEpisodeStarts) {
+  Fixture f;
+  auto task = std::make_shared<TrackingTask>(f.model, f.motions, TrackingTaskConfig{});
+  HumanoidEnvConfig env_config;
+  env_config.num_envs = 40;
+  HumanoidEnv env(f.model, env_config, task);
+  const int clips = f.motions->clip_count();
+  std::vector<double> only_third(static_cast<size_t>(clips), 0.0);
+  only_third[3] = 1.0;
+  task->set_clip_weights(only_third);
+  env.reset(5);
+  for (int e = 0; e < 40; ++e) EXPECT_EQ(task->clip_of(e), 3) << "env " << e;
+  nn::Checkpoint checkpoint;
+  env.save(checkpoint, "env");
+  auto restored = std::make_shared<TrackingTask>(f.model, f.motions, TrackingTaskConfig{});
+  HumanoidEnv other(f.model, env_config, restored);
+  other.load(checkpoint, "env");
+  EXPECT_EQ(restored->clip_weights(), only_third);
+  task->set_clip_weights({});  // back to the library's weights: other clips again
+  env.reset(5);
+  int off_third = 0;
+  for (int e = 0; e < 40; ++e) off_third += task->clip_of(e) != 3;
+  EXPECT_GT(off_third, 20);
+  EXPECT_THROW(task->set_clip_weights(std::vector<double>(static_cast<size_t>(clips) + 1, 1.0)), std::invalid_argument);
+  EXPECT_THROW(task->set_clip_weights(std::vector<double>(static_cast<size_t>(clips), 0.0)), std::invalid_argument);
+  EXPECT_TRUE(task->clip_weights().empty());  // a refused vector changes nothing
+}
+
 // Episode steps of the envs as a checkpoint of the env holds them.
 std::vector<int32_t> episode_steps(const nn::Checkpoint& c, int envs) {
   std::vector<double> steps(static_cast<size_t>(envs));
