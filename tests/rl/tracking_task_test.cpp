@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "bundled_assets.hpp"
 #include "engine/trajectory.hpp"
@@ -21,6 +22,12 @@ namespace {
 struct Fixture {
   engine::Model model = testing_assets::bundled_humanoid();
   std::shared_ptr<const humanoid::MotionLibrary> motions = testing_assets::bundled_motions(model);
+  // `envs` environments of the default configuration on `task`
+  std::unique_ptr<HumanoidEnv> env_for(std::shared_ptr<TrackingTask> task, int envs) const {
+    HumanoidEnvConfig config;
+    config.num_envs = envs;
+    return std::make_unique<HumanoidEnv>(model, config, std::move(task));
+  }
 };
 
 TEST(TrackingTask, ReferenceStateInitialisationStartsOnTheReference) {
@@ -28,9 +35,8 @@ TEST(TrackingTask, ReferenceStateInitialisationStartsOnTheReference) {
   TrackingTaskConfig config;
   config.seed = 3;
   auto task = std::make_shared<TrackingTask>(f.model, f.motions, config);
-  HumanoidEnvConfig env_config;
-  env_config.num_envs = 32;
-  HumanoidEnv env(f.model, env_config, task);
+  const std::unique_ptr<HumanoidEnv> owned_env = f.env_for(task, 32);
+  HumanoidEnv& env = *owned_env;
   const VecEnvStep s = env.reset(3);
   ASSERT_EQ(env.obs_dim(), 358 + 576);
   std::vector<float> rewards(32);
@@ -48,9 +54,8 @@ TEST(TrackingTask, ReferenceStateInitialisationStartsOnTheReference) {
 TEST(TrackingTask, ZeroActionsFallBehindAndTerminate) {
   Fixture f;
   auto task = std::make_shared<TrackingTask>(f.model, f.motions, TrackingTaskConfig{});
-  HumanoidEnvConfig env_config;
-  env_config.num_envs = 16;
-  HumanoidEnv env(f.model, env_config, task);
+  const std::unique_ptr<HumanoidEnv> owned_env = f.env_for(task, 16);
+  HumanoidEnv& env = *owned_env;
   env.reset(1);
   std::vector<float> actions(static_cast<size_t>(16) * env.action_dim(), 0.0f);
   for (int t = 0; t < 90; ++t) env.step(actions.data());
@@ -64,9 +69,8 @@ TEST(TrackingTask, EvaluationModePinsClipsFromTimeZero) {
   TrackingTaskConfig config;
   config.fixed_clips = {0, 1, 2};
   auto task = std::make_shared<TrackingTask>(f.model, f.motions, config);
-  HumanoidEnvConfig env_config;
-  env_config.num_envs = 6;
-  HumanoidEnv env(f.model, env_config, task);
+  const std::unique_ptr<HumanoidEnv> owned_env = f.env_for(task, 6);
+  HumanoidEnv& env = *owned_env;
   env.reset(1);
   for (int e = 0; e < 6; ++e) {
     EXPECT_EQ(task->clip_of(e), e % 3);
@@ -78,9 +82,8 @@ TEST(TrackingTask, EvaluationModePinsClipsFromTimeZero) {
 TEST(TrackingTask, ClipWeightsSteerEpisodeStarts) {
   Fixture f;
   auto task = std::make_shared<TrackingTask>(f.model, f.motions, TrackingTaskConfig{});
-  HumanoidEnvConfig env_config;
-  env_config.num_envs = 40;
-  HumanoidEnv env(f.model, env_config, task);
+  const std::unique_ptr<HumanoidEnv> owned_env = f.env_for(task, 40);
+  HumanoidEnv& env = *owned_env;
   const int clips = f.motions->clip_count();
   std::vector<double> only_third(static_cast<size_t>(clips), 0.0);
   only_third[3] = 1.0;
@@ -90,8 +93,8 @@ TEST(TrackingTask, ClipWeightsSteerEpisodeStarts) {
   nn::Checkpoint checkpoint;
   env.save(checkpoint, "env");
   auto restored = std::make_shared<TrackingTask>(f.model, f.motions, TrackingTaskConfig{});
-  HumanoidEnv other(f.model, env_config, restored);
-  other.load(checkpoint, "env");
+  const std::unique_ptr<HumanoidEnv> other = f.env_for(restored, 40);
+  other->load(checkpoint, "env");
   EXPECT_EQ(restored->clip_weights(), only_third);
   task->set_clip_weights({});  // back to the library's weights: other clips again
   env.reset(5);
@@ -121,11 +124,10 @@ TEST(TrackingTask, ReusedAndMaskedComputationsEqualAFreshFullOne) {
   TrackingTaskConfig config;
   config.seed = 5;
   auto task = std::make_shared<TrackingTask>(f.model, f.motions, config);
-  HumanoidEnvConfig env_config;
-  env_config.num_envs = 20;
-  HumanoidEnv env(f.model, env_config, task);
+  const std::unique_ptr<HumanoidEnv> owned_env = f.env_for(task, 20);
+  HumanoidEnv& env = *owned_env;
   env.reset(5);
-  const int n = env_config.num_envs, nu = env.action_dim();
+  const int n = env.num_envs(), nu = env.action_dim();
   std::vector<float> actions(static_cast<size_t>(n) * nu), observations(static_cast<size_t>(n) * env.obs_dim());
   std::vector<float> rewards(n), guide(static_cast<size_t>(n) * nu), fresh_guide(guide.size());
   std::vector<uint8_t> terminated(n), truncated(n);
