@@ -4,8 +4,10 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 
@@ -26,13 +28,23 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
-void save_checkpoint(const fs::path& directory, const rl::HumanoidEnv& env, const rl::Ppo& ppo, const RunTotals& totals) {
+void save_checkpoint(const fs::path& directory, const rl::HumanoidEnv& env, const rl::Ppo& ppo, const RunTotals& totals,
+                     const char* name = "checkpoint.ckpt") {
   nn::Checkpoint checkpoint;
   ppo.save_learner(checkpoint);
   env.save(checkpoint, "env");
   const double values[2] = {totals.wall_s, totals.env_steps};
   checkpoint.put("run.totals", {2}, std::span<const double>(values, 2));
-  checkpoint.save(directory / "checkpoint.ckpt");  // atomic: temp file, fsync, rename
+  checkpoint.save(directory / name);  // atomic: temp file, fsync, rename
+}
+
+// The score of the run's best evaluation so far: the "score" member of <dir>/best.json.
+double best_score_so_far(const fs::path& directory) {
+  std::ifstream in(directory / "best.json");
+  std::string line;
+  if (!std::getline(in, line)) return -std::numeric_limits<double>::infinity();
+  const size_t at = line.rfind("\"score\": ");
+  return at == std::string::npos ? -std::numeric_limits<double>::infinity() : std::strtod(line.c_str() + at + 9, nullptr);
 }
 
 }  // namespace
@@ -85,6 +97,7 @@ long run_training(rl::HumanoidEnv& env, rl::Ppo& ppo, const TrainingRunOptions& 
   if (!log) throw std::runtime_error((dir / "log.jsonl").string() + ": cannot open for appending");
   const bool evaluating = options.evaluate_every > 0 && options.evaluate;
   std::ofstream eval_log;
+  double best_score = best_score_so_far(dir);
   if (evaluating) {
     eval_log.open(dir / "eval.jsonl", std::ios::app);
     if (!eval_log) throw std::runtime_error((dir / "eval.jsonl").string() + ": cannot open for appending");
@@ -151,11 +164,20 @@ long run_training(rl::HumanoidEnv& env, rl::Ppo& ppo, const TrainingRunOptions& 
       t0 = std::chrono::steady_clock::now();
       nn::Checkpoint policy;
       ppo.save_policy(policy);
-      const std::string members = options.evaluate(policy);
+      const TrainingRunOptions::Evaluation evaluation = options.evaluate(policy);
       char head[160];
       std::snprintf(head, sizeof(head), "{\"iteration\": %lld, \"total_env_steps\": %.0f, \"wall_s\": %.1f, \"eval_s\": %.2f, ",
                     static_cast<long long>(ppo.iterations()), totals.env_steps, totals.wall_s, seconds_since(t0));
-      eval_log << head << members << "}\n" << std::flush;
+      const std::string line = head + evaluation.json_members + "}";
+      eval_log << line << "\n" << std::flush;
+      if (evaluation.score > best_score) {
+        best_score = evaluation.score;
+        save_checkpoint(dir, env, ppo, totals, "best.ckpt");
+        char score[64];
+        std::snprintf(score, sizeof(score), ", \"score\": %.17g}", evaluation.score);
+        std::ofstream(dir / "best.json.tmp") << line.substr(0, line.size() - 1) << score << "\n";
+        fs::rename(dir / "best.json.tmp", dir / "best.json");
+      }
     }
     if (ppo.iterations() % options.checkpoint_every == 0) save_checkpoint(dir, env, ppo, totals);
   }

@@ -2,7 +2,8 @@
 // a JSONL log (one object per iteration: samples/s split into simulation, inference and update,
 // rewards, episode statistics, losses), and atomic checkpoints that `--resume` continues from
 // bit-exactly. Layout: <dir>/config.txt, <dir>/invocations.tsv, <dir>/log.jsonl, <dir>/checkpoint.ckpt,
-// and <dir>/eval.jsonl when the run evaluates its policy periodically.
+// and, when the run evaluates its policy periodically, <dir>/eval.jsonl and <dir>/best.ckpt with
+// <dir>/best.json (the checkpoint of the best evaluation so far and its eval.jsonl line).
 #pragma once
 
 #include <functional>
@@ -24,11 +25,16 @@ struct TrainingRunOptions {
   int record_envs = 4;
   // Every evaluate_every iterations (0: never) evaluate(policy) gives the JSON members (without
   // braces) of one <dir>/eval.jsonl line, after "iteration", "total_env_steps", "wall_s" and
-  // "eval_s". It sees a copy of the policy, so training continues exactly as without it unless
-  // evaluate itself changes the env (it runs before that iteration's checkpoint); its time is not
-  // training wall time.
+  // "eval_s", and a score: a checkpoint is also written to best.ckpt when its score beats every
+  // earlier one of the run (best.json keeps that line). evaluate sees a copy of the policy, so
+  // training continues exactly as without it unless evaluate itself changes the env (it runs
+  // before that iteration's checkpoint); its time is not training wall time.
+  struct Evaluation {
+    std::string json_members;
+    double score = 0.0;  // higher is better
+  };
   long evaluate_every = 0;
-  std::function<std::string(const nn::Checkpoint& policy)> evaluate;
+  std::function<Evaluation(const nn::Checkpoint& policy)> evaluate;
 };
 
 // Totals over every part of a run (resumed ones included), kept in its checkpoint as run.totals.

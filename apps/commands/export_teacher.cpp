@@ -38,13 +38,16 @@ RegressionThresholds thresholds_for(const TrackingEvaluation& e) {
 int export_teacher(cli::Args& args) {
   const std::string run = args.get_string("run", "");
   const std::string out = args.get_string("out", "");
+  const std::string chosen = args.get_string("checkpoint", "");
   TrackingEvalRequest request;
   request.options = parse_teacher_options(args, 0);
   args.finish();
   if (run.empty() || out.empty()) throw cli::UsageError("export teacher: give --run DIR and --out DIR");
   const fs::path run_dir(run), out_dir(out);
   const rl::PpoConfig config = rl::load_ppo_config((run_dir / "config.txt").string());
-  const nn::Checkpoint learner = nn::Checkpoint::load(run_dir / "checkpoint.ckpt");
+  // the run's latest checkpoint unless another of its checkpoints (e.g. best.ckpt) is chosen
+  const fs::path checkpoint_path = chosen.empty() ? run_dir / "checkpoint.ckpt" : fs::path(chosen);
+  const nn::Checkpoint learner = nn::Checkpoint::load(checkpoint_path);
 
   const engine::Model model = load_model(request.options.engine);
   rl::Ppo ppo(humanoid::kProprioceptionSize + humanoid::kReferenceObservationSize, model.nu(), 1, config);
@@ -69,7 +72,8 @@ int export_teacher(cli::Args& args) {
   manifest.precision(10);
   manifest << "{\n  \"model\": \"motion-tracking teacher (PPO, rl/tracking_task.hpp)\",\n"
            << "  \"files\": {\"policy\": \"policy.ckpt\", \"config\": \"config.txt\", \"eval\": \"eval.json\"},\n"
-           << "  \"source_run\": " << json_string(run) << ",\n  \"invocations\": [";
+           << "  \"source_run\": " << json_string(run) << ",\n  \"source_checkpoint\": "
+           << json_string(checkpoint_path.string()) << ",\n  \"invocations\": [";
   const std::vector<Invocation> invocations = read_invocations(run);
   for (size_t i = 0; i < invocations.size(); ++i) {
     manifest << (i ? ",\n    " : "\n    ") << "{\"time\": " << json_string(invocations[i].time)
@@ -94,7 +98,7 @@ int export_teacher(cli::Args& args) {
   return 0;
 }
 
-const cli::Registrar registrar({"export teacher", "--run DIR --out DIR [--motions SET] [--gain-scale G] [--threads T]",
+const cli::Registrar registrar({"export teacher", "--run DIR [--checkpoint FILE (default DIR/checkpoint.ckpt)] --out DIR [--motions SET] [--gain-scale G] [--threads T]",
                                 "write a teacher run's policy, config, evaluation and manifest to a model directory",
                                 export_teacher});
 

@@ -54,7 +54,7 @@ int train_teacher(cli::Args& args) {
   auto task = std::make_shared<rl::TrackingTask>(model, motions, task_config);
   rl::HumanoidEnv env(model, tracking_env_config(options, options.envs), task);
   rl::Ppo ppo(env.obs_dim(), env.action_dim(), options.envs, config);
-  run.evaluate = [&](const nn::Checkpoint& policy) {
+  run.evaluate = [&](const nn::Checkpoint& policy) -> TrainingRunOptions::Evaluation {
     TrackingEvalRequest request;
     request.checkpoint = run.directory + " (training)";
     request.policy = &policy;
@@ -62,11 +62,14 @@ int train_teacher(cli::Args& args) {
     request.options = options;
     std::string members;
     std::vector<double> weights;
+    double score = 0.0;
     for (const FailureRule rule : {FailureRule::Phc, FailureRule::Strict}) {
       request.failure = rule;
       const TrackingEvaluation evaluation = evaluate_tracking(request);
       members += std::string(members.empty() ? "" : ", ") + (rule == FailureRule::Phc ? "\"phc\": " : "\"strict\": ") +
                  tracking_overall_json(evaluation);
+      // best: most clips tracked under PHC's rule, then the smaller position error
+      if (rule == FailureRule::Phc) score = evaluation.success_rate - 1e-6 * evaluation.g_mpjpe_mm;
       if (rule == FailureRule::Phc)
         for (const ClipTracking& clip : evaluation.clips)
           weights.push_back(clip.success ? kTrackedClipWeight : kFailedClipWeight);
@@ -82,7 +85,7 @@ int train_teacher(cli::Args& args) {
       }
       members += "]";
     }
-    return members;
+    return {members, score};
   };
   std::fprintf(stderr, "train teacher: %d envs, %d clips, obs %d, actions %d, gain scale %.2f, %d threads\n",
                options.envs, motions->clip_count(), env.obs_dim(), env.action_dim(), options.engine.config.gain_scale,

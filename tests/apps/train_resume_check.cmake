@@ -1,7 +1,7 @@
 # `mpyr train teacher` end to end: a run stopped after 2 iterations and resumed to 4 (1 thread, no
 # evaluation) logs exactly what an uninterrupted 4-iteration run (2 threads, evaluating every 2
 # iterations) logs, timing fields aside; the evaluating run writes one eval.jsonl line per
-# evaluation with both failure rules. The same for runs that focus on failed clips.
+# evaluation with both failure rules and keeps best.ckpt, which export teacher takes. The same for runs that focus on failed clips.
 # cmake -DMPYR=<mpyr> -DCONFIG=<small_teacher.cfg> -DWORK=<scratch dir> -P train_resume_check.cmake
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
@@ -36,8 +36,24 @@ if(NOT whole STREQUAL halves)
   message(FATAL_ERROR "resumed run differs from the uninterrupted one\nwhole:\n${whole}\nhalves:\n${halves}")
 endif()
 
-if(EXISTS ${WORK}/halves/eval.jsonl)
-  message(FATAL_ERROR "--eval-every 0 still wrote eval.jsonl")
+if(EXISTS ${WORK}/halves/eval.jsonl OR EXISTS ${WORK}/halves/best.ckpt)
+  message(FATAL_ERROR "--eval-every 0 still wrote eval.jsonl or best.ckpt")
+endif()
+# the evaluating run kept its best checkpoint, and export takes it
+foreach(file best.ckpt best.json)
+  if(NOT EXISTS ${WORK}/whole/${file})
+    message(FATAL_ERROR "the evaluating run wrote no ${file}")
+  endif()
+endforeach()
+file(READ ${WORK}/whole/best.json best)
+string(JSON best_iteration GET "${best}" iteration)
+string(JSON best_score GET "${best}" score)
+run(export teacher --run ${WORK}/whole --checkpoint ${WORK}/whole/best.ckpt --out ${WORK}/export --threads 1)
+file(READ ${WORK}/export/manifest.json manifest)
+string(JSON exported_iterations GET "${manifest}" iterations)
+string(JSON source GET "${manifest}" source_checkpoint)
+if(NOT exported_iterations EQUAL best_iteration OR NOT source STREQUAL "${WORK}/whole/best.ckpt")
+  message(FATAL_ERROR "export of best.ckpt (iteration ${best_iteration}) gave iteration ${exported_iterations} from ${source}")
 endif()
 file(STRINGS ${WORK}/whole/eval.jsonl evals)
 list(LENGTH evals count)
