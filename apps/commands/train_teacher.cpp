@@ -20,6 +20,43 @@ namespace {
 
 constexpr double kTrackedClipWeight = 0.25, kFailedClipWeight = 1.25;
 
+// The periodic evaluation of a training run: the overall figures under both failure rules, the
+// score that picks best.ckpt (most clips tracked under PHC's rule, then the smaller position
+// error) and, when focusing on failures, the clip weights of the next episode starts. A run that
+// focused once keeps focusing when resumed: its checkpoint holds the weights.
+TrainingRunOptions::Evaluation evaluate_and_focus(const nn::Checkpoint& policy, const rl::PpoConfig& config,
+                                                  const TeacherOptions& options, const std::string& run_directory,
+                                                  rl::TrackingTask& task, bool focus_failures) {
+  TrackingEvalRequest request;
+  request.checkpoint = run_directory + " (training)";
+  request.policy = &policy;
+  request.config = config;
+  request.options = options;
+  TrainingRunOptions::Evaluation result;
+  std::vector<double> weights;
+  for (const FailureRule rule : {FailureRule::Phc, FailureRule::Strict}) {
+    request.failure = rule;
+    const TrackingEvaluation evaluation = evaluate_tracking(request);
+    result.json_members += std::string(rule == FailureRule::Phc ? "\"phc\": " : ", \"strict\": ") +
+                           tracking_overall_json(evaluation);
+    if (rule != FailureRule::Phc) continue;
+    result.score = evaluation.success_rate - 1e-6 * evaluation.g_mpjpe_mm;
+    for (const ClipTracking& clip : evaluation.clips)
+      weights.push_back(clip.success ? kTrackedClipWeight : kFailedClipWeight);
+  }
+  if (focus_failures || !task.clip_weights().empty()) {
+    task.set_clip_weights(weights);
+    result.json_members += ", \"clip_weights\": [";
+    for (size_t c = 0; c < weights.size(); ++c) {
+      char weight[32];
+      std::snprintf(weight, sizeof(weight), "%s%.2f", c ? ", " : "", weights[c]);
+      result.json_members += weight;
+    }
+    result.json_members += "]";
+  }
+  return result;
+}
+
 int train_teacher(cli::Args& args) {
   TrainingRunOptions run;
   run.directory = args.get_string("out", "");
@@ -54,38 +91,8 @@ int train_teacher(cli::Args& args) {
   auto task = std::make_shared<rl::TrackingTask>(model, motions, task_config);
   rl::HumanoidEnv env(model, tracking_env_config(options, options.envs), task);
   rl::Ppo ppo(env.obs_dim(), env.action_dim(), options.envs, config);
-  run.evaluate = [&](const nn::Checkpoint& policy) -> TrainingRunOptions::Evaluation {
-    TrackingEvalRequest request;
-    request.checkpoint = run.directory + " (training)";
-    request.policy = &policy;
-    request.config = config;
-    request.options = options;
-    std::string members;
-    std::vector<double> weights;
-    double score = 0.0;
-    for (const FailureRule rule : {FailureRule::Phc, FailureRule::Strict}) {
-      request.failure = rule;
-      const TrackingEvaluation evaluation = evaluate_tracking(request);
-      members += std::string(members.empty() ? "" : ", ") + (rule == FailureRule::Phc ? "\"phc\": " : "\"strict\": ") +
-                 tracking_overall_json(evaluation);
-      // best: most clips tracked under PHC's rule, then the smaller position error
-      if (rule == FailureRule::Phc) score = evaluation.success_rate - 1e-6 * evaluation.g_mpjpe_mm;
-      if (rule == FailureRule::Phc)
-        for (const ClipTracking& clip : evaluation.clips)
-          weights.push_back(clip.success ? kTrackedClipWeight : kFailedClipWeight);
-    }
-    // a run that focused once keeps focusing when resumed (its checkpoint holds the weights)
-    if (focus_failures || !task->clip_weights().empty()) {
-      task->set_clip_weights(weights);
-      members += ", \"clip_weights\": [";
-      for (size_t c = 0; c < weights.size(); ++c) {
-        char weight[32];
-        std::snprintf(weight, sizeof(weight), "%s%.2f", c ? ", " : "", weights[c]);
-        members += weight;
-      }
-      members += "]";
-    }
-    return {members, score};
+  run.evaluate = [&](const nn::Checkpoint& policy) {
+    return evaluate_and_focus(policy, config, options, run.directory, *task, focus_failures);
   };
   std::fprintf(stderr, "train teacher: %d envs, %d clips, obs %d, actions %d, gain scale %.2f, %d threads\n",
                options.envs, motions->clip_count(), env.obs_dim(), env.action_dim(), options.engine.config.gain_scale,
