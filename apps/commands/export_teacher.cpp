@@ -44,6 +44,8 @@ int export_teacher(cli::Args& args) {
   args.finish();
   if (run.empty() || out.empty()) throw cli::UsageError("export teacher: give --run DIR and --out DIR");
   const fs::path run_dir(run), out_dir(out);
+  // before anything is written: replacing a committed export must not mark the tree dirty
+  const std::string exporting_commit = source_commit();
   const rl::PpoConfig config = rl::load_ppo_config((run_dir / "config.txt").string());
   // the run's latest checkpoint unless another of its checkpoints (e.g. best.ckpt) is chosen
   const fs::path checkpoint_path = chosen.empty() ? run_dir / "checkpoint.ckpt" : fs::path(chosen);
@@ -80,7 +82,7 @@ int export_teacher(cli::Args& args) {
              << ", \"commit\": " << json_string(invocations[i].commit)
              << ", \"command\": " << json_string(invocations[i].command) << "}";
   }
-  manifest << "\n  ],\n  \"exported_by\": {\"commit\": " << json_string(source_commit())
+  manifest << "\n  ],\n  \"exported_by\": {\"commit\": " << json_string(exporting_commit)
            << ", \"command\": " << json_string(args.command_line()) << "},\n"
            << "  \"seed\": " << config.seed << ",\n  \"iterations\": " << ppo.iterations() << ",\n"
            << "  \"env_steps\": " << static_cast<long long>(totals.env_steps) << ",\n  \"wall_s\": " << totals.wall_s << ",\n"
