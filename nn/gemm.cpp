@@ -3,7 +3,9 @@
 // Threads never change a float result: the backends' own threading decides reduction orders by
 // thread count (oneDNN's sgemm splits the weight gradient's batch reduction over its threads),
 // so nn::gemm cuts C into row parts whose size depends on the shape alone and computes each
-// part with one backend thread, the parts spread over nn's threads.
+// part with one backend thread, the parts spread over nn's threads. A deep reduction over batch
+// rows (op(A) = A^T, the weight gradient) is also cut into fixed slices whose partial products
+// C sums in slice order: parts of one slice share a slice of B small enough to stay in cache.
 #include "nn/gemm.hpp"
 
 #include <omp.h>
@@ -11,8 +13,10 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <cstddef>
 #include <cstdlib>
 #include <initializer_list>
+#include <vector>
 
 #include "nn/gemm_internal.hpp"
 
@@ -88,12 +92,56 @@ int rows_per_part(int m) {
   return std::clamp((rows + kMinRows - 1) / kMinRows * kMinRows, kMinRows, kMaxRows);
 }
 
+// Depth of a reduction slice when op(A) = A^T: a slice of the teacher's dY (1024 x 256 floats,
+// 1 MB) stays in a core's L2 while its row parts read it.
+constexpr int kSliceDepth = 1024;
+
+// C = alpha A^T op(B) + beta C for k > kSliceDepth: partial products of the slices, then their
+// sum in slice order.
+void gemm_sliced(SgemmFn sgemm, int threads, Trans trans_b, int m, int n, int k, float alpha, const float* a,
+                 int lda, const float* b, int ldb, float beta, float* c, int ldc) {
+  const int slices = (k + kSliceDepth - 1) / kSliceDepth;
+  // about kTargetParts tasks in all: fewer, larger row parts per slice, as each part packs the
+  // slice of B again
+  const int wanted_parts = std::max(1, kTargetParts / slices);
+  const int part_rows = std::max(kMinRows, ((m + wanted_parts - 1) / wanted_parts + kMinRows - 1) / kMinRows * kMinRows);
+  const int parts = (m + part_rows - 1) / part_rows;
+  const auto mn = static_cast<std::ptrdiff_t>(m) * n;
+  thread_local std::vector<float> scratch;  // per calling thread; grows once, then reused
+  if (scratch.size() < static_cast<size_t>(slices * mn)) scratch.resize(static_cast<size_t>(slices * mn));
+  float* partials = scratch.data();
+  const int tasks = slices * parts;
+#pragma omp parallel for num_threads(std::min(threads, tasks)) schedule(static) if (threads > 1)
+  for (int task = 0; task < tasks; ++task) {
+    if (omp_get_max_threads() != 1) omp_set_num_threads(1);
+    const int slice = task / parts, part = task % parts;
+    const int row0 = part * part_rows, rows = std::min(part_rows, m - row0);
+    const int k0 = slice * kSliceDepth, depth = std::min(kSliceDepth, k - k0);
+    const float* b_slice = trans_b == Trans::Yes ? b + k0 : b + static_cast<std::ptrdiff_t>(k0) * ldb;
+    sgemm(Trans::Yes, trans_b, rows, n, depth, 1.0f, a + static_cast<std::ptrdiff_t>(k0) * lda + row0, lda, b_slice,
+          ldb, 0.0f, partials + slice * mn + static_cast<std::ptrdiff_t>(row0) * n, n);
+  }
+#pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1 && mn * slices > 65536)
+  for (int i = 0; i < m; ++i) {
+    float* row = c + static_cast<std::ptrdiff_t>(i) * ldc;
+    for (int j = 0; j < n; ++j) {
+      float sum = partials[static_cast<std::ptrdiff_t>(i) * n + j];
+      for (int s = 1; s < slices; ++s) sum += partials[s * mn + static_cast<std::ptrdiff_t>(i) * n + j];
+      row[j] = beta == 0.0f ? alpha * sum : alpha * sum + beta * row[j];  // beta 0 never reads C
+    }
+  }
+}
+
 }  // namespace
 
 void gemm(Trans trans_a, Trans trans_b, int m, int n, int k, float alpha, const float* a, int lda,
           const float* b, int ldb, float beta, float* c, int ldc) {
   const SgemmFn sgemm = active_backend.load(std::memory_order_relaxed)->sgemm;
   const int threads = thread_count.load(std::memory_order_relaxed);
+  if (trans_a == Trans::Yes && k > kSliceDepth && m > 0 && n > 0) {
+    gemm_sliced(sgemm, threads, trans_b, m, n, k, alpha, a, lda, b, ldb, beta, c, ldc);
+    return;
+  }
   const int part_rows = rows_per_part(m);
   const int parts = (m + part_rows - 1) / part_rows;
   const double flops = static_cast<double>(m) * n * k;

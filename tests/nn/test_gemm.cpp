@@ -85,6 +85,9 @@ const std::vector<Case> kPartedCases = {
     {Trans::No, Trans::Yes, 517, 33, 20, 0.5f, 1.0f},
     {Trans::Yes, Trans::No, 70, 29, 600, 1.0f, 1.0f},  // a weight gradient: k = batch rows
     {Trans::Yes, Trans::Yes, 129, 17, 40, 2.0f, 0.5f},
+    // deeper than one reduction slice (1024): partial products summed in slice order
+    {Trans::Yes, Trans::No, 40, 21, 2500, 0.5f, 1.0f},
+    {Trans::Yes, Trans::Yes, 37, 9, 1100, 1.0f, 0.0f},
 };
 
 TEST(Gemm, RowPartsMatchNaiveProductAtAnyThreadCount) {
@@ -131,6 +134,12 @@ TEST(Gemm, FloatResultsAreBitIdenticalAcrossThreadCounts) {
           << "m " << c.m << ", n " << c.n << ", k " << c.k << ": thread count changed the bits";
   }
   set_num_threads(1);
+}
+
+TEST(Gemm, SlicedReductionWithBetaZeroIgnoresNanInOutput) {
+  std::vector<float> a(2000 * 3, 0.5f), b(2000 * 2, 0.25f), out(3 * 2, std::nanf(""));
+  gemm(Trans::Yes, Trans::No, 3, 2, 2000, 1.0f, a.data(), 3, b.data(), 2, 0.0f, out.data(), 2);
+  for (float v : out) EXPECT_EQ(v, 250.0f);
 }
 
 TEST(Gemm, BetaZeroIgnoresNanInOutput) {
