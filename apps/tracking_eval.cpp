@@ -13,6 +13,7 @@
 #include "humanoid/hinge_layout.hpp"
 #include "humanoid/tracking_metrics.hpp"
 #include "humanoid/trajectory_poses.hpp"
+#include "nn/gemm_bf16.hpp"
 #include "rl/ppo.hpp"
 #include "rl/tracking_task.hpp"
 
@@ -70,7 +71,13 @@ TrackingEvaluation evaluate_tracking(const TrackingEvalRequest& request) {
   for (int c = 0; c < clips; ++c) longest = std::max(longest, motions->duration(c));
   options.max_episode_steps = static_cast<int>(longest * 30.0) + 2;
   rl::HumanoidEnv env(model, tracking_env_config(options, clips), task);
-  rl::Ppo policy(env.obs_dim(), env.action_dim(), clips, request.config);
+  rl::PpoConfig config = request.config;
+  if (request.precision) config.matmul_precision = *request.precision;
+  if (config.matmul_precision == nn::MatmulPrecision::BF16 && !nn::bf16_gemm_available()) {
+    std::fprintf(stderr, "eval tracking: this CPU has no native bf16 matmul; evaluating the policy in f32\n");
+    config.matmul_precision = nn::MatmulPrecision::F32;
+  }
+  rl::Ppo policy(env.obs_dim(), env.action_dim(), clips, config);
   if (request.policy != nullptr) {
     policy.load_policy(*request.policy);
   } else {

@@ -42,6 +42,9 @@ struct TrackingEvalRequest {
   std::string checkpoint;  // a run's checkpoint.ckpt or an exported policy.ckpt
   const nn::Checkpoint* policy = nullptr;  // or a policy in memory (then `checkpoint` only labels it)
   rl::PpoConfig config;    // the run's config (network shapes, seed)
+  // GEMM precision of the policy; unset: the config's. A bf16 policy on a CPU without a native
+  // bf16 matmul is evaluated in f32 (with a note on stderr): same weights, rounding differs.
+  std::optional<nn::MatmulPrecision> precision;
   TeacherOptions options;  // motions, engine options (gain scale)
   FailureRule failure = FailureRule::Phc;
   std::optional<std::string> record_path;

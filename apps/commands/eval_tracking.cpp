@@ -20,6 +20,8 @@ int eval_tracking(cli::Args& args) {
   const double min_success = args.get_double("min-success", 0.0, 0.0, 1.0);
   const double max_g_mpjpe = args.get_double("max-g-mpjpe", 1e30, 0.0, 1e30);
   request.failure = args.get_choice("failure", "phc", {"phc", "strict"}) == "phc" ? FailureRule::Phc : FailureRule::Strict;
+  const std::string matmul = args.get_choice("matmul", "run", {"run", "f32", "bf16"});
+  if (matmul != "run") request.precision = matmul == "f32" ? nn::MatmulPrecision::F32 : nn::MatmulPrecision::BF16;
   request.options = parse_teacher_options(args, 0);
   args.finish();
   if (request.checkpoint.empty()) throw cli::UsageError("eval tracking: give --checkpoint FILE");
@@ -47,7 +49,8 @@ const cli::Registrar registrar(
     {"eval tracking",
      "--checkpoint FILE [--config FILE] [--motions SET] [--json] [--record FILE.traj [--record-clips K]] "
      "[--failure phc|strict (mean body distance > 0.5 m | any body > 0.25 m)] [--min-success R] "
-     "[--max-g-mpjpe MM] [--threads T] [--gain-scale G]",
+     "[--max-g-mpjpe MM] [--matmul run|f32|bf16 (the policy's GEMM precision; run: its config's)] "
+     "[--threads T] [--gain-scale G]",
      "the paper's tracking table (Succ, E_g-mpjpe, E_g-rot, E_l-rot, J_norm) per clip and overall", eval_tracking});
 
 }  // namespace

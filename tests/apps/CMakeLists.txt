@@ -13,6 +13,12 @@ if(EXISTS ${TEACHER_DIR}/manifest.json)
            COMMAND $<TARGET_FILE:mpyr> eval tracking --checkpoint ${TEACHER_DIR}/policy.ckpt --threads 1
                    --min-success ${TEACHER_MIN_SUCCESS} --max-g-mpjpe ${TEACHER_MAX_G_MPJPE})
   set_tests_properties(teacher_still_tracks PROPERTIES LABELS unit TIMEOUT 300)
+  # The same policy with f32 GEMMs, as a CPU without a native bf16 matmul runs it (the fallback of
+  # eval tracking): rounding differs, the thresholds still hold.
+  add_test(NAME teacher_still_tracks_in_f32
+           COMMAND $<TARGET_FILE:mpyr> eval tracking --checkpoint ${TEACHER_DIR}/policy.ckpt --threads 1 --matmul f32
+                   --min-success ${TEACHER_MIN_SUCCESS} --max-g-mpjpe ${TEACHER_MAX_G_MPJPE})
+  set_tests_properties(teacher_still_tracks_in_f32 PROPERTIES LABELS unit TIMEOUT 300)
 else()
   message(STATUS "tests/apps: no committed teacher (assets/models/teacher/manifest.json); teacher_still_tracks not added")
 endif()
