@@ -180,6 +180,8 @@ PpoUpdateStats Ppo::update() {
       const int begin = static_cast<int>(static_cast<int64_t>(count) * mb / minibatches);
       const int end = static_cast<int>(static_cast<int64_t>(count) * (mb + 1) / minibatches);
       const int batch = end - begin;
+      // a gather of whole rows: threads split the rows, any split copies the same values
+#pragma omp parallel for schedule(static) if (static_cast<int64_t>(batch) * obs_dim_ > (1 << 18))
       for (int i = 0; i < batch; ++i) {
         const int flat = order_[static_cast<size_t>(begin + i)];
         const int slot = completed[static_cast<size_t>(flat)];
