@@ -49,6 +49,13 @@ double best_score_so_far(const fs::path& directory) {
 
 }  // namespace
 
+int run_env_count(const std::string& directory) {
+  const fs::path path = fs::path(directory) / "checkpoint.ckpt";
+  if (!fs::exists(path)) return 0;
+  const nn::Checkpoint checkpoint = nn::Checkpoint::load(path);
+  return checkpoint.contains("env.episode_step") ? static_cast<int>(checkpoint.at("env.episode_step").shape.at(0)) : 0;
+}
+
 RunTotals load_run_totals(const nn::Checkpoint& checkpoint) {
   RunTotals totals;
   if (!checkpoint.contains("run.totals")) return totals;

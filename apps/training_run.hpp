@@ -44,6 +44,8 @@ struct RunTotals {
 };
 // Zeros for checkpoints written before the totals were kept.
 RunTotals load_run_totals(const nn::Checkpoint& checkpoint);
+// How many envs the run in `directory` steps (from its checkpoint); 0 when it has none yet.
+int run_env_count(const std::string& directory);
 
 // Runs until `iterations` PPO iterations are done (or SIGINT, after which the current iteration
 // finishes and a checkpoint is written). Returns the number of iterations done in this call.

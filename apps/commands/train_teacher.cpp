@@ -72,8 +72,13 @@ int train_teacher(cli::Args& args) {
   run.record_envs = static_cast<int>(args.get_int("record-envs", 4, 1, 64));
   run.evaluate_every = args.get_int("eval-every", 50, 0, 100000000);
   const bool focus_failures = args.flag("focus-failures");
-  const TeacherOptions options = parse_teacher_options(args, 1024);
+  // a resumed run keeps its env count unless --envs says otherwise (which its checkpoint refuses)
+  const int run_envs = run.resume ? run_env_count(run.directory) : 0;
+  const bool envs_given = args.get_optional("envs").has_value();
+  const TeacherOptions options = parse_teacher_options(args, run_envs > 0 ? run_envs : 1024);
   args.finish();
+  if (envs_given && run_envs > 0 && options.envs != run_envs)
+    throw cli::UsageError("train teacher: " + run.directory + " steps " + std::to_string(run_envs) + " envs; resume it without --envs or with --envs " + std::to_string(run_envs));
   if (run.directory.empty()) throw cli::UsageError("train teacher: give --out DIR (new run) or --resume DIR");
   if (focus_failures && run.evaluate_every == 0)
     throw cli::UsageError("train teacher: --focus-failures takes its clip weights from the evaluations; give --eval-every K > 0");

@@ -5,8 +5,8 @@
 # cmake -DMPYR=<mpyr> -DCONFIG=<small_teacher.cfg> -DWORK=<scratch dir> -P train_resume_check.cmake
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
-set(common train teacher --envs 48 --checkpoint-every 2 --seed 5)
-set(new_run --config ${CONFIG})
+set(common train teacher --checkpoint-every 2 --seed 5)
+set(new_run --config ${CONFIG} --envs 48)  # a resume takes the env count from the run
 
 function(run)
   execute_process(COMMAND ${MPYR} ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -17,6 +17,12 @@ endfunction()
 
 run(${common} ${new_run} --out ${WORK}/whole --iterations 4 --threads 2 --eval-every 2)
 run(${common} ${new_run} --out ${WORK}/halves --iterations 2 --threads 1 --eval-every 0)
+# another env count than the run's is refused with both numbers
+execute_process(COMMAND ${MPYR} ${common} --resume ${WORK}/halves --iterations 4 --envs 64 --eval-every 0
+                RESULT_VARIABLE status ERROR_VARIABLE err OUTPUT_QUIET)
+if(status EQUAL 0 OR NOT err MATCHES "steps 48 envs; resume it without --envs or with --envs 48")
+  message(FATAL_ERROR "resuming with --envs 64 was not refused as expected (exit ${status}): ${err}")
+endif()
 run(${common} --resume ${WORK}/halves --iterations 4 --threads 1 --eval-every 0)
 
 # the log without the fields that measure time
