@@ -204,7 +204,7 @@ MotionLibrary::MotionLibrary(MotionSet set, const engine::Model& model) {
         fr.hinge_velocity[f * kHingeCount + h] = scale * (clip.hinge_angle[f1 * kHingeCount + h] - clip.hinge_angle[f0 * kHingeCount + h]);
     }
     total_weight += clip.weight;
-    cumulative_weight_.push_back(total_weight);
+    clip_weights_.cumulative.push_back(total_weight);
     derive_rotation_arcs(fr, un);
     fr.clip = std::move(clip);
     clips_.push_back(std::move(fr));
@@ -245,30 +245,31 @@ void MotionLibrary::sample_into(std::span<const int> envs, std::span<const int> 
 
 void MotionLibrary::sample_starts(std::uint64_t seed, std::span<const int> envs, std::span<const std::uint64_t> episodes,
                                   std::span<int> clip_out, std::span<double> time_out) const {
-  draw_starts(seed, envs, episodes, cumulative_weight_, clip_out, time_out);
+  sample_starts(seed, envs, episodes, clip_weights_, clip_out, time_out);
 }
 
-void MotionLibrary::sample_starts(std::uint64_t seed, std::span<const int> envs, std::span<const std::uint64_t> episodes,
-                                  std::span<const double> clip_weights, std::span<int> clip_out,
-                                  std::span<double> time_out) const {
+MotionLibrary::StartWeights MotionLibrary::start_weights(std::span<const double> clip_weights) const {
   if (clip_weights.size() != clips_.size())
-    throw std::invalid_argument("MotionLibrary::sample_starts: " + std::to_string(clip_weights.size()) +
+    throw std::invalid_argument("MotionLibrary::start_weights: " + std::to_string(clip_weights.size()) +
                                 " clip weights for " + std::to_string(clips_.size()) + " clips");
-  std::vector<double> cumulative;
+  StartWeights weights;
   double total = 0.0;
   for (const double w : clip_weights) {
     if (!(w >= 0.0 && std::isfinite(w)))
-      throw std::invalid_argument("MotionLibrary::sample_starts: clip weight " + std::to_string(w) + " is not finite and >= 0");
+      throw std::invalid_argument("MotionLibrary::start_weights: clip weight " + std::to_string(w) + " is not finite and >= 0");
     total += w;
-    cumulative.push_back(total);
+    weights.cumulative.push_back(total);
   }
-  if (!(total > 0.0)) throw std::invalid_argument("MotionLibrary::sample_starts: clip weights sum to 0");
-  draw_starts(seed, envs, episodes, cumulative, clip_out, time_out);
+  if (!(total > 0.0)) throw std::invalid_argument("MotionLibrary::start_weights: clip weights sum to 0");
+  return weights;
 }
 
-void MotionLibrary::draw_starts(std::uint64_t seed, std::span<const int> envs, std::span<const std::uint64_t> episodes,
-                                std::span<const double> cumulative_weight, std::span<int> clip_out,
-                                std::span<double> time_out) const {
+void MotionLibrary::sample_starts(std::uint64_t seed, std::span<const int> envs, std::span<const std::uint64_t> episodes,
+                                  const StartWeights& weights, std::span<int> clip_out, std::span<double> time_out) const {
+  const std::vector<double>& cumulative_weight = weights.cumulative;
+  if (cumulative_weight.size() != clips_.size())
+    throw std::invalid_argument("MotionLibrary::sample_starts: weights of " + std::to_string(cumulative_weight.size()) +
+                                " clips for a library of " + std::to_string(clips_.size()));
   if (envs.size() != episodes.size() || clip_out.size() != envs.size() || time_out.size() != envs.size())
     throw std::invalid_argument("MotionLibrary::sample_starts: spans differ in size");
   if (clips_.empty()) throw std::invalid_argument("MotionLibrary::sample_starts: the library has no clips");

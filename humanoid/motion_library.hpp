@@ -64,10 +64,17 @@ class MotionLibrary {
   // weight and a start time uniform in [0, duration), as pure functions of (seed, env, episode).
   void sample_starts(std::uint64_t seed, std::span<const int> envs, std::span<const std::uint64_t> episodes,
                      std::span<int> clip_out, std::span<double> time_out) const;
-  // The same with other clip weights (one per clip, >= 0, positive sum; std::invalid_argument
-  // otherwise) in place of the library's: the same draws pick clips by these weights instead.
+  // Clip weights for episode starts, checked once by start_weights(); `cumulative` holds their
+  // running sums, one per clip.
+  struct StartWeights {
+    std::vector<double> cumulative;
+  };
+  // Other clip weights than the library's: one per clip, finite, >= 0, positive sum
+  // (std::invalid_argument otherwise).
+  StartWeights start_weights(std::span<const double> clip_weights) const;
+  // The same draws with `weights` in place of the library's: they pick clips by these weights.
   void sample_starts(std::uint64_t seed, std::span<const int> envs, std::span<const std::uint64_t> episodes,
-                     std::span<const double> clip_weights, std::span<int> clip_out, std::span<double> time_out) const;
+                     const StartWeights& weights, std::span<int> clip_out, std::span<double> time_out) const;
 
   // Per-frame derived data of one clip, frames x (24 x 3 | 24 x 4 | 69), for reports and tests.
   struct Frames {
@@ -83,9 +90,7 @@ class MotionLibrary {
 
  private:
   std::vector<Frames> clips_;
-  std::vector<double> cumulative_weight_;
-  void draw_starts(std::uint64_t seed, std::span<const int> envs, std::span<const std::uint64_t> episodes,
-                   std::span<const double> cumulative_weight, std::span<int> clip_out, std::span<double> time_out) const;
+  StartWeights clip_weights_;  // the clips' own weights
 };
 
 }  // namespace mpyr::humanoid

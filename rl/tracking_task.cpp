@@ -66,8 +66,8 @@ void TrackingTask::begin_episodes(const uint8_t* start, const int64_t* episode_i
   if (envs.empty()) return;
   std::vector<int> clips(envs.size());
   std::vector<double> times(envs.size());
-  if (config_.fixed_clips.empty() && !clip_weights_.empty()) {
-    motions_->sample_starts(config_.seed, envs, episodes, clip_weights_, clips, times);
+  if (config_.fixed_clips.empty() && start_weights_) {
+    motions_->sample_starts(config_.seed, envs, episodes, *start_weights_, clips, times);
   } else if (config_.fixed_clips.empty()) {
     motions_->sample_starts(config_.seed, envs, episodes, clips, times);
   } else {
@@ -131,12 +131,9 @@ void TrackingTask::guide_targets(float* targets) const {
 }
 
 void TrackingTask::set_clip_weights(std::vector<double> weights) {
-  if (!weights.empty()) {  // the library validates; draw once so a bad vector fails here, not at a reset
-    int clip = 0;
-    double time = 0.0;
-    motions_->sample_starts(config_.seed, std::vector<int>{0}, std::vector<std::uint64_t>{0}, weights,
-                            std::span<int>(&clip, 1), std::span<double>(&time, 1));
-  }
+  std::optional<humanoid::MotionLibrary::StartWeights> start;
+  if (!weights.empty()) start = motions_->start_weights(weights);  // throws before anything changes
+  start_weights_ = std::move(start);
   clip_weights_ = std::move(weights);
 }
 

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "humanoid/hinge_layout.hpp"
@@ -47,8 +48,8 @@ class TrackingTask final : public HumanoidTask {
   const humanoid::MotionFrameBatch& last_humanoid() const { return scored_humanoid_; }
   int clip_of(int env) const { return clip_[static_cast<size_t>(env)]; }
 
-  // Episode starts draw clips by these weights (one per clip; MotionLibrary::sample_starts checks
-  // them) instead of the library's, from the next begin_episodes on; an empty vector restores the
+  // Episode starts draw clips by these weights (one per clip; MotionLibrary::start_weights checks
+  // them, and a refused vector changes nothing) instead of the library's, from the next begin_episodes on; an empty vector restores the
   // library's. Kept in save/load, so a resumed run draws as the uninterrupted one. PHC raises the
   // weight of clips its policy fails (apps: train teacher --focus-failures).
   void set_clip_weights(std::vector<double> weights);
@@ -69,6 +70,7 @@ class TrackingTask final : public HumanoidTask {
   std::vector<int> clip_;
   std::vector<double> start_time_;
   std::vector<double> clip_weights_;  // empty: the library's
+  std::optional<humanoid::MotionLibrary::StartWeights> start_weights_;  // of clip_weights_
   humanoid::MotionFrameBatch humanoid_, reference_, scored_humanoid_, scored_reference_, initial_;
   // Time of each env's entry of reference_, NaN where it has none or its episode restarted since.
   // score() asks for the time that the last observe() sampled (the next control step), so it

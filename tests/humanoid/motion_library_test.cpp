@@ -236,18 +236,18 @@ TEST(MotionLibrary, StartsFollowWeightsAndAreCounterBased) {
   // weight is never drawn, and bad weights are refused.
   std::vector<int> reweighted(n);
   std::vector<double> retimed(n);
-  library.sample_starts(7, envs, episodes, std::vector<double>{1.0, 3.0}, reweighted, retimed);
+  library.sample_starts(7, envs, episodes, library.start_weights(std::vector<double>{1.0, 3.0}), reweighted, retimed);
   EXPECT_EQ(reweighted, clips);
   EXPECT_EQ(retimed, times);
-  library.sample_starts(7, envs, episodes, std::vector<double>{2.0, 0.0}, reweighted, retimed);
+  library.sample_starts(7, envs, episodes, library.start_weights(std::vector<double>{2.0, 0.0}), reweighted, retimed);
   EXPECT_EQ(std::count(reweighted.begin(), reweighted.end(), 1), 0);
   for (int e = 0; e < n; ++e) EXPECT_LT(retimed[static_cast<std::size_t>(e)], library.duration(0));
-  library.sample_starts(7, envs, episodes, std::vector<double>{1.0, 1.0}, reweighted, retimed);
+  library.sample_starts(7, envs, episodes, library.start_weights(std::vector<double>{1.0, 1.0}), reweighted, retimed);
   EXPECT_NEAR(std::count(reweighted.begin(), reweighted.end(), 1) / static_cast<double>(n), 0.5, 0.015);
   for (const std::vector<double>& bad :
        {std::vector<double>{1.0}, std::vector<double>{1.0, -1.0}, std::vector<double>{0.0, 0.0},
         std::vector<double>{1.0, std::nan("")}})
-    EXPECT_THROW(library.sample_starts(7, envs, episodes, bad, reweighted, retimed), std::invalid_argument);
+    EXPECT_THROW(library.start_weights(bad), std::invalid_argument);
 }
 
 TEST(MotionImport, ResamplesToTheCommonRateWithoutExtrapolating) {
