@@ -69,15 +69,15 @@ const bool threads_initialised = [] {
   return true;
 }();
 
-// The backends' own thread pools (OpenBLAS, BLIS; Eigen runs a call inside a parallel region
-// on the calling thread anyway).
-void set_backend_threads(int threads) {
-  detail::eigen_set_threads(threads);
+// The backends' own thread pools stay at one thread: nn::gemm spreads its parts over nn's
+// threads itself (Eigen runs a call inside a parallel region on the calling thread anyway).
+void single_thread_backends() {
+  detail::eigen_set_threads(1);
 #ifdef MPYR_NN_HAVE_OPENBLAS
-  detail::openblas_set_threads(threads);
+  detail::openblas_set_threads(1);
 #endif
 #ifdef MPYR_NN_HAVE_BLIS
-  detail::blis_set_threads(threads);
+  detail::blis_set_threads(1);
 #endif
 }
 
@@ -87,10 +87,13 @@ constexpr int kTargetParts = 16, kMinRows = 16, kMaxRows = 512;
 // Below this many multiply-adds one thread is faster than waking a team.
 constexpr double kParallelFlops = 1 << 18;
 
-int rows_per_part(int m) {
-  const int rows = (m + kTargetParts - 1) / kTargetParts;
-  return std::clamp((rows + kMinRows - 1) / kMinRows * kMinRows, kMinRows, kMaxRows);
+// ceil(m / parts) rounded up to a multiple of kMinRows, at least kMinRows.
+int rows_for_parts(int m, int parts) {
+  const int rows = (m + parts - 1) / parts;
+  return std::max(kMinRows, (rows + kMinRows - 1) / kMinRows * kMinRows);
 }
+
+int rows_per_part(int m) { return std::min(rows_for_parts(m, kTargetParts), kMaxRows); }
 
 // Depth of a reduction slice when op(A) = A^T: a slice of the teacher's dY (1024 x 256 floats,
 // 1 MB) stays in a core's L2 while its row parts read it.
@@ -103,8 +106,7 @@ void gemm_sliced(SgemmFn sgemm, int threads, Trans trans_b, int m, int n, int k,
   const int slices = (k + kSliceDepth - 1) / kSliceDepth;
   // about kTargetParts tasks in all: fewer, larger row parts per slice, as each part packs the
   // slice of B again
-  const int wanted_parts = std::max(1, kTargetParts / slices);
-  const int part_rows = std::max(kMinRows, ((m + wanted_parts - 1) / wanted_parts + kMinRows - 1) / kMinRows * kMinRows);
+  const int part_rows = rows_for_parts(m, std::max(1, kTargetParts / slices));
   const int parts = (m + part_rows - 1) / part_rows;
   const auto mn = static_cast<std::ptrdiff_t>(m) * n;
   thread_local std::vector<float> scratch;  // per calling thread; grows once, then reused
@@ -178,8 +180,7 @@ void set_num_threads(int threads) {
   (void)threads_initialised;
   thread_count.store(threads);
   omp_set_num_threads(threads);
-  // GEMM parts run one backend thread each (above); nn's threads spread them.
-  set_backend_threads(1);
+  single_thread_backends();
 }
 
 int num_threads() { return thread_count.load(); }
