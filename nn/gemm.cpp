@@ -93,7 +93,15 @@ int rows_for_parts(int m, int parts) {
   return std::max(kMinRows, (rows + kMinRows - 1) / kMinRows * kMinRows);
 }
 
-int rows_per_part(int m) { return std::min(rows_for_parts(m, kTargetParts), kMaxRows); }
+// Row-wise GEMMs (op(A) = A: forward and input gradient, rows are batch rows) pack all of B for
+// every part, which for the large networks' weights (2048 x 3096) costs as much as a small part's
+// product: their parts have at least kRowwiseMinRows rows.
+constexpr int kRowwiseMinRows = 256;
+
+int rows_per_part(int m, Trans trans_a) {
+  const int rows = std::min(rows_for_parts(m, kTargetParts), kMaxRows);
+  return trans_a == Trans::No ? std::max(rows, kRowwiseMinRows) : rows;
+}
 
 // Depth of a reduction slice when op(A) = A^T: a slice of the teacher's dY (1024 x 256 floats,
 // 1 MB) stays in a core's L2 while its row parts read it.
@@ -144,7 +152,7 @@ void gemm(Trans trans_a, Trans trans_b, int m, int n, int k, float alpha, const 
     gemm_sliced(sgemm, threads, trans_b, m, n, k, alpha, a, lda, b, ldb, beta, c, ldc);
     return;
   }
-  const int part_rows = rows_per_part(m);
+  const int part_rows = rows_per_part(m, trans_a);
   const int parts = (m + part_rows - 1) / part_rows;
   const double flops = static_cast<double>(m) * n * k;
   const int team = std::min(threads, parts);
