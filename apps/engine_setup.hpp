@@ -6,7 +6,6 @@
 #include <string>
 
 #include "apps/cli.hpp"
-#include "apps/progress.hpp"
 #include "engine/model.hpp"
 #include "engine/step.hpp"
 

@@ -11,6 +11,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "apps/json_text.hpp"
+
 namespace mpyr::apps {
 namespace {
 
@@ -66,6 +68,17 @@ std::vector<Invocation> read_invocations(const std::string& directory) {
       result.push_back(inv);
   }
   return result;
+}
+
+std::string invocations_json(const std::string& directory) {
+  std::string out = "[";
+  const std::vector<Invocation> invocations = read_invocations(directory);
+  for (size_t i = 0; i < invocations.size(); ++i) {
+    out += i ? ",\n    " : "\n    ";
+    out += "{\"time\": " + json_string(invocations[i].time) + ", \"commit\": " + json_string(invocations[i].commit) +
+           ", \"command\": " + json_string(invocations[i].command) + "}";
+  }
+  return out + "\n  ]";
 }
 
 }  // namespace mpyr::apps

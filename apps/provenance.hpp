@@ -19,5 +19,7 @@ struct Invocation {
 // <dir>/invocations.tsv: appends one line for this invocation / reads them all (none when absent).
 void append_invocation(const std::string& directory, const std::string& command_line);
 std::vector<Invocation> read_invocations(const std::string& directory);
+// The run's invocations as a JSON array, one object per line indented for a manifest.
+std::string invocations_json(const std::string& directory);
 
 }  // namespace mpyr::apps

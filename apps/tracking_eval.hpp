@@ -1,8 +1,5 @@
-// The tracking evaluation behind `mpyr eval tracking` and `mpyr export teacher`: every clip is
-// played once from its start by one env with the policy's mean action; per clip and overall: Succ
-// (no termination before the clip ends), E_g-mpjpe (mm), E_g-rot and E_l-rot (deg), and J_norm,
-// the mean absolute hinge acceleration (rad/s^2, from hinge velocities at 30 Hz; lower is
-// smoother; docs/teacher.md).
+// `mpyr eval tracking` and `mpyr export teacher` over rl::TrackingEvaluator: a policy file (or a
+// policy in memory) evaluated with its mean action, and the table and JSON the commands print.
 #pragma once
 
 #include <cstdio>
@@ -14,29 +11,15 @@
 #include "humanoid/tracking.hpp"
 #include "nn/checkpoint.hpp"
 #include "rl/ppo_config.hpp"
+#include "rl/tracking_evaluator.hpp"
 
 namespace mpyr::apps {
 
-struct ClipTracking {
-  std::string name;
-  bool success = false;
-  int steps = 0;
-  double g_mpjpe_mm = 0.0, g_rot_deg = 0.0, l_rot_deg = 0.0, j_norm = 0.0;
-};
-
-// When an evaluation rollout fails. PHC's evaluator (the paper's Succ follows PHC) ends a clip
-// when the bodies are on average more than 0.5 m from the reference (UHC's condition); training
-// ends episodes when any body is more than 0.25 m away, the strict rule.
-enum class FailureRule { Phc, Strict };
-humanoid::TrackingRewardConfig failure_config(FailureRule rule);
-const char* describe(FailureRule rule);
-
-struct TrackingEvaluation {
-  FailureRule failure = FailureRule::Phc;
-  std::vector<ClipTracking> clips;
-  // means over the clips; success_rate in [0, 1]
-  double success_rate = 0.0, g_mpjpe_mm = 0.0, g_rot_deg = 0.0, l_rot_deg = 0.0, j_norm = 0.0;
-};
+using rl::ClipTracking;
+using rl::describe;
+using rl::failure_config;
+using rl::FailureRule;
+using rl::TrackingEvaluation;
 
 struct TrackingEvalRequest {
   std::string checkpoint;  // a run's checkpoint.ckpt or an exported policy.ckpt
@@ -52,6 +35,14 @@ struct TrackingEvalRequest {
 };
 
 TrackingEvaluation evaluate_tracking(const TrackingEvalRequest& request);
+
+// The evaluator of the motions and engine options (built once; it keeps model and motions).
+rl::TrackingEvaluator make_tracking_evaluator(const TeacherOptions& options, uint64_t seed);
+// A policy file's mean action evaluated at a GEMM precision (bf16 falls back to f32, with a note,
+// on a CPU without a native bf16 matmul).
+TrackingEvaluation evaluate_policy(const rl::TrackingEvaluator& evaluator, const nn::Checkpoint& policy,
+                                   nn::MatmulPrecision precision, FailureRule failure,
+                                   const std::optional<rl::TrackingRecording>& recording = std::nullopt);
 
 // {"overall": {"success_rate", "g_mpjpe_mm", "g_rot_deg", "l_rot_deg", "j_norm", "clips",
 //  "failure_rule"}, "clips": [...]}

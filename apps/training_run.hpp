@@ -1,7 +1,8 @@
-// A training run directory and its loop: PPO iterations on a HumanoidEnv with a progress line,
-// a JSONL log (one object per iteration: samples/s split into simulation, inference and update,
-// rewards, episode statistics, losses), and atomic checkpoints that `--resume` continues from
-// bit-exactly. Layout: <dir>/config.txt, <dir>/invocations.tsv, <dir>/log.jsonl, <dir>/checkpoint.ckpt,
+// A training run directory and PPO training through the shared run loop (rl/run_loop.hpp,
+// rl/ppo_learner.hpp): the command line's options, the directory's config and provenance; the
+// loop writes a JSONL log (one object per iteration: samples/s split into simulation, inference
+// and update, rewards, episode statistics, losses) and atomic checkpoints that `--resume`
+// continues from bit-exactly. Layout: <dir>/config.txt, <dir>/invocations.tsv, <dir>/log.jsonl, <dir>/checkpoint.ckpt,
 // and, when the run evaluates its policy periodically, <dir>/eval.jsonl and <dir>/best.ckpt with
 // <dir>/best.json (the checkpoint of the best evaluation so far and its eval.jsonl line).
 #pragma once
@@ -9,8 +10,11 @@
 #include <functional>
 #include <string>
 
+#include "apps/cli.hpp"
+#include "apps/teacher_setup.hpp"
 #include "rl/humanoid_env.hpp"
 #include "rl/ppo.hpp"
+#include "rl/run_loop.hpp"
 
 namespace mpyr::apps {
 
@@ -29,21 +33,13 @@ struct TrainingRunOptions {
   // earlier one of the run (best.json keeps that line). evaluate sees a copy of the policy, so
   // training continues exactly as without it unless evaluate itself changes the env (it runs
   // before that iteration's checkpoint); its time is not training wall time.
-  struct Evaluation {
-    std::string json_members;
-    double score = 0.0;  // higher is better
-  };
+  using Evaluation = rl::RunLoopOptions::Evaluation;
   long evaluate_every = 0;
   std::function<Evaluation(const nn::Checkpoint& policy)> evaluate;
 };
 
-// Totals over every part of a run (resumed ones included), kept in its checkpoint as run.totals.
-struct RunTotals {
-  double wall_s = 0.0;     // training wall time
-  double env_steps = 0.0;  // control steps, all envs
-};
-// Zeros for checkpoints written before the totals were kept.
-RunTotals load_run_totals(const nn::Checkpoint& checkpoint);
+using rl::load_run_totals;
+using rl::RunTotals;
 // How many envs the run in `directory` steps (from its checkpoint); 0 when it has none yet.
 int run_env_count(const std::string& directory);
 
@@ -55,5 +51,16 @@ long run_training(rl::HumanoidEnv& env, rl::Ppo& ppo, const TrainingRunOptions& 
 // a resumed run reads the config back from it, so that both halves use the same settings. Either
 // way the invocation is appended to <dir>/invocations.tsv (apps/provenance.hpp).
 rl::PpoConfig prepare_run_directory(const TrainingRunOptions& options, const rl::PpoConfig& config);
+// The same for any learner's config text: a new run writes `config_text` to <dir>/config.txt, a
+// resumed one returns the stored text.
+std::string prepare_run_directory(const TrainingRunOptions& options, const std::string& config_text);
+// Reads --out DIR (a new run) or --resume DIR, --iterations (default `iterations`) and
+// --checkpoint-every (10) into a run's options.
+TrainingRunOptions parse_run_options(cli::Args& args, const std::string& label, long iterations);
+// The tracking env options of a run (apps/teacher_setup.hpp): a resumed run steps its checkpoint's
+// env count unless --envs says otherwise, which is refused naming both counts.
+TeacherOptions parse_run_env_options(cli::Args& args, const TrainingRunOptions& run, int default_envs);
+// The loop's options from the command line's.
+rl::RunLoopOptions run_loop_options(const TrainingRunOptions& options);
 
 }  // namespace mpyr::apps

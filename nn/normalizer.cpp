@@ -69,6 +69,17 @@ std::vector<double> RunningNormalizer::variance() const {
   return result;
 }
 
+void RunningNormalizer::copy_columns(const RunningNormalizer& source, int first) {
+  if (first < 0 || first + dim_ > source.dim_)
+    throw std::invalid_argument("RunningNormalizer::copy_columns: columns [" + std::to_string(first) + ", " +
+                                std::to_string(first + dim_) + ") of a normaliser of dim " +
+                                std::to_string(source.dim_));
+  count_ = source.count_;
+  std::copy_n(source.mean_.begin() + first, dim_, mean_.begin());
+  std::copy_n(source.m2_.begin() + first, dim_, m2_.begin());
+  refresh_affine();
+}
+
 void RunningNormalizer::set_state(double count, std::span<const double> mean,
                                   std::span<const double> variance) {
   if (mean.size() != mean_.size() || variance.size() != mean_.size())

@@ -27,6 +27,10 @@ class RunningNormalizer {
   std::span<const double> mean() const { return mean_; }
   // Population variance (M2 / count).
   std::vector<double> variance() const;
+  // Makes this normaliser's statistics exactly those of columns [first, first + dim()) of
+  // `source` (same count, mean and sum of squares), so it normalises those columns bit for bit
+  // as `source` does. Throws std::invalid_argument when the columns do not fit.
+  void copy_columns(const RunningNormalizer& source, int first);
   // For checkpoints: restores count, mean and population variance.
   void set_state(double count, std::span<const double> mean, std::span<const double> variance);
 

@@ -16,6 +16,12 @@ constexpr uint64_t mix64(uint64_t value) {
   return value ^ (value >> 31);
 }
 
+// The stream id of one purpose at two counters (e.g. iteration and step), so that no draw of a
+// run depends on another.
+constexpr uint64_t stream_key(uint64_t purpose, uint64_t a, uint64_t b) {
+  return mix64(mix64(mix64(purpose) ^ a) ^ b);
+}
+
 class Random {
  public:
   explicit Random(uint64_t seed, uint64_t stream = 0) : key_(mix64(seed ^ mix64(stream))) {}

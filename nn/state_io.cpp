@@ -1,6 +1,8 @@
 // Mapping of Mlp / Adam / RunningNormalizer state to checkpoint tensors.
 #include "nn/state_io.hpp"
 
+#include <tuple>
+#include <utility>
 #include <vector>
 
 namespace mpyr::nn {
@@ -13,9 +15,57 @@ void save_mlp(Checkpoint& checkpoint, const std::string& prefix, const Mlp<float
     checkpoint.put(prefix + ".b" + std::to_string(layer), {out},
                    std::span<const float>(mlp.bias(layer), static_cast<size_t>(out)));
   }
+  const double activation[2] = {static_cast<double>(mlp.config().hidden),
+                                static_cast<double>(mlp.config().output)};
+  checkpoint.put(prefix + ".activation", {2}, std::span<const double>(activation, 2));
+}
+
+namespace {
+// Recorded activations of the MLP under prefix; defaults where none were recorded.
+std::pair<Activation, Activation> saved_activations(const Checkpoint& checkpoint,
+                                                    const std::string& prefix) {
+  const std::string name = prefix + ".activation";
+  if (!checkpoint.contains(name)) return {Activation::SiLU, Activation::Identity};
+  double codes[2];
+  checkpoint.get(name, {2}, std::span<double>(codes, 2));
+  for (const double code : codes)
+    if (!(code >= 0 && code <= static_cast<double>(Activation::Tanh)) || code != static_cast<int>(code))
+      throw CheckpointError(checkpoint.source() + ": tensor " + name + ": unknown activation code " +
+                            std::to_string(code));
+  return {static_cast<Activation>(static_cast<int>(codes[0])),
+          static_cast<Activation>(static_cast<int>(codes[1]))};
+}
+}  // namespace
+
+MlpConfig saved_mlp_config(const Checkpoint& checkpoint, const std::string& prefix) {
+  MlpConfig config;
+  for (int layer = 0;; ++layer) {
+    const std::string name = prefix + ".w" + std::to_string(layer);
+    if (!checkpoint.contains(name)) break;
+    const std::vector<int64_t>& shape = checkpoint.at(name).shape;
+    if (shape.size() != 2)
+      throw CheckpointError(checkpoint.source() + ": tensor " + name + ": expected [in, out], got " +
+                            shape_string(shape));
+    if (config.sizes.empty()) config.sizes.push_back(static_cast<int>(shape[0]));
+    if (config.sizes.back() != shape[0])
+      throw CheckpointError(checkpoint.source() + ": tensor " + name + ": input size " +
+                            std::to_string(shape[0]) + " does not follow layer " +
+                            std::to_string(layer - 1) + "'s output " + std::to_string(config.sizes.back()));
+    config.sizes.push_back(static_cast<int>(shape[1]));
+  }
+  if (config.sizes.empty())
+    throw CheckpointError(checkpoint.source() + ": no network under " + prefix + " (no " + prefix + ".w0)");
+  std::tie(config.hidden, config.output) = saved_activations(checkpoint, prefix);
+  return config;
 }
 
 void load_mlp(const Checkpoint& checkpoint, const std::string& prefix, Mlp<float>& mlp) {
+  const auto [hidden, output] = saved_activations(checkpoint, prefix);
+  if (hidden != mlp.config().hidden || output != mlp.config().output)
+    throw CheckpointError(checkpoint.source() + ": tensor " + prefix + ".activation: saved " +
+                          std::string(activation_name(hidden)) + "/" + std::string(activation_name(output)) +
+                          ", the network expects " + std::string(activation_name(mlp.config().hidden)) + "/" +
+                          std::string(activation_name(mlp.config().output)));
   for (int layer = 0; layer < mlp.num_layers(); ++layer) {
     const int64_t in = mlp.layer_in(layer), out = mlp.layer_out(layer);
     checkpoint.get(prefix + ".w" + std::to_string(layer), {in, out},

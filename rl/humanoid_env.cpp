@@ -5,18 +5,16 @@
 #include <chrono>
 #include <cstring>
 
+#include "rl/stopwatch.hpp"
+
 namespace mpyr::rl {
 
-namespace {
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-}  // namespace
-
-HumanoidEnv::HumanoidEnv(const engine::Model& model, HumanoidEnvConfig config, std::shared_ptr<HumanoidTask> task)
+HumanoidEnv::HumanoidEnv(const engine::Model& model, HumanoidEnvConfig config, std::shared_ptr<HumanoidTask> task,
+                         std::shared_ptr<ActionInterface> interface)
     : config_(std::move(config)), task_(std::move(task)), simulator_(model, config_.physics),
       state_(simulator_.make_state(config_.num_envs)),
-      actions_(PdActionMap::from_model(simulator_.model(), config_.action_scale)) {
+      actions_(PdActionMap::from_model(simulator_.model(), config_.action_scale)),
+      interface_(interface ? std::move(interface) : std::make_shared<RawPdInterface>(actions_)) {
   const size_t n = config_.num_envs;
   observations_.assign(n * task_->obs_dim(), 0.0f);
   final_observations_.assign(n * task_->obs_dim(), 0.0f);
@@ -58,7 +56,7 @@ VecEnvStep HumanoidEnv::reset(uint64_t seed) {
   std::fill(rewards_.begin(), rewards_.end(), 0.0f);
   std::fill(terminated_.begin(), terminated_.end(), 0);
   std::fill(truncated_.begin(), truncated_.end(), 0);
-  std::fill(decision_mask_.begin(), decision_mask_.end(), 1);
+  interface_->next_decisions(ended_.data(), n, decision_mask_.data());  // every env decides
   const auto start = std::chrono::steady_clock::now();
   task_->begin_episodes(ended_.data(), episode_index_.data(), state_);
   task_->observe(state_, episode_step_.data(), nullptr, observations_.data());
@@ -69,10 +67,7 @@ VecEnvStep HumanoidEnv::reset(uint64_t seed) {
 
 VecEnvStep HumanoidEnv::step(const float* actions) {
   const int n = config_.num_envs;
-  const int nu = actions_.size();
-  for (int e = 0; e < n; ++e) {
-    for (int u = 0; u < nu; ++u) state_.u(u, e) = static_cast<float>(actions_.target(u, actions[static_cast<size_t>(e) * nu + u]));
-  }
+  interface_->targets(actions, decision_mask_.data(), observations_.data(), n, state_);
   auto start = std::chrono::steady_clock::now();
   simulator_.step(state_, config_.substeps);
   physics_seconds_ += seconds_since(start);
@@ -116,7 +111,7 @@ VecEnvStep HumanoidEnv::step(const float* actions) {
   }
   update_guide_actions();
   task_seconds_ += seconds_since(start);
-  std::fill(decision_mask_.begin(), decision_mask_.end(), 1);
+  interface_->next_decisions(ended_.data(), n, decision_mask_.data());
   return view();
 }
 
@@ -166,6 +161,7 @@ void HumanoidEnv::save(nn::Checkpoint& c, const std::string& prefix) const {
   const std::vector<double> meta = {static_cast<double>(seed_)};
   put_doubles(".seed", meta);
   task_->save(c, prefix + ".task");
+  interface_->save(c, prefix + ".interface");
 }
 
 void HumanoidEnv::load(const nn::Checkpoint& c, const std::string& prefix) {
@@ -200,6 +196,7 @@ void HumanoidEnv::load(const nn::Checkpoint& c, const std::string& prefix) {
   episode_return_ = get_doubles(".episode_return", episode_return_.size());
   seed_ = static_cast<uint64_t>(get_doubles(".seed", 1)[0]);
   task_->load(c, prefix + ".task");
+  interface_->load(c, prefix + ".interface");
 }
 
 }  // namespace mpyr::rl

@@ -1,5 +1,6 @@
 // HumanoidEnv: the batched SMPL-humanoid environment every humanoid task runs in. One control step
-// (30 Hz) = PD targets from the actions, then `substeps` physics steps of 1/120 s for all envs in
+// (30 Hz) = PD targets from the decisions (the action-interface plug-in, rl/action_interface.hpp;
+// the raw PD mapping by default), then `substeps` physics steps of 1/120 s for all envs in
 // lockstep; a task plug-in supplies observations, rewards, terminations and episode starts
 // (e.g. reference-state initialisation), all batched. Episodes end on task termination, on a
 // flagged (diverged) lane, or by truncation at max_episode_steps; ended envs restart at once.
@@ -13,6 +14,7 @@
 #include "engine/step.hpp"
 #include "engine/trajectory.hpp"
 #include "nn/checkpoint.hpp"
+#include "rl/action_interface.hpp"
 #include "rl/pd_action.hpp"
 #include "rl/vec_env.hpp"
 
@@ -51,10 +53,12 @@ struct HumanoidEnvConfig {
 
 class HumanoidEnv final : public VecEnv {
  public:
-  HumanoidEnv(const engine::Model& model, HumanoidEnvConfig config, std::shared_ptr<HumanoidTask> task);
+  // interface: null for the raw PD interface (RawPdInterface with config.action_scale).
+  HumanoidEnv(const engine::Model& model, HumanoidEnvConfig config, std::shared_ptr<HumanoidTask> task,
+              std::shared_ptr<ActionInterface> interface = nullptr);
   int num_envs() const override { return config_.num_envs; }
   int obs_dim() const override { return task_->obs_dim(); }
-  int action_dim() const override { return actions_.size(); }
+  int action_dim() const override { return interface_->action_dim(); }
   VecEnvStep reset(uint64_t seed) override;
   VecEnvStep step(const float* actions) override;
 
@@ -92,7 +96,8 @@ class HumanoidEnv final : public VecEnv {
   std::shared_ptr<HumanoidTask> task_;
   engine::Simulator<float> simulator_;
   engine::BatchState<float> state_;
-  PdActionMap actions_;
+  PdActionMap actions_;  // the raw mapping, for the task's guide actions
+  std::shared_ptr<ActionInterface> interface_;
   uint64_t seed_ = 0;
   std::vector<float> observations_, final_observations_, rewards_;
   std::vector<float> guide_targets_, guide_actions_;  // empty when the task gives no guide

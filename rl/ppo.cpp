@@ -25,9 +25,6 @@ std::vector<int> layer_sizes(int input, const std::vector<int>& hidden, int outp
 // Random streams of one run, keyed by purpose and counters so no draw depends on another.
 constexpr uint64_t kActorInit = 1, kCriticInit = 2, kActionNoise = 3, kShuffle = 4;
 
-uint64_t stream_key(uint64_t purpose, uint64_t a, uint64_t b) {
-  return nn::mix64(nn::mix64(nn::mix64(purpose) ^ a) ^ b);
-}
 
 }  // namespace
 
@@ -36,21 +33,19 @@ Ppo::Ppo(int obs_dim, int action_dim, int num_envs, PpoConfig config)
       obs_dim_(obs_dim),
       action_dim_(action_dim),
       num_envs_(num_envs),
-      actor_({layer_sizes(obs_dim, config_.actor_hidden, action_dim), nn::Activation::SiLU,
-              nn::Activation::Identity}),
+      policy_(obs_dim, action_dim, config_.actor_hidden, config_.log_std, config_.obs_clip),
       critic_({layer_sizes(obs_dim, config_.critic_hidden, 1), nn::Activation::SiLU, nn::Activation::Identity}),
-      actor_adam_(static_cast<int64_t>(actor_.parameters().size())),
+      actor_adam_(static_cast<int64_t>(policy_.actor().parameters().size())),
       critic_adam_(static_cast<int64_t>(critic_.parameters().size())),
-      normalizer_(obs_dim, 1e-5, config_.obs_clip),
-      log_std_(static_cast<size_t>(action_dim), static_cast<float>(config_.log_std)),
       storage_(num_envs, config_.horizon, obs_dim, action_dim, config_.gamma, config_.uses_imitation()) {
-  actor_.init(stream_key(kActorInit, config_.seed, 0));
-  critic_.init(stream_key(kCriticInit, config_.seed, 0));
-  actor_.set_matmul_precision(config_.matmul_precision);  // throws where the CPU has no bf16 matmul
+  policy_.init(nn::stream_key(kActorInit, config_.seed, 0));
+  critic_.init(nn::stream_key(kCriticInit, config_.seed, 0));
+  policy_.set_matmul_precision(config_.matmul_precision);  // throws where the CPU has no bf16 matmul
   critic_.set_matmul_precision(config_.matmul_precision);
   const int max_decisions = num_envs * storage_.slots_per_env();
   const int max_minibatch = std::min(config_.minibatch_size, max_decisions);
-  actor_.reserve(std::max(num_envs, max_minibatch));
+  policy_.reserve(num_envs);
+  policy_.actor().reserve(std::max(num_envs, max_minibatch));
   critic_.reserve(std::max(num_envs, max_minibatch));
   acting_envs_.resize(static_cast<size_t>(num_envs));
   gathered_raw_ = nn::Tensor<float>(num_envs, obs_dim);
@@ -77,8 +72,8 @@ void Ppo::gather_normalized(const float* batch_obs, const std::vector<int>& envs
   for (int i = 0; i < count; ++i)
     std::memcpy(gathered_raw_.row(i), batch_obs + static_cast<size_t>(envs[static_cast<size_t>(i)]) * obs_dim_,
                 sizeof(float) * obs_dim_);
-  if (update_stats && count > 0) normalizer_.update(gathered_raw_.data(), count);
-  normalizer_.normalize(gathered_raw_.data(), gathered_obs_.data(), count);
+  if (update_stats && count > 0) policy_.normalizer().update(gathered_raw_.data(), count);
+  policy_.normalizer().normalize(gathered_raw_.data(), gathered_obs_.data(), count);
 }
 
 void Ppo::collect_rollout(VecEnv& env) {
@@ -100,11 +95,11 @@ void Ppo::collect_rollout(VecEnv& env) {
       if (current_.decision_mask[static_cast<size_t>(e)]) acting_envs_[static_cast<size_t>(acting++)] = e;
     gather_normalized(current_.observations.data(), acting_envs_, acting, true);
     if (acting > 0) {
-      const float* mean = actor_.forward(gathered_obs_.data(), acting);
+      const float* mean = policy_.actor().forward(gathered_obs_.data(), acting);
       nn::Random noise_stream(config_.seed,
-                              stream_key(kActionNoise, static_cast<uint64_t>(iteration_), static_cast<uint64_t>(t)));
+                              nn::stream_key(kActionNoise, static_cast<uint64_t>(iteration_), static_cast<uint64_t>(t)));
       nn::fill_standard_normal(noise_.data(), static_cast<int64_t>(acting) * action_dim_, noise_stream);
-      const nn::DiagGaussian<float> policy{mean, log_std_.data(), true, acting, action_dim_};
+      const nn::DiagGaussian<float> policy{mean, policy_.log_std().data(), true, acting, action_dim_};
       nn::gaussian_sample(policy, noise_.data(), sampled_.data());
       nn::gaussian_log_prob(policy, sampled_.data(), gathered_log_prob_.data());
       const float* value = critic_.forward(gathered_obs_.data(), acting);
@@ -172,7 +167,7 @@ PpoUpdateStats Ppo::update() {
   for (int i = 0; i < count; ++i) order_[static_cast<size_t>(i)] = i;
   for (int epoch = 0; epoch < config_.epochs; ++epoch) {
     // Fisher-Yates with a stream keyed by (iteration, epoch): same seed, same minibatches.
-    nn::Random shuffle(config_.seed, stream_key(kShuffle, static_cast<uint64_t>(iteration_), static_cast<uint64_t>(epoch)));
+    nn::Random shuffle(config_.seed, nn::stream_key(kShuffle, static_cast<uint64_t>(iteration_), static_cast<uint64_t>(epoch)));
     for (int i = count - 1; i > 0; --i)
       std::swap(order_[static_cast<size_t>(i)], order_[shuffle.next_u64() % static_cast<uint64_t>(i + 1)]);
     for (int mb = 0; mb < minibatches; ++mb) {
@@ -194,8 +189,9 @@ PpoUpdateStats Ppo::update() {
         mb_return_[b] = storage_.returns()[s];
         mb_advantage_[b] = flat_advantage_[static_cast<size_t>(flat)];
       }
-      const float* mean = actor_.forward(mb_obs_.data(), batch);
-      const nn::DiagGaussian<float> policy{mean, log_std_.data(), true, batch, action_dim_};
+      nn::Mlp<float>& actor = policy_.actor();
+      const float* mean = actor.forward(mb_obs_.data(), batch);
+      const nn::DiagGaussian<float> policy{mean, policy_.log_std().data(), true, batch, action_dim_};
       nn::gaussian_log_prob(policy, mb_actions_.data(), mb_log_prob_.data());
       nn::gaussian_entropy(policy, mb_entropy_.data());
       const float* value = critic_.forward(mb_obs_.data(), batch);
@@ -207,13 +203,13 @@ PpoUpdateStats Ppo::update() {
       nn::gaussian_log_prob_backward(policy, mb_actions_.data(), d_log_prob_.data(), {d_mean_.data(), nullptr});
       ImitationTerms imitation;
       if (imitate)
-        imitation = imitation_loss<float>(batch, action_dim_, mean, log_std_.data(), mb_guides_.data(), imitation_coef,
+        imitation = imitation_loss<float>(batch, action_dim_, mean, policy_.log_std().data(), mb_guides_.data(), imitation_coef,
                                           d_mean_.data());
       // The entropy depends only on the fixed log-std, so d_entropy reaches no parameter.
-      actor_.backward(d_mean_.data(), nullptr, false);
+      actor.backward(d_mean_.data(), nullptr, false);
       critic_.backward(d_value_.data(), nullptr, false);
-      const double norm = nn::clip_grad_norm<float>({actor_.gradients(), critic_.gradients()}, config_.max_grad_norm);
-      actor_adam_.step(actor_.parameters(), actor_.gradients(), actor_lr * lr_factor_);
+      const double norm = nn::clip_grad_norm<float>({actor.gradients(), critic_.gradients()}, config_.max_grad_norm);
+      actor_adam_.step(actor.parameters(), actor.gradients(), actor_lr * lr_factor_);
       critic_adam_.step(critic_.parameters(), critic_.gradients(), critic_lr * lr_factor_);
       if (config_.desired_kl > 0.0) {
         if (terms.approx_kl > 2.0 * config_.desired_kl) lr_factor_ /= 1.5;
@@ -239,17 +235,6 @@ PpoUpdateStats Ppo::update() {
   return stats;
 }
 
-void Ppo::act_deterministic(const float* raw_obs, int batch, float* actions) {
-  int done = 0;
-  while (done < batch) {
-    const int count = std::min(num_envs_, batch - done);
-    normalizer_.normalize(raw_obs + static_cast<size_t>(done) * obs_dim_, gathered_obs_.data(), count);
-    const float* mean = actor_.forward(gathered_obs_.data(), count);
-    std::memcpy(actions + static_cast<size_t>(done) * action_dim_, mean, sizeof(float) * count * action_dim_);
-    done += count;
-  }
-}
-
 void Ppo::save_learner(nn::Checkpoint& checkpoint) const {
   save_policy(checkpoint);
   nn::save_mlp(checkpoint, "ppo.critic", critic_);
@@ -268,15 +253,13 @@ void Ppo::load_learner(const nn::Checkpoint& checkpoint) {
 }
 
 void Ppo::save_policy(nn::Checkpoint& checkpoint) const {
-  nn::save_mlp(checkpoint, "ppo.actor", actor_);
-  nn::save_normalizer(checkpoint, "ppo.obs_norm", normalizer_);
+  policy_.save(checkpoint);
   const double iteration = static_cast<double>(iteration_);
   checkpoint.put("ppo.iteration", {1}, std::span<const double>(&iteration, 1));
 }
 
 void Ppo::load_policy(const nn::Checkpoint& checkpoint) {
-  nn::load_mlp(checkpoint, "ppo.actor", actor_);
-  nn::load_normalizer(checkpoint, "ppo.obs_norm", normalizer_);
+  policy_.load_into(checkpoint);
   double iteration = 0.0;
   checkpoint.get("ppo.iteration", {1}, std::span<double>(&iteration, 1));
   iteration_ = static_cast<int64_t>(iteration);

@@ -11,6 +11,7 @@
 #include "nn/mlp.hpp"
 #include "nn/normalizer.hpp"
 #include "nn/tensor.hpp"
+#include "rl/gaussian_policy.hpp"
 #include "rl/imitation_loss.hpp"
 #include "rl/ppo_config.hpp"
 #include "rl/ppo_loss.hpp"
@@ -31,8 +32,9 @@ struct PpoUpdateStats {
   double lr_factor = 1.0;      // the adaptive learning-rate factor after this update (desired_kl)
 };
 
-// Actor: MLP (SiLU) from the normalised observation to the Gaussian mean; the log-std is the
-// fixed config.log_std for every action dimension. Critic: a separate MLP (SiLU) to one value.
+// The policy (rl/gaussian_policy.hpp): actor MLP (SiLU) from the normalised observation to the
+// Gaussian mean, the fixed config.log_std for every action dimension, the observation
+// normaliser. Critic: a separate MLP (SiLU) to one value.
 // Observations are normalised with running statistics updated from every decision's raw
 // observation before it is used, clipped to [-obs_clip, obs_clip]; the storage keeps the
 // normalised rows, so the first epoch's ratios are exactly 1.
@@ -58,7 +60,9 @@ class Ppo {
   }
 
   // The policy's mean action for raw observations [batch, obs_dim] (statistics not updated).
-  void act_deterministic(const float* raw_obs, int batch, float* actions);
+  void act_deterministic(const float* raw_obs, int batch, float* actions) {
+    policy_.act_mean(raw_obs, batch, actions);
+  }
 
   // Learner state as named tensors: ppo.actor.*, ppo.critic.* (nn/state_io layout), their Adam
   // moments, the observation statistics and ppo.iteration. The env, the rollout storage (with
@@ -67,7 +71,7 @@ class Ppo {
   void save_learner(nn::Checkpoint& checkpoint) const;
   // Throws nn::CheckpointError naming the tensor when one is missing or has another shape.
   void load_learner(const nn::Checkpoint& checkpoint);
-  // What acting needs, for shipping a trained policy: ppo.actor.*, the observation statistics and
+  // What acting needs, for shipping a trained policy: the GaussianPolicy's tensors and
   // ppo.iteration. load_policy() reads those from a policy file or a full learner checkpoint.
   void save_policy(nn::Checkpoint& checkpoint) const;
   void load_policy(const nn::Checkpoint& checkpoint);
@@ -75,9 +79,11 @@ class Ppo {
   const PpoConfig& config() const { return config_; }
   double lr_factor() const { return lr_factor_; }
   int64_t iterations() const { return iteration_; }
-  nn::Mlp<float>& actor() { return actor_; }
+  GaussianPolicy& policy() { return policy_; }
+  const GaussianPolicy& policy() const { return policy_; }
+  nn::Mlp<float>& actor() { return policy_.actor(); }
   nn::Mlp<float>& critic() { return critic_; }
-  const nn::RunningNormalizer& normalizer() const { return normalizer_; }
+  const nn::RunningNormalizer& normalizer() const { return policy_.normalizer(); }
   const RolloutStorage& storage() const { return storage_; }
 
  private:
@@ -87,10 +93,9 @@ class Ppo {
 
   PpoConfig config_;
   int obs_dim_, action_dim_, num_envs_;
-  nn::Mlp<float> actor_, critic_;
+  GaussianPolicy policy_;
+  nn::Mlp<float> critic_;
   nn::Adam<float> actor_adam_, critic_adam_;
-  nn::RunningNormalizer normalizer_;
-  std::vector<float> log_std_;
   RolloutStorage storage_;
 
   bool started_ = false;

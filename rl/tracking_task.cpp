@@ -98,6 +98,10 @@ void TrackingTask::observe(const engine::BatchState<float>& state, const int32_t
   humanoid_fresh_ = false;
   update_reference(episode_step, 1, mask);  // the reference at the next control step
   humanoid::tracking_observation(humanoid_, reference_, mask, observations);
+  const size_t n = static_cast<size_t>(state.num_envs);
+  if (observed_step_.size() != n) observed_step_.assign(n, 0);
+  for (size_t e = 0; e < n; ++e)
+    if (!mask || mask[e]) observed_step_[e] = episode_step[e];
 }
 
 void TrackingTask::score(const engine::BatchState<float>& state, const int32_t* episode_step, float* rewards,
@@ -112,9 +116,39 @@ void TrackingTask::score(const engine::BatchState<float>& state, const int32_t* 
     scored_humanoid_ = humanoid_;
     scored_reference_ = reference_;
   }
+  if (config_.free_run) {
+    std::fill(terminated, terminated + n, 0);
+    return;
+  }
   for (int e = 0; e < n; ++e) {
     // the clip ends: the next reference would lie past its last frame
     truncated[e] = time_of(e, episode_step[e] + 1) > motions_->duration(clip_[static_cast<size_t>(e)]);
+  }
+}
+
+void TrackingTask::future_reference_observations(const engine::BatchState<float>& state, std::span<const int> offsets,
+                                                 const uint8_t* mask, float* out) {
+  const int n = static_cast<int>(clip_.size());
+  const size_t width = humanoid::kReferenceObservationSize, row = width * offsets.size();
+  if (future_.num_envs != n) future_.resize(n);
+  if (observed_step_.size() != static_cast<size_t>(n)) observed_step_.assign(static_cast<size_t>(n), 0);
+  humanoid::body_state_from_engine(model_, layout_, state, future_humanoid_, mask);
+  future_rows_.resize(static_cast<size_t>(n) * width);
+  std::vector<int> envs, clips;
+  for (int e = 0; e < n; ++e) {
+    if (mask && !mask[e]) continue;
+    envs.push_back(e);
+    clips.push_back(clip_[static_cast<size_t>(e)]);
+  }
+  std::vector<double> times(envs.size());
+  for (size_t k = 0; k < offsets.size(); ++k) {
+    for (size_t i = 0; i < envs.size(); ++i)
+      times[i] = time_of(envs[i], observed_step_[static_cast<size_t>(envs[i])] + offsets[k]);
+    motions_->sample_into(envs, clips, times, future_);
+    humanoid::reference_observation(future_humanoid_, future_, future_rows_);
+    for (const int e : envs)
+      std::copy_n(future_rows_.data() + static_cast<size_t>(e) * width, width,
+                  out + static_cast<size_t>(e) * row + k * width);
   }
 }
 
@@ -141,6 +175,10 @@ void TrackingTask::save(nn::Checkpoint& checkpoint, const std::string& prefix) c
   const std::vector<double> clips(clip_.begin(), clip_.end());
   checkpoint.put(prefix + ".clip", {static_cast<int64_t>(clips.size())}, std::span<const double>(clips));
   checkpoint.put(prefix + ".start_time", {static_cast<int64_t>(start_time_.size())}, std::span<const double>(start_time_));
+  if (!observed_step_.empty()) {
+    const std::vector<double> steps(observed_step_.begin(), observed_step_.end());
+    checkpoint.put(prefix + ".observed_step", {static_cast<int64_t>(steps.size())}, std::span<const double>(steps));
+  }
   if (!clip_weights_.empty())
     checkpoint.put(prefix + ".clip_weights", {static_cast<int64_t>(clip_weights_.size())},
                    std::span<const double>(clip_weights_));
@@ -154,6 +192,11 @@ void TrackingTask::load(const nn::Checkpoint& checkpoint, const std::string& pre
   start_time_.resize(static_cast<size_t>(n));
   checkpoint.get(prefix + ".start_time", {n}, std::span<double>(start_time_));
   reference_time_.assign(static_cast<size_t>(n), std::numeric_limits<double>::quiet_NaN());  // of other episodes
+  if (checkpoint.contains(prefix + ".observed_step")) {
+    std::vector<double> steps(static_cast<size_t>(n));
+    checkpoint.get(prefix + ".observed_step", {n}, std::span<double>(steps));
+    observed_step_.assign(steps.begin(), steps.end());
+  }
   std::vector<double> weights;
   if (checkpoint.contains(prefix + ".clip_weights")) {
     weights.resize(static_cast<size_t>(motions_->clip_count()));

@@ -7,6 +7,7 @@
 
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "humanoid/hinge_layout.hpp"
@@ -22,6 +23,9 @@ struct TrackingTaskConfig {
   humanoid::TrackingRewardConfig reward;
   // Evaluation: env e tracks clip fixed_clips[e] from time 0 instead of a sampled start.
   std::vector<int> fixed_clips;
+  // Probes without a reference to follow (mpyr probe sample): no termination and no truncation at
+  // a clip's end (the reference holds its last frame), so episodes end only at the env's cap.
+  bool free_run = false;
   // Keep copies of the frames score() compared (last_humanoid / last_reference), for metrics.
   bool keep_scored_frames = false;
 };
@@ -56,6 +60,14 @@ class TrackingTask final : public HumanoidTask {
   const std::vector<double>& clip_weights() const { return clip_weights_; }
   double time_of(int env, int episode_step) const;
 
+  // Goals of the pyramid's higher encoders: for every env with mask[e] != 0 (all when null), the
+  // reference observations (576 each, humanoid::reference_observation) of the reference frames
+  // offsets[k] control steps after the one the last observe() saw, against the humanoid in
+  // `state` (the state that observe() saw); row e of out [num_envs, 576 * offsets.size()] holds
+  // them in order. The episode steps it counts from are kept in save/load.
+  void future_reference_observations(const engine::BatchState<float>& state, std::span<const int> offsets,
+                                     const uint8_t* mask, float* out);
+
  private:
   // Makes reference_ hold, for every env with mask[e] != 0 (every env when null), the reference
   // at control step episode_step[e] + step_offset; only envs whose entry is of another time are
@@ -71,7 +83,10 @@ class TrackingTask final : public HumanoidTask {
   std::vector<double> start_time_;
   std::vector<double> clip_weights_;  // empty: the library's
   std::optional<humanoid::MotionLibrary::StartWeights> start_weights_;  // of clip_weights_
-  humanoid::MotionFrameBatch humanoid_, reference_, scored_humanoid_, scored_reference_, initial_;
+  humanoid::MotionFrameBatch humanoid_, reference_, scored_humanoid_, scored_reference_, initial_, future_,
+      future_humanoid_;
+  std::vector<int32_t> observed_step_;  // episode step of each env at its last observe()
+  std::vector<float> future_rows_;      // [num_envs, 576] of one offset
   // Time of each env's entry of reference_, NaN where it has none or its episode restarted since.
   // score() asks for the time that the last observe() sampled (the next control step), so it
   // finds its reference here; sampling is a pure function of (clip, time), so reusing an entry

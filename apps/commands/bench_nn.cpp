@@ -21,6 +21,7 @@
 #include "nn/mlp.hpp"
 #include "nn/random.hpp"
 #include "nn/tensor.hpp"
+#include "rl/stopwatch.hpp"
 
 namespace {
 
@@ -37,10 +38,6 @@ const std::vector<Network> kNetworks = {
     {"decoder", {390, 3096, 2048, 1024, 69}},
     {"compact", {358, 512, 256, 32}},
 };
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 std::vector<std::string> split(const std::string& text) {
   std::vector<std::string> parts;
@@ -222,7 +219,7 @@ template <class F>
 double time_ms(F&& run, int iterations) {
   const auto start = std::chrono::steady_clock::now();
   for (int i = 0; i < iterations; ++i) run();
-  return 1e3 * seconds_since(start) / iterations;
+  return 1e3 * mpyr::rl::seconds_since(start) / iterations;
 }
 
 std::string case_name(const Case& c) {
@@ -289,7 +286,7 @@ int run_bench_nn(mpyr::cli::Args& args) {
           // Warm-up call also sizes the iteration count to about min_seconds per measurement.
           const auto start = std::chrono::steady_clock::now();
           bench.ours(batch, backward);
-          const double once = std::max(seconds_since(start), 1e-6);
+          const double once = std::max(mpyr::rl::seconds_since(start), 1e-6);
           const int iterations = std::max(2, static_cast<int>(min_seconds / once));
           for (int round = 0; round < rounds; ++round) {
             mpyr::nn::set_gemm_backend(chosen_backend);

@@ -24,6 +24,7 @@
 #include "apps/engine_setup.hpp"
 #include "engine/pd_scenario.hpp"
 #include "engine/random.hpp"
+#include "rl/stopwatch.hpp"
 
 namespace mpyr::apps {
 namespace {
@@ -32,10 +33,6 @@ using Clock = std::chrono::steady_clock;
 
 constexpr double kControlPeriod = 1.0 / 30.0;  // s: the policy rate targets are resampled at
 const double kCandidateDts[] = {1.0 / 120.0, 1.0 / 240.0, 1.0 / 480.0, 1.0 / 960.0};
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 // CPU seconds of all threads of the process. Only one engine runs at a time, so the delta over a
 // segment is that engine's CPU time: on a shared machine it is the steadier of the two figures.
@@ -292,7 +289,7 @@ DtTrial probe_dt(const mjModel* base, const EngineOptions& options, double dt, i
   for (int t = 0; t < threads; ++t)
     pool.emplace_back(work, envs * t / threads, envs * (t + 1) / threads);
   for (auto& thread : pool) thread.join();
-  trial.wall_s = seconds_since(start);
+  trial.wall_s = rl::seconds_since(start);
   trial.first_failure_time_s = INFINITY;
   for (const MujocoEnv& env : all) {
     if (!env.failed) continue;
@@ -421,7 +418,7 @@ int run_bench(cli::Args& args, const EngineOptions& options) {
       engine::update_pd_targets(sim.model(), scenario, state);
       sim.step(state, chunk);
       steps += chunk;
-      wall = seconds_since(start);
+      wall = rl::seconds_since(start);
     } while (wall < slice);
     ours_batch_steps += steps;
     for (int e = 0; e < batch; ++e) contact_sum += state.contact_count[e];
@@ -450,7 +447,7 @@ int run_bench(cli::Args& args, const EngineOptions& options) {
         mj_steps[t] += mujoco_substeps;
         ++mujoco_controls[cursor[t]];
         cursor[t] = cursor[t] + 1 < hi ? cursor[t] + 1 : lo;
-        elapsed = seconds_since(begin);
+        elapsed = rl::seconds_since(begin);
       } while (elapsed < slice);
       mj_wall[t] = elapsed;
     };

@@ -1,10 +1,12 @@
-// `mpyr eval tracking`: the paper's tracking table for a teacher checkpoint (apps/tracking_eval.hpp).
+// `mpyr eval tracking`: the paper's tracking table for a teacher checkpoint (apps/tracking_eval.hpp)
+// or a pyramid level (--pyramid, the level's encoder mean as the tracking latent controller).
 // With --min-success / --max-g-mpjpe it also checks the result (exit status 1 when it misses), which
 // the CI regression test of the committed teacher uses.
 #include <cstdio>
 #include <string>
 
 #include "apps/cli.hpp"
+#include "apps/pyramid_setup.hpp"
 #include "apps/tracking_eval.hpp"
 
 namespace mpyr::apps {
@@ -13,6 +15,9 @@ namespace {
 int eval_tracking(cli::Args& args) {
   TrackingEvalRequest request;
   request.checkpoint = args.get_string("checkpoint", "");
+  const auto pyramid_path = args.get_optional("pyramid");
+  const int level = static_cast<int>(args.get_int("level", 1, 1, 3));
+  const std::string latent = args.get_choice("latent", "mean", {"mean", "sample"});
   const bool json = args.flag("json");
   const auto config_override = args.get_optional("config");
   request.record_path = args.get_optional("record");
@@ -24,10 +29,23 @@ int eval_tracking(cli::Args& args) {
   if (matmul != "run") request.precision = matmul == "f32" ? nn::MatmulPrecision::F32 : nn::MatmulPrecision::BF16;
   request.options = parse_teacher_options(args, 0);
   args.finish();
-  if (request.checkpoint.empty()) throw cli::UsageError("eval tracking: give --checkpoint FILE");
-  request.config = config_for_checkpoint(request.checkpoint, config_override);
-
-  const TrackingEvaluation result = evaluate_tracking(request);
+  if (request.checkpoint.empty() == !pyramid_path.has_value())
+    throw cli::UsageError("eval tracking: give --checkpoint FILE (a policy) or --pyramid DIR --level L");
+  TrackingEvaluation result;
+  if (pyramid_path) {
+    const std::string path = pyramid_checkpoint_path(*pyramid_path);
+    pyramid::PyramidModel model = pyramid::PyramidModel::load(path);
+    if (request.precision) model.set_matmul_precision(*request.precision);
+    const rl::TrackingEvaluator evaluator = make_tracking_evaluator(request.options, 1);
+    std::optional<rl::TrackingRecording> recording;
+    if (request.record_path)
+      recording = rl::TrackingRecording{*request.record_path, request.record_clips,
+                                        "pyramid level " + std::to_string(level) + " " + path};
+    result = evaluate_pyramid_level(evaluator, model, level, latent == "sample", request.failure, recording);
+  } else {
+    request.config = config_for_checkpoint(request.checkpoint, config_override);
+    result = evaluate_tracking(request);
+  }
   if (json) {
     std::printf("%s\n", tracking_json(result).c_str());
   } else {
@@ -47,7 +65,7 @@ int eval_tracking(cli::Args& args) {
 
 const cli::Registrar registrar(
     {"eval tracking",
-     "--checkpoint FILE [--config FILE] [--motions SET] [--json] [--record FILE.traj [--record-clips K]] "
+     "--checkpoint FILE [--config FILE] | --pyramid DIR [--level L (1)] [--latent mean|sample (encoder mean | posterior sample)] [--motions SET] [--json] [--record FILE.traj [--record-clips K]] "
      "[--failure phc|strict (mean body distance > 0.5 m | any body > 0.25 m)] [--min-success R] "
      "[--max-g-mpjpe MM] [--matmul run|f32|bf16 (the policy's GEMM precision; run: its config's)] "
      "[--threads T] [--gain-scale G]",

@@ -17,7 +17,8 @@
 #include "apps/training_run.hpp"
 #include "humanoid/tracking.hpp"
 #include "nn/checkpoint.hpp"
-#include "rl/ppo.hpp"
+#include "rl/gaussian_policy.hpp"
+#include "rl/ppo_config.hpp"
 
 namespace mpyr::apps {
 namespace {
@@ -51,12 +52,14 @@ int export_teacher(cli::Args& args) {
   const fs::path checkpoint_path = chosen.empty() ? run_dir / "checkpoint.ckpt" : fs::path(chosen);
   const nn::Checkpoint learner = nn::Checkpoint::load(checkpoint_path);
 
-  const engine::Model model = load_model(request.options.engine);
-  rl::Ppo ppo(humanoid::kProprioceptionSize + humanoid::kReferenceObservationSize, model.nu(), 1, config);
-  ppo.load_policy(learner);
+  // the policy alone (rl/gaussian_policy.hpp) and the iteration it was trained to
+  const rl::GaussianPolicy trained = rl::GaussianPolicy::load(learner);
+  double iteration = 0.0;
+  learner.get("ppo.iteration", {1}, std::span<double>(&iteration, 1));
   fs::create_directories(out_dir);
   nn::Checkpoint policy;
-  ppo.save_policy(policy);
+  trained.save(policy);
+  policy.put("ppo.iteration", {1}, std::span<const double>(&iteration, 1));
   policy.save(out_dir / "policy.ckpt");
   std::ofstream(out_dir / "config.txt") << rl::to_string(config);
 
@@ -75,16 +78,11 @@ int export_teacher(cli::Args& args) {
   manifest << "{\n  \"model\": \"motion-tracking teacher (PPO, rl/tracking_task.hpp)\",\n"
            << "  \"files\": {\"policy\": \"policy.ckpt\", \"config\": \"config.txt\", \"eval\": \"eval.json\"},\n"
            << "  \"source_run\": " << json_string(run) << ",\n  \"source_checkpoint\": "
-           << json_string(checkpoint_path.string()) << ",\n  \"invocations\": [";
-  const std::vector<Invocation> invocations = read_invocations(run);
-  for (size_t i = 0; i < invocations.size(); ++i) {
-    manifest << (i ? ",\n    " : "\n    ") << "{\"time\": " << json_string(invocations[i].time)
-             << ", \"commit\": " << json_string(invocations[i].commit)
-             << ", \"command\": " << json_string(invocations[i].command) << "}";
-  }
-  manifest << "\n  ],\n  \"exported_by\": {\"commit\": " << json_string(exporting_commit)
+           << json_string(checkpoint_path.string()) << ",\n  \"invocations\": ";
+  manifest << invocations_json(run);
+  manifest << ",\n  \"exported_by\": {\"commit\": " << json_string(exporting_commit)
            << ", \"command\": " << json_string(args.command_line()) << "},\n"
-           << "  \"seed\": " << config.seed << ",\n  \"iterations\": " << ppo.iterations() << ",\n"
+           << "  \"seed\": " << config.seed << ",\n  \"iterations\": " << static_cast<long long>(iteration) << ",\n"
            << "  \"env_steps\": " << static_cast<long long>(totals.env_steps) << ",\n  \"wall_s\": " << totals.wall_s << ",\n"
            << "  \"gain_scale\": " << request.options.engine.config.gain_scale << ",\n"
            << "  \"config\": " << json_string(rl::to_string(config)) << ",\n"
@@ -96,7 +94,7 @@ int export_teacher(cli::Args& args) {
   print_tracking_table(stdout, evaluation);
   print_tracking_table(stdout, strict);
   std::printf("exported %s (iteration %lld, %.0f env-steps, %.0f s of training) to %s\n", run.c_str(),
-              static_cast<long long>(ppo.iterations()), totals.env_steps, totals.wall_s, out.c_str());
+              static_cast<long long>(iteration), totals.env_steps, totals.wall_s, out.c_str());
   return 0;
 }
 

@@ -4,7 +4,7 @@
 
 #include "apps/cli.hpp"
 #include "apps/engine_setup.hpp"
-#include "apps/progress.hpp"
+#include "rl/progress_bar.hpp"
 #include "engine/mjcf_loader.hpp"
 #include "humanoid/motion_import.hpp"
 #include "humanoid/motion_set_file.hpp"
@@ -28,7 +28,7 @@ int motion_import_main(cli::Args& args) {
   options.pin_feet = !no_pin;
   if (config_path) options.config = humanoid::load_retarget_config(*config_path);
   humanoid::MotionSet set;
-  ProgressBar progress("import", static_cast<long>(args.positional().size()));
+  rl::ProgressBar progress("import", static_cast<long>(args.positional().size()));
   for (const std::string& path : args.positional()) {
     set.clips.push_back(humanoid::import_motion_file(path, smpl, options));
     progress.update(static_cast<long>(set.clips.size()));

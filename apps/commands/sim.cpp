@@ -6,7 +6,7 @@
 
 #include "apps/cli.hpp"
 #include "apps/engine_setup.hpp"
-#include "apps/progress.hpp"
+#include "rl/progress_bar.hpp"
 #include "engine/pd_scenario.hpp"
 #include "engine/trajectory.hpp"
 
@@ -31,7 +31,7 @@ int run_sim(cli::Args& args, const EngineOptions& options) {
 
   std::fprintf(stderr, "sim: %d envs x %ld steps (%.1f s simulated, dt %.6f s, %s, %d threads)\n", envs, steps,
                seconds, options.config.timestep, options.precision.c_str(), options.threads);
-  ProgressBar progress("sim", steps);
+  rl::ProgressBar progress("sim", steps);
   const auto start = std::chrono::steady_clock::now();
   for (long s = 0; s < steps; ++s) {
     engine::update_pd_targets(sim.model(), scenario, state);

@@ -12,16 +12,7 @@ namespace mpyr::apps {
 namespace {
 
 int train_stand(cli::Args& args) {
-  TrainingRunOptions run;
-  run.directory = args.get_string("out", "");
-  const auto resume_dir = args.get_optional("resume");
-  if (resume_dir) {
-    run.directory = *resume_dir;
-    run.resume = true;
-  }
-  run.iterations = args.get_int("iterations", 50, 1, 100000000);
-  run.checkpoint_every = args.get_int("checkpoint-every", 10, 1, 100000000);
-  run.label = "train stand";
+  TrainingRunOptions run = parse_run_options(args, "train stand", 50);
   const int envs = static_cast<int>(args.get_int("envs", 256, 1, 1 << 20));
   const auto config_file = args.get_optional("config");
   run.record_path = args.get_string("record", "");

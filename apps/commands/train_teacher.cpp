@@ -25,18 +25,12 @@ constexpr double kTrackedClipWeight = 0.25, kFailedClipWeight = 1.25;
 // error) and, when focusing on failures, the clip weights of the next episode starts. A run that
 // focused once keeps focusing when resumed: its checkpoint holds the weights.
 TrainingRunOptions::Evaluation evaluate_and_focus(const nn::Checkpoint& policy, const rl::PpoConfig& config,
-                                                  const TeacherOptions& options, const std::string& run_directory,
-                                                  rl::TrackingTask& task, bool focus_failures) {
-  TrackingEvalRequest request;
-  request.checkpoint = run_directory + " (training)";
-  request.policy = &policy;
-  request.config = config;
-  request.options = options;
+                                                  const rl::TrackingEvaluator& evaluator, rl::TrackingTask& task,
+                                                  bool focus_failures) {
   TrainingRunOptions::Evaluation result;
   std::vector<double> weights;
   for (const FailureRule rule : {FailureRule::Phc, FailureRule::Strict}) {
-    request.failure = rule;
-    const TrackingEvaluation evaluation = evaluate_tracking(request);
+    const TrackingEvaluation evaluation = evaluate_policy(evaluator, policy, config.matmul_precision, rule);
     result.json_members += std::string(rule == FailureRule::Phc ? "\"phc\": " : ", \"strict\": ") +
                            tracking_overall_json(evaluation);
     if (rule != FailureRule::Phc) continue;
@@ -58,27 +52,14 @@ TrainingRunOptions::Evaluation evaluate_and_focus(const nn::Checkpoint& policy, 
 }
 
 int train_teacher(cli::Args& args) {
-  TrainingRunOptions run;
-  run.directory = args.get_string("out", "");
-  if (const auto resume_dir = args.get_optional("resume")) {
-    run.directory = *resume_dir;
-    run.resume = true;
-  }
-  run.iterations = args.get_int("iterations", 1000, 1, 100000000);
-  run.checkpoint_every = args.get_int("checkpoint-every", 10, 1, 100000000);
-  run.label = "train teacher";
+  TrainingRunOptions run = parse_run_options(args, "train teacher", 1000);
   const auto config_file = args.get_optional("config");
   run.record_path = args.get_string("record", "");
   run.record_envs = static_cast<int>(args.get_int("record-envs", 4, 1, 64));
   run.evaluate_every = args.get_int("eval-every", 50, 0, 100000000);
   const bool focus_failures = args.flag("focus-failures");
-  // a resumed run keeps its env count unless --envs says otherwise (which its checkpoint refuses)
-  const int run_envs = run.resume ? run_env_count(run.directory) : 0;
-  const bool envs_given = args.get_optional("envs").has_value();
-  const TeacherOptions options = parse_teacher_options(args, run_envs > 0 ? run_envs : 1024);
+  const TeacherOptions options = parse_run_env_options(args, run, 1024);
   args.finish();
-  if (envs_given && run_envs > 0 && options.envs != run_envs)
-    throw cli::UsageError("train teacher: " + run.directory + " steps " + std::to_string(run_envs) + " envs; resume it without --envs or with --envs " + std::to_string(run_envs));
   if (run.directory.empty()) throw cli::UsageError("train teacher: give --out DIR (new run) or --resume DIR");
   if (focus_failures && run.evaluate_every == 0)
     throw cli::UsageError("train teacher: --focus-failures takes its clip weights from the evaluations; give --eval-every K > 0");
@@ -96,8 +77,9 @@ int train_teacher(cli::Args& args) {
   auto task = std::make_shared<rl::TrackingTask>(model, motions, task_config);
   rl::HumanoidEnv env(model, tracking_env_config(options, options.envs), task);
   rl::Ppo ppo(env.obs_dim(), env.action_dim(), options.envs, config);
+  const rl::TrackingEvaluator evaluator = make_tracking_evaluator(options, config.seed);
   run.evaluate = [&](const nn::Checkpoint& policy) {
-    return evaluate_and_focus(policy, config, options, run.directory, *task, focus_failures);
+    return evaluate_and_focus(policy, config, evaluator, *task, focus_failures);
   };
   std::fprintf(stderr, "train teacher: %d envs, %d clips, obs %d, actions %d, gain scale %.2f, %d threads\n",
                options.envs, motions->clip_count(), env.obs_dim(), env.action_dim(), options.engine.config.gain_scale,

@@ -1,11 +1,11 @@
 // ProgressBar drawing.
-#include "apps/progress.hpp"
+#include "rl/progress_bar.hpp"
 
 #include <unistd.h>
 
 #include <cstdio>
 
-namespace mpyr::apps {
+namespace mpyr::rl {
 
 ProgressBar::ProgressBar(std::string label, long total)
     : label_(std::move(label)), total_(total), terminal_(isatty(STDERR_FILENO) != 0),
@@ -39,4 +39,4 @@ void ProgressBar::draw(bool final_line) {
   std::fflush(stderr);
 }
 
-}  // namespace mpyr::apps
+}  // namespace mpyr::rl

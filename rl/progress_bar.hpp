@@ -5,7 +5,7 @@
 #include <chrono>
 #include <string>
 
-namespace mpyr::apps {
+namespace mpyr::rl {
 
 class ProgressBar {
  public:
@@ -22,4 +22,4 @@ class ProgressBar {
   void draw(bool final_line);
 };
 
-}  // namespace mpyr::apps
+}  // namespace mpyr::rl

@@ -1,0 +1,130 @@
+// `mpyr train pyramid --level L`: closed-loop distillation of pyramid level 1 from the committed
+// tracking teacher (pyramid/level1_distillation.hpp), or of level 2 or 3 over the frozen lower
+// levels of a pyramid (pyramid/level_distillation.hpp), in a resumable run directory (the shared
+// run loop: progress, log.jsonl, checkpoints, SIGINT, bit-exact --resume); every --eval-every
+// iterations the level's tracking evaluation (encoder mean, both failure rules) goes to
+// <run>/eval.jsonl and the best to best.ckpt.
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "apps/cli.hpp"
+#include "apps/pyramid_setup.hpp"
+#include "apps/teacher_setup.hpp"
+#include "apps/tracking_eval.hpp"
+#include "apps/training_run.hpp"
+#include "pyramid/distill_config.hpp"
+#include "pyramid/level1_distillation.hpp"
+#include "pyramid/level_distillation.hpp"
+#include "rl/tracking_task.hpp"
+
+namespace mpyr::apps {
+namespace {
+
+namespace fs = std::filesystem;
+
+rl::RunLoopOptions::Evaluation evaluate_level(const nn::Checkpoint& saved,
+                                              const rl::TrackingEvaluator& evaluator, int level) {
+  pyramid::PyramidModel model = pyramid::PyramidModel::load(saved);
+  rl::RunLoopOptions::Evaluation result;
+  for (const FailureRule rule : {FailureRule::Phc, FailureRule::Strict}) {
+    const TrackingEvaluation evaluation =
+        evaluate_pyramid_level(evaluator, model, level, false, rule);
+    result.json_members += std::string(rule == FailureRule::Phc ? "\"phc\": " : ", \"strict\": ") +
+                           tracking_overall_json(evaluation);
+    if (rule == FailureRule::Phc)
+      result.score = evaluation.success_rate - 1e-6 * evaluation.g_mpjpe_mm;
+  }
+  return result;
+}
+
+int train_pyramid(cli::Args& args) {
+  TrainingRunOptions run = parse_run_options(args, "train pyramid", 1000);
+  const auto level_given = args.get_optional("level");
+  int level = static_cast<int>(args.get_int("level", 1, 1, 3));
+  const std::string teacher_path = args.get_string("teacher", default_teacher_path());
+  const std::string pyramid_path = args.get_string("pyramid", default_pyramid_path());
+  run.evaluate_every = args.get_int("eval-every", 50, 0, 100000000);
+  const auto config_file = args.get_optional("config");
+  const TeacherOptions options = parse_run_env_options(args, run, 2048);
+  args.finish();
+  if (run.directory.empty())
+    throw cli::UsageError("train pyramid: give --out DIR (new run) or --resume DIR");
+
+  pyramid::DistillConfig config = pyramid::defaults_for(level);
+  config.seed = options.engine.seed;
+  if (config_file) config = pyramid::load_distill_config(*config_file, config);
+  if (config.level != level)
+    throw cli::UsageError("train pyramid: --level " + std::to_string(level) +
+                          " but the config says level " + std::to_string(config.level));
+  // the frozen levels (levels 2, 3) are checked before a new run directory is written
+  std::optional<pyramid::PyramidModel> lower;
+  const auto load_lower = [&] {
+    lower = pyramid::PyramidModel::load(pyramid_checkpoint_path(pyramid_path));
+    if (lower->num_levels() != level - 1)
+      throw cli::UsageError("train pyramid: --level " + std::to_string(level) +
+                            " is distilled over the frozen levels 1.." + std::to_string(level - 1) +
+                            "; " + pyramid_path + " has " + std::to_string(lower->num_levels()) +
+                            " level(s)");
+  };
+  if (!run.resume && level > 1) load_lower();
+  run.command_line = args.command_line();
+  const std::string stored = prepare_run_directory(run, pyramid::to_string(config));
+  if (run.resume) {  // a run's config.txt holds every key: the level is the stored one
+    config = pyramid::parse_distill_config(stored, run.directory + "/config.txt");
+    if (level_given && config.level != level)
+      throw cli::UsageError("train pyramid: " + run.directory + " distils level " +
+                            std::to_string(config.level) + ", not --level " +
+                            std::to_string(level));
+    level = config.level;
+    if (level > 1)  // the frozen levels the run was started over, from its own checkpoint
+      lower = pyramid::PyramidModel::load(fs::path(run.directory) / "checkpoint.ckpt", level - 1);
+  }
+
+  const engine::Model model = load_model(options.engine);
+  auto motions = load_motions(options.motions, model);
+  rl::TrackingTaskConfig task_config;
+  task_config.seed = config.seed;
+  auto task = std::make_shared<rl::TrackingTask>(model, motions, task_config);
+  rl::HumanoidEnv env(model, tracking_env_config(options, options.envs), task);
+  std::unique_ptr<rl::Learner> learner;
+  std::optional<rl::GaussianPolicy> teacher;
+  if (level == 1) {
+    teacher.emplace(load_teacher(teacher_path));
+    learner = std::make_unique<pyramid::Level1Distillation>(env, *teacher, config);
+  } else {
+    if (config.action_weight > 0.0)
+      teacher.emplace(load_teacher(teacher_path));  // the action term's labels
+    learner = std::make_unique<pyramid::LevelDistillation>(env, *task, std::move(*lower), config,
+                                                           teacher ? &*teacher : nullptr);
+  }
+  const rl::TrackingEvaluator evaluator = make_tracking_evaluator(options, config.seed);
+  run.evaluate = [&](const nn::Checkpoint& saved) {
+    return evaluate_level(saved, evaluator, level);
+  };
+  std::fprintf(stderr,
+               "train pyramid: level %d (%s profile), %s %s, %d envs, %d clips, %d threads\n",
+               level, config.profile.c_str(), level == 1 ? "teacher" : "frozen levels from",
+               (level == 1 ? teacher_path : pyramid_path).c_str(), options.envs,
+               motions->clip_count(), options.engine.threads);
+  rl::run_loop(*learner, run_loop_options(run));
+  std::printf("run %s: %lld iterations; log %s/log.jsonl; checkpoint %s/checkpoint.ckpt\n",
+              run.directory.c_str(), static_cast<long long>(learner->iterations()),
+              run.directory.c_str(), run.directory.c_str());
+  return 0;
+}
+
+const cli::Registrar registrar(
+    {"train pyramid",
+     "--level 1|2|3 (--out DIR | --resume DIR) [--teacher DIR (level 1; assets/models/teacher)] "
+     "[--pyramid DIR (levels 2, 3: the frozen lower levels; assets/models/pyramid)] [--config "
+     "FILE] [--iterations N] "
+     "[--envs N (2048)] [--motions SET] [--checkpoint-every K] [--eval-every K (50; 0: off)] "
+     "[--threads T] [--seed K]",
+     "distil a pyramid level from the tracking teacher in closed loop (resumable run directory)",
+     train_pyramid});
+
+}  // namespace
+}  // namespace mpyr::apps

@@ -1,0 +1,61 @@
+// Teacher and pyramid loading, and the pyramid's tracking evaluation.
+#include "apps/pyramid_setup.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include "apps/engine_setup.hpp"
+#include "nn/gemm_bf16.hpp"
+#include "pyramid/level_controller.hpp"
+#include "rl/ppo_config.hpp"
+
+namespace mpyr::apps {
+
+namespace fs = std::filesystem;
+
+std::string default_teacher_path() {
+  return (fs::path(default_model_path()).parent_path() / "models" / "teacher").string();
+}
+
+std::string default_pyramid_path() {
+  return (fs::path(default_model_path()).parent_path() / "models" / "pyramid").string();
+}
+
+rl::GaussianPolicy load_teacher(const std::string& path) {
+  const fs::path given(path);
+  const fs::path file = fs::is_directory(given) ? given / "policy.ckpt" : given;
+  if (!fs::exists(file)) throw std::runtime_error(file.string() + ": no teacher policy there");
+  rl::GaussianPolicy teacher = rl::GaussianPolicy::load(nn::Checkpoint::load(file));
+  const fs::path config = file.parent_path() / "config.txt";
+  nn::MatmulPrecision precision = nn::MatmulPrecision::F32;
+  if (fs::exists(config)) precision = rl::load_ppo_config(config.string()).matmul_precision;
+  if (precision == nn::MatmulPrecision::BF16 && !nn::bf16_gemm_available())
+    precision = nn::MatmulPrecision::F32;
+  teacher.set_matmul_precision(precision);
+  return teacher;
+}
+
+std::string pyramid_checkpoint_path(const std::string& path) {
+  const fs::path given(path);
+  if (!fs::is_directory(given)) return path;
+  for (const char* name : {"pyramid.ckpt", "checkpoint.ckpt"})
+    if (fs::exists(given / name)) return (given / name).string();
+  throw std::runtime_error(
+      path + ": holds neither pyramid.ckpt (an exported pyramid) nor checkpoint.ckpt (a run)");
+}
+
+TrackingEvaluation evaluate_pyramid_level(const rl::TrackingEvaluator& evaluator,
+                                          pyramid::PyramidModel& model, int level,
+                                          bool sample_posterior, FailureRule failure,
+                                          const std::optional<rl::TrackingRecording>& recording) {
+  if (level < 1 || level > model.num_levels())
+    throw std::runtime_error("the pyramid has " + std::to_string(model.num_levels()) +
+                             " level(s); level " + std::to_string(level) + " asked for");
+  pyramid::LevelController controller(model, level,
+                                      sample_posterior ? pyramid::LatentChoice::PosteriorSample
+                                                       : pyramid::LatentChoice::EncoderMean);
+  return evaluator.evaluate(controller, failure, recording);
+}
+
+}  // namespace mpyr::apps

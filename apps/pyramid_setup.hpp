@@ -1,0 +1,29 @@
+// What the pyramid commands share: the teacher they distil from, where a pyramid is found (an
+// exported model directory, a run directory or a checkpoint file) and the level's evaluation.
+#pragma once
+
+#include <string>
+
+#include "apps/tracking_eval.hpp"
+#include "pyramid/pyramid_model.hpp"
+#include "rl/gaussian_policy.hpp"
+
+namespace mpyr::apps {
+
+// The committed teacher (assets/models/teacher), found like the bundled humanoid.
+std::string default_teacher_path();
+// The committed pyramid (assets/models/pyramid).
+std::string default_pyramid_path();
+// The teacher's policy from an exported model directory (policy.ckpt, config.txt for its GEMM
+// precision) or a policy file, at its training precision where this CPU has it, else f32.
+rl::GaussianPolicy load_teacher(const std::string& path);
+// DIR/pyramid.ckpt (an export), DIR/checkpoint.ckpt (a run), or the file itself.
+std::string pyramid_checkpoint_path(const std::string& path);
+
+// Level `level` of a pyramid as the tracking controller (encoder mean, or a posterior sample).
+TrackingEvaluation evaluate_pyramid_level(
+    const rl::TrackingEvaluator& evaluator, pyramid::PyramidModel& model, int level,
+    bool sample_posterior, FailureRule failure,
+    const std::optional<rl::TrackingRecording>& recording = std::nullopt);
+
+}  // namespace mpyr::apps

@@ -1,0 +1,152 @@
+// VaeTrainer: forward, the three loss terms, backward, clipping and Adam for one minibatch.
+#include "pyramid/vae_trainer.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+
+#include "nn/gaussian.hpp"
+#include "nn/grad_clip.hpp"
+#include "nn/state_io.hpp"
+#include "pyramid/distill_losses.hpp"
+
+namespace mpyr::pyramid {
+namespace {
+
+nn::Adam<float> adam_for(const nn::Mlp<float>& network) {
+  return nn::Adam<float>(static_cast<int64_t>(network.parameters().size()));
+}
+
+}  // namespace
+
+VaeTrainer::VaeTrainer(LatentLevel& level, LatentLevel* below)
+    : level_(level),
+      below_(below),
+      encoder_adam_(adam_for(level.encoder())),
+      prior_adam_(adam_for(level.prior())),
+      decoder_adam_(adam_for(level.decoder())) {}
+
+VaeStepTerms VaeTrainer::step(const VaeMinibatch& batch, const VaeWeights& weights) {
+  const LevelSpec& spec = level_.spec();
+  nn::Mlp<float>& encoder = level_.encoder();
+  nn::Mlp<float>& prior = level_.prior();
+  nn::Mlp<float>& decoder = level_.decoder();
+  const int rows = batch.blocks, children = batch.children, d = spec.latent_dim;
+  const int p = spec.proprio_dim, in_width = spec.encoder_input(), dec_width = spec.decoder_input();
+  const int out = spec.output_dim;
+  VaeStepTerms terms;
+  if (rows == 0 || children == 0) return terms;
+  for (nn::Tensor<float>* t : {&mean_q_, &log_std_q_, &mean_p_, &log_std_p_, &z_, &d_z_, &d_mean_q_,
+                               &d_log_std_q_, &d_mean_p_, &d_log_std_p_})
+    t->resize(rows, d);
+  prior_in_.resize(rows, p);
+  d_heads_q_.resize(rows, 2 * d);
+  d_heads_p_.resize(rows, 2 * d);
+  decoder_in_.resize(children, dec_width);
+  d_decoder_in_.resize(children, dec_width);
+  d_out_.resize(children, out);
+  kl_.assign(static_cast<size_t>(rows), 0.0f);
+  d_kl_.assign(static_cast<size_t>(rows), static_cast<float>(weights.kl / rows));
+
+  // forward: posterior, prior (on the block's s^p), reparameterised latent, decoded children
+  for (int r = 0; r < rows; ++r)
+    std::memcpy(prior_in_.row(r), batch.encoder_inputs + static_cast<size_t>(r) * in_width,
+                sizeof(float) * p);
+  const float* heads_q = encoder.forward(batch.encoder_inputs, rows);
+  const float* heads_p = prior.forward(prior_in_.data(), rows);
+  split_gaussian_head(spec, heads_q, rows, mean_q_.data(), log_std_q_.data());
+  split_gaussian_head(spec, heads_p, rows, mean_p_.data(), log_std_p_.data());
+  const nn::DiagGaussian<float> q{mean_q_.data(), log_std_q_.data(), false, rows, d};
+  const nn::DiagGaussian<float> pr{mean_p_.data(), log_std_p_.data(), false, rows, d};
+  nn::gaussian_sample(q, batch.noise, z_.data());
+  for (int c = 0; c < children; ++c) {
+    const int b = batch.child_block ? batch.child_block[c] : c;
+    float* row = decoder_in_.row(c);
+    std::memcpy(row, z_.row(b), sizeof(float) * d);
+    const float* proprio = batch.child_proprio
+                               ? batch.child_proprio + static_cast<size_t>(c) * p
+                               : batch.encoder_inputs + static_cast<size_t>(b) * in_width;
+    std::memcpy(row + d, proprio, sizeof(float) * p);
+    if (spec.phases > 0) {
+      std::fill(row + d + p, row + dec_width, 0.0f);
+      row[d + p + batch.child_phase[c]] = 1.0f;
+    }
+  }
+  const float* decoded = decoder.forward(decoder_in_.data(), children);
+
+  // losses and their gradients
+  std::fill(d_out_.data(), d_out_.data() + static_cast<size_t>(children) * out, 0.0f);
+  terms.reconstruction =
+      reconstruction_l2<float>(decoded, batch.targets, children, out, d_out_.data());
+  if (batch.action_proprio != nullptr && weights.action > 0.0) {
+    if (below_ == nullptr)
+      throw std::logic_error("VaeTrainer: an action term without the level below");
+    nn::Mlp<float>& d1 = below_->decoder();  // frozen: its own gradients are computed and unused
+    const int in1 = d1.input_size(), actions = d1.output_size();
+    below_in_.resize(children, in1);
+    d_below_out_.resize(children, actions);
+    d_below_in_.resize(children, in1);
+    for (int c = 0; c < children; ++c) {
+      float* row = below_in_.row(c);
+      std::memcpy(row, decoded + static_cast<size_t>(c) * out, sizeof(float) * out);
+      std::memcpy(row + out, batch.action_proprio + static_cast<size_t>(c) * p, sizeof(float) * p);
+    }
+    const float* action = d1.forward(below_in_.data(), children);
+    std::fill(d_below_out_.data(), d_below_out_.data() + static_cast<size_t>(children) * actions,
+              0.0f);
+    terms.action =
+        reconstruction_l2<float>(action, batch.action_targets, children, actions,
+                                 d_below_out_.data(), static_cast<float>(weights.action));
+    d1.backward(d_below_out_.data(), d_below_in_.data(), false);
+    for (int c = 0; c < children; ++c) {
+      float* d = d_out_.row(c);
+      const float* g = d_below_in_.row(c);
+      for (int j = 0; j < out; ++j) d[j] += g[j];
+    }
+  }
+  decoder.backward(d_out_.data(), d_decoder_in_.data(), false);
+  std::fill(d_z_.data(), d_z_.data() + static_cast<size_t>(rows) * d, 0.0f);
+  for (int c = 0; c < children; ++c) {  // a block's latent feeds every one of its children
+    float* dz = d_z_.row(batch.child_block ? batch.child_block[c] : c);
+    const float* g = d_decoder_in_.row(c);
+    for (int j = 0; j < d; ++j) dz[j] += g[j];
+  }
+  for (nn::Tensor<float>* t : {&d_mean_q_, &d_log_std_q_, &d_mean_p_, &d_log_std_p_})
+    std::fill(t->data(), t->data() + static_cast<size_t>(rows) * d, 0.0f);
+  nn::gaussian_sample_backward(q, batch.noise, d_z_.data(),
+                               {d_mean_q_.data(), d_log_std_q_.data()});
+  nn::gaussian_kl(q, pr, kl_.data());
+  for (int r = 0; r < rows; ++r) terms.kl += kl_[static_cast<size_t>(r)];
+  terms.kl /= rows;
+  nn::gaussian_kl_backward(q, pr, d_kl_.data(), {d_mean_q_.data(), d_log_std_q_.data()},
+                           {d_mean_p_.data(), d_log_std_p_.data()});
+  terms.ar1 = ar1_masked_l2<float>(mean_q_.data(), batch.continues, rows, d,
+                                   static_cast<float>(weights.ar1_phi), d_mean_q_.data(),
+                                   static_cast<float>(weights.ar1));
+  split_gaussian_head_backward(spec, heads_q, rows, d_mean_q_.data(), d_log_std_q_.data(),
+                               d_heads_q_.data());
+  split_gaussian_head_backward(spec, heads_p, rows, d_mean_p_.data(), d_log_std_p_.data(),
+                               d_heads_p_.data());
+  encoder.backward(d_heads_q_.data(), nullptr, false);
+  prior.backward(d_heads_p_.data(), nullptr, false);
+  terms.grad_norm = nn::clip_grad_norm<float>(
+      {encoder.gradients(), prior.gradients(), decoder.gradients()}, weights.max_grad_norm);
+  encoder_adam_.step(encoder.parameters(), encoder.gradients(), weights.lr);
+  prior_adam_.step(prior.parameters(), prior.gradients(), weights.lr);
+  decoder_adam_.step(decoder.parameters(), decoder.gradients(), weights.lr);
+  return terms;
+}
+
+void VaeTrainer::save(nn::Checkpoint& checkpoint, const std::string& prefix) const {
+  nn::save_adam(checkpoint, prefix + ".encoder_adam", encoder_adam_);
+  nn::save_adam(checkpoint, prefix + ".prior_adam", prior_adam_);
+  nn::save_adam(checkpoint, prefix + ".decoder_adam", decoder_adam_);
+}
+
+void VaeTrainer::load(const nn::Checkpoint& checkpoint, const std::string& prefix) {
+  nn::load_adam(checkpoint, prefix + ".encoder_adam", encoder_adam_);
+  nn::load_adam(checkpoint, prefix + ".prior_adam", prior_adam_);
+  nn::load_adam(checkpoint, prefix + ".decoder_adam", decoder_adam_);
+}
+
+}  // namespace mpyr::pyramid

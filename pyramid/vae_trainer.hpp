@@ -1,0 +1,74 @@
+// The optimisation step every level's distillation shares: one minibatch of the level's VAE
+// objective (pyramid/distill_losses.hpp) with its gradients, global grad-norm clipping over
+// encoder, prior and decoder, and Adam on each. A minibatch is blocks (one encoder and prior row
+// each: a decision of the level) and their children (one decoder row each: a child decision or,
+// at level 1, the step itself):
+//   L = (1/C) sum_c ||D(z_block(c), s^p_c[, phase_c]) - target_c||_2 + beta (1/B) sum_b KL(q_b ||
+//   p_b)
+//       + w_ar (1/P) sum_(b continues b-1) ||mu_b - phi mu_(b-1)||_2,   z_b = mu_b + sigma_b eps_b
+// and, optionally, lambda_a (1/C) sum_c ||D1(z-hat_c, s^p_c) - a^T_c||_2 through the frozen D1 (the
+// appendix's generic loss scores decoded actions against the teacher).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "nn/adam.hpp"
+#include "nn/checkpoint.hpp"
+#include "nn/tensor.hpp"
+#include "pyramid/latent_level.hpp"
+
+namespace mpyr::pyramid {
+
+// Rows of one minibatch, every pointer row-major and contiguous. Blocks are env-major in time
+// order, so that continues[b] != 0 says block b - 1 is the previous decision of b's episode.
+struct VaeMinibatch {
+  int blocks = 0;
+  int children = 0;
+  const float* encoder_inputs = nullptr;  // [blocks, encoder_input], normalised; s^p first
+  const float* noise = nullptr;           // [blocks, latent]: eps of the rollout's sample
+  const uint8_t* continues = nullptr;     // [blocks]
+  const int* child_block = nullptr;  // [children]: block of each child; null: child i of block i
+  // [children, proprio_dim] normalised s^p at each child; null: the block's (its encoder input)
+  const float* child_proprio = nullptr;
+  const int* child_phase = nullptr;  // [children], for levels with phases
+  const float* targets = nullptr;    // [children, output_dim]
+  // The appendix's action term (level 2 only): each child's decoded z1 through the frozen D1 on
+  // its s^p (normalised by level 1's statistics) against the teacher's action there.
+  const float* action_proprio = nullptr;  // [children, proprio_dim], or null: no action term
+  const float* action_targets = nullptr;  // [children, action_dim]
+};
+
+struct VaeWeights {
+  double lr = 0.0, kl = 0.0, ar1 = 0.0, ar1_phi = 0.99, max_grad_norm = 50.0;
+  double action = 0.0;  // lambda_a of the action term
+};
+
+struct VaeStepTerms {
+  double reconstruction = 0.0, kl = 0.0, ar1 = 0.0, grad_norm = 0.0;
+  double action = 0.0;  // mean ||D1(z-hat, s^p) - a^T||_2 (0 without the term)
+};
+
+class VaeTrainer {
+ public:
+  // below: the frozen level whose decoder maps the trained level's output to actions, for the
+  // action term (level 1 under a trained level 2); null without it.
+  explicit VaeTrainer(LatentLevel& level, LatentLevel* below = nullptr);
+  VaeStepTerms step(const VaeMinibatch& batch, const VaeWeights& weights);
+
+  // Adam moments as <prefix>.encoder_adam, .prior_adam, .decoder_adam.
+  void save(nn::Checkpoint& checkpoint, const std::string& prefix) const;
+  void load(const nn::Checkpoint& checkpoint, const std::string& prefix);
+
+ private:
+  LatentLevel& level_;
+  LatentLevel* below_;
+  nn::Adam<float> encoder_adam_, prior_adam_, decoder_adam_;
+  nn::Tensor<float> prior_in_, mean_q_, log_std_q_, mean_p_, log_std_p_, z_, decoder_in_, d_out_,
+      d_decoder_in_, below_in_, d_below_out_, d_below_in_, d_z_, d_mean_q_, d_log_std_q_, d_mean_p_,
+      d_log_std_p_, d_heads_q_, d_heads_p_;
+  std::vector<float> kl_, d_kl_;
+};
+
+}  // namespace mpyr::pyramid

@@ -1,0 +1,102 @@
+#!/usr/bin/python3
+"""Plots pyramid distillation runs (mpyr train pyramid): the action (or child-latent)
+reconstruction error, KL and AR(1) terms, the tracking reward and episode length of the student's
+own rollouts over environment steps, and the periodic tracking evaluation (success under both
+failure rules, E_g-mpjpe) with the teacher's figures as reference lines when given.
+
+usage: scripts/plot_distillation.py RUN_DIR[=LABEL] ... [--out FILE.png] [--teacher MANIFEST.json]
+       [--early FRACTION (also plot the first FRACTION of the steps in a second figure)]
+Needs Debian's python3-matplotlib (installed by scripts/setup.sh).
+"""
+import argparse
+import json
+import pathlib
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def read_jsonl(path, required=True):
+    rows = []
+    if not path.exists():
+        if required:
+            sys.exit(f"{path}: missing")
+        return rows
+    for number, line in enumerate(path.read_text().splitlines(), 1):
+        if line.strip():
+            try:
+                rows.append(json.loads(line))
+            except json.JSONDecodeError as error:
+                sys.exit(f"{path}:{number}: not a JSON object ({error.msg})")
+    if required and not rows:
+        sys.exit(f"{path}: no iterations logged yet")
+    return rows
+
+
+def plot(runs, teacher, out, max_steps=None, title=None):
+    panels = [
+        ("reconstruction error (L2 norm)", lambda r: r["reconstruction"], "log"),
+        ("KL(q || p) per row", lambda r: r["kl"], "log"),
+        ("student rollouts: mean tracking reward", lambda r: r["mean_reward"], None),
+        ("student rollouts: mean episode length", lambda r: r["mean_episode_length"], None),
+        ("evaluation: clips tracked (PHC rule)", None, None),
+        ("evaluation: E_g-mpjpe (mm)", None, None),
+    ]
+    figure, axes = plt.subplots(len(panels), 1, figsize=(7, 2.1 * len(panels)), sharex=True)
+    for label, rows, evals in runs:
+        steps = [r["total_env_steps"] / 1e6 for r in rows]
+        keep = [i for i, s in enumerate(steps) if max_steps is None or s <= max_steps]
+        for axis, (name, value, scale) in zip(axes[:4], panels[:4]):
+            axis.plot([steps[i] for i in keep], [value(rows[i]) for i in keep], linewidth=0.9, label=label)
+            if scale:
+                axis.set_yscale(scale)
+        ev = [e for e in evals if max_steps is None or e["total_env_steps"] / 1e6 <= max_steps]
+        es = [e["total_env_steps"] / 1e6 for e in ev]
+        axes[4].plot(es, [e["phc"]["success_rate"] for e in ev], marker=".", markersize=3, linewidth=0.8,
+                     label=f"{label} (PHC rule)")
+        axes[4].plot(es, [e["strict"]["success_rate"] for e in ev], marker=".", markersize=3, linewidth=0.8,
+                     linestyle="--", label=f"{label} (strict 0.25 m)")
+        axes[5].plot(es, [e["phc"]["g_mpjpe_mm"] for e in ev], marker=".", markersize=3, linewidth=0.8, label=label)
+    if teacher:
+        overall = teacher["eval"]["overall"]
+        axes[4].axhline(overall["success_rate"], color="gray", linewidth=0.8, linestyle=":", label="teacher")
+        axes[5].axhline(overall["g_mpjpe_mm"], color="gray", linewidth=0.8, linestyle=":", label="teacher")
+    axes[4].set_ylim(-0.02, 1.02)
+    for axis, (name, _, _) in zip(axes, panels):
+        axis.set_ylabel(name, fontsize=7)
+        axis.grid(alpha=0.3)
+        axis.legend(fontsize=6, loc="best")
+    axes[-1].set_xlabel("environment steps (millions)")
+    axes[0].set_title(title or "pyramid distillation", fontsize=10)
+    figure.tight_layout()
+    figure.savefig(out, dpi=110)
+    print(out)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("runs", nargs="+")
+    parser.add_argument("--out", type=pathlib.Path, default=pathlib.Path("distillation.png"))
+    parser.add_argument("--teacher", type=pathlib.Path)
+    parser.add_argument("--early", type=float, default=None)
+    parser.add_argument("--title", default=None)
+    args = parser.parse_args()
+    runs = []
+    for spec in args.runs:
+        directory, _, label = spec.partition("=")
+        path = pathlib.Path(directory)
+        runs.append((label or path.name, read_jsonl(path / "log.jsonl"), read_jsonl(path / "eval.jsonl", False)))
+    teacher = json.loads(args.teacher.read_text()) if args.teacher else None
+    plot(runs, teacher, args.out, title=args.title)
+    if args.early:
+        last = min(r[1][-1]["total_env_steps"] for r in runs) / 1e6
+        early = args.out.with_name(args.out.stem + "_early" + args.out.suffix)
+        plot(runs, teacher, early, max_steps=args.early * last,
+             title=(args.title or "pyramid distillation") + f" (first {args.early:.0%} of the steps)")
+
+
+if __name__ == "__main__":
+    main()
