@@ -126,9 +126,6 @@ void insert_candidate(ContactSet<L>& set, const ContactCandidate<L>& candidate, 
   set.overflow += select(active && full, one, zero);
 }
 
-// Candidate ids: pair index * kCandidatesPerPair + the candidate's index within the pair.
-constexpr int kCandidatesPerPair = 8;
-
 template <class L>
 void insert(ContactSet<L>& set, const CollisionPair& pair, int pair_index, int candidate, const Model& model,
             const ContactCandidate<L>& c) {

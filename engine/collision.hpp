@@ -25,6 +25,10 @@ struct CollisionPair {
   double reach;        // bounding radius sum + margin (m); infinite for planes
 };
 
+// Candidate ids (ContactSlot::id, BatchState::contact_id): pair index * kCandidatesPerPair + the
+// candidate's index within the pair.
+constexpr int kCandidatesPerPair = 8;
+
 struct CollisionPlan {
   std::vector<CollisionPair> pairs;
   std::vector<double> geom_bounding_radius;

@@ -4,7 +4,9 @@ reconstruction error, KL and AR(1) terms, the tracking reward and episode length
 own rollouts over environment steps, and the periodic tracking evaluation (success under both
 failure rules, E_g-mpjpe) with the teacher's figures as reference lines when given.
 
-usage: scripts/plot_distillation.py RUN_DIR[=LABEL] ... [--out FILE.png] [--teacher MANIFEST.json]
+usage: scripts/plot_distillation.py RUN[=LABEL] ... [--out FILE.png] [--teacher MANIFEST.json]
+RUN is a run directory (its log.jsonl and eval.jsonl) or an exported level's log
+(assets/models/pyramid/level2.log.jsonl, with level2.evals.jsonl beside it).
        [--early FRACTION (also plot the first FRACTION of the steps in a second figure)]
 Needs Debian's python3-matplotlib (installed by scripts/setup.sh).
 """
@@ -88,7 +90,12 @@ def main():
     for spec in args.runs:
         directory, _, label = spec.partition("=")
         path = pathlib.Path(directory)
-        runs.append((label or path.name, read_jsonl(path / "log.jsonl"), read_jsonl(path / "eval.jsonl", False)))
+        if path.name.endswith(".log.jsonl"):
+            name = path.name[: -len(".log.jsonl")]
+            log, evals = path, path.with_name(name + ".evals.jsonl")
+        else:
+            name, log, evals = path.name, path / "log.jsonl", path / "eval.jsonl"
+        runs.append((label or name, read_jsonl(log), read_jsonl(evals, False)))
     teacher = json.loads(args.teacher.read_text()) if args.teacher else None
     plot(runs, teacher, args.out, title=args.title)
     if args.early:

@@ -2,13 +2,18 @@
 // (assets/models/pyramid/): pyramid.ckpt (every level so far, networks and normalisers only),
 // level<L>.config.txt, level<L>.eval.json (the tracking table, PHC's rule, the encoder mean) and
 // level<L>.manifest.json (run commands and commits, seed, iterations, env-steps, wall time, both
-// failure rules, the posterior-sample evaluation, the teacher's table beside it, and the regression
-// thresholds of the CI check).
+// failure rules, the posterior-sample evaluation, the teacher's table beside it, the regression
+// thresholds of the CI check and, above level 1, the orderings against the level below), and the
+// run's logs as level<L>.log.jsonl and level<L>.evals.jsonl so the curves can be plotted from the
+// commit.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "apps/cli.hpp"
 #include "apps/json_text.hpp"
@@ -22,6 +27,45 @@ namespace mpyr::apps {
 namespace {
 
 namespace fs = std::filesystem;
+
+// Differences smaller than this fraction of the level below's figure are ties, not orderings.
+constexpr double kTieFraction = 0.02;
+
+// +1 when `upper` is above `lower` by more than the tie margin, -1 below, 0 a tie.
+int ordering(double upper, double lower) {
+  const double margin = kTieFraction * std::max(std::abs(lower), 1e-9);
+  return upper > lower + margin ? 1 : upper < lower - margin ? -1 : 0;
+}
+
+// The paper's table orderings of level L against level L-1, as the CI check reads them
+// (tests/apps/pyramid_orderings_check.cmake): each metric's sign, 0 where they tie.
+std::string orderings_json(int level, const TrackingEvaluation& upper,
+                           const TrackingEvaluation& lower) {
+  std::ostringstream out;
+  out << "{\"versus_level\": " << level - 1 << ", \"tie_fraction\": " << kTieFraction
+      << ", \"g_mpjpe_mm\": " << ordering(upper.g_mpjpe_mm, lower.g_mpjpe_mm)
+      << ", \"g_rot_deg\": " << ordering(upper.g_rot_deg, lower.g_rot_deg)
+      << ", \"l_rot_deg\": " << ordering(upper.l_rot_deg, lower.l_rot_deg)
+      << ", \"j_norm\": " << ordering(upper.j_norm, lower.j_norm) << "}";
+  return out.str();
+}
+
+// The run's log files beside the exported level (absent ones are skipped with a note).
+std::vector<std::string> copy_logs(const fs::path& run_dir, const fs::path& out_dir,
+                                   const std::string& prefix) {
+  std::vector<std::string> copied;
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"log.jsonl", ".log.jsonl"},
+                                 {"eval.jsonl", ".evals.jsonl"}}) {
+    if (!fs::exists(run_dir / from)) {
+      std::fprintf(stderr, "export pyramid: %s has no %s; not copied\n",
+                   run_dir.string().c_str(), from.c_str());
+      continue;
+    }
+    fs::copy_file(run_dir / from, out_dir / (prefix + to), fs::copy_options::overwrite_existing);
+    copied.push_back(prefix + to);
+  }
+  return copied;
+}
 
 int export_pyramid(cli::Args& args) {
   const std::string run = args.get_string("run", "");
@@ -59,6 +103,11 @@ int export_pyramid(cli::Args& args) {
   teacher.reserve(evaluator.clip_count());
   rl::PolicyTrackingController teacher_controller(teacher);
   const TrackingEvaluation teacher_eval = evaluator.evaluate(teacher_controller, FailureRule::Phc);
+  std::string orderings = "null";
+  if (level > 1)
+    orderings = orderings_json(
+        level, phc, evaluate_pyramid_level(evaluator, model, level - 1, false, FailureRule::Phc));
+  const std::vector<std::string> logs = copy_logs(run_dir, out_dir, prefix);
   const std::string eval_json = tracking_json(phc);
   std::ofstream(out_dir / (prefix + ".eval.json")) << eval_json << "\n";
 
@@ -70,10 +119,13 @@ int export_pyramid(cli::Args& args) {
   const RunTotals totals = load_run_totals(learner);
   std::ostringstream manifest;
   manifest.precision(10);
-  manifest << "{\n  \"model\": \"pyramid level " << level
-           << " (pyramid/level1_distillation.hpp)\",\n"
+  manifest << "{\n  \"model\": \"pyramid level " << level << " ("
+           << (level == 1 ? "pyramid/level1_distillation.hpp" : "pyramid/level_distillation.hpp")
+           << ")\",\n"
            << "  \"files\": {\"pyramid\": \"pyramid.ckpt\", \"config\": \"" << prefix
-           << ".config.txt\", \"eval\": \"" << prefix << ".eval.json\"},\n"
+           << ".config.txt\", \"eval\": \"" << prefix << ".eval.json\", \"logs\": [";
+  for (size_t i = 0; i < logs.size(); ++i) manifest << (i ? ", " : "") << json_string(logs[i]);
+  manifest << "]},\n"
            << "  \"teacher\": " << json_string(teacher_path) << ",\n"
            << "  \"source_run\": " << json_string(run)
            << ",\n  \"source_checkpoint\": " << json_string(checkpoint_path.string())
@@ -91,6 +143,7 @@ int export_pyramid(cli::Args& args) {
            << "  \"eval_strict\": " << tracking_json(strict) << ",\n"
            << "  \"eval_posterior_sample\": " << tracking_json(sampled) << ",\n"
            << "  \"teacher_eval\": " << tracking_json(teacher_eval) << ",\n"
+           << "  \"orderings\": " << orderings << ",\n"
            << "  \"regression\": {\"min_success_rate\": " << min_success
            << ", \"max_g_mpjpe_mm\": " << max_g_mpjpe << "}\n}\n";
   std::ofstream(out_dir / (prefix + ".manifest.json")) << manifest.str();

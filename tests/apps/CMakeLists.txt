@@ -49,29 +49,50 @@ add_test(NAME train_pyramid_resume_and_export
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/pyramid_resume_check.cmake)
 set_tests_properties(train_pyramid_resume_and_export PROPERTIES LABELS unit TIMEOUT 600)
 
-# The committed pyramid (assets/models/pyramid/) must still track at level 1: the tracking
-# evaluation of every bundled clip with the level-1 encoder mean, against the thresholds its
-# manifest derives from the evaluation at export time; and the bar is enforced (a bar no level can
-# pass fails). The level is f32, so CPUs without a native bf16 matmul run it as exported.
+# The committed pyramid (assets/models/pyramid/) must still track at each level it holds: the
+# tracking evaluation of every bundled clip with the level's encoder mean, against the thresholds
+# its manifest derives from the evaluation at export time; the bar is enforced (a bar no level can
+# pass fails); above level 1 the table's orderings against the level below found at export still
+# hold (and the inverted orderings fail). The levels are f32, so CPUs without a native bf16 matmul
+# run them as exported.
 set(PYRAMID_DIR ${PROJECT_SOURCE_DIR}/assets/models/pyramid)
-if(EXISTS ${PYRAMID_DIR}/level1.manifest.json)
-  file(READ ${PYRAMID_DIR}/level1.manifest.json PYRAMID1_MANIFEST)
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PYRAMID_DIR}/level1.manifest.json)
-  string(JSON PYRAMID1_MIN_SUCCESS GET "${PYRAMID1_MANIFEST}" regression min_success_rate)
-  string(JSON PYRAMID1_MAX_G_MPJPE GET "${PYRAMID1_MANIFEST}" regression max_g_mpjpe_mm)
-  add_test(NAME pyramid_level1_still_tracks
-           COMMAND $<TARGET_FILE:mpyr> eval tracking --pyramid ${PYRAMID_DIR} --level 1 --threads 1
-                   --min-success ${PYRAMID1_MIN_SUCCESS} --max-g-mpjpe ${PYRAMID1_MAX_G_MPJPE})
-  set_tests_properties(pyramid_level1_still_tracks PROPERTIES LABELS unit TIMEOUT 300)
-  add_test(NAME pyramid_level1_check_can_fail
-           COMMAND $<TARGET_FILE:mpyr> eval tracking --pyramid ${PYRAMID_DIR} --level 1 --threads 1 --max-g-mpjpe 0.001)
-  set_tests_properties(pyramid_level1_check_can_fail PROPERTIES LABELS unit TIMEOUT 300
+foreach(level 1 2 3)
+  set(manifest_path ${PYRAMID_DIR}/level${level}.manifest.json)
+  if(NOT EXISTS ${manifest_path})
+    message(STATUS "tests/apps: the committed pyramid has no level ${level} (${manifest_path}); its checks not added")
+    continue()
+  endif()
+  file(READ ${manifest_path} manifest)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${manifest_path})
+  string(JSON min_success GET "${manifest}" regression min_success_rate)
+  string(JSON max_g_mpjpe GET "${manifest}" regression max_g_mpjpe_mm)
+  add_test(NAME pyramid_level${level}_still_tracks
+           COMMAND $<TARGET_FILE:mpyr> eval tracking --pyramid ${PYRAMID_DIR} --level ${level} --threads 1
+                   --min-success ${min_success} --max-g-mpjpe ${max_g_mpjpe})
+  set_tests_properties(pyramid_level${level}_still_tracks PROPERTIES LABELS unit TIMEOUT 300)
+  add_test(NAME pyramid_level${level}_check_can_fail
+           COMMAND $<TARGET_FILE:mpyr> eval tracking --pyramid ${PYRAMID_DIR} --level ${level} --threads 1 --max-g-mpjpe 0.001)
+  set_tests_properties(pyramid_level${level}_check_can_fail PROPERTIES LABELS unit TIMEOUT 300
                        PASS_REGULAR_EXPRESSION "E_g-mpjpe [0-9.]+ mm is above the allowed 0.00 mm")
-  # the prior sanity check runs on the committed level (its figures are in the manifest's docs)
-  add_test(NAME pyramid_level1_prior_rollouts
-           COMMAND $<TARGET_FILE:mpyr> probe sample --pyramid ${PYRAMID_DIR} --level 1 --rollouts 8 --seconds 2 --json --threads 1)
-  set_tests_properties(pyramid_level1_prior_rollouts PROPERTIES LABELS unit TIMEOUT 300
+  # the random-rollout statistics run on the committed level (their figures: docs/pyramid.md)
+  add_test(NAME pyramid_level${level}_prior_rollouts
+           COMMAND $<TARGET_FILE:mpyr> probe sample --pyramid ${PYRAMID_DIR} --level ${level} --rollouts 8 --seconds 2 --json --threads 1)
+  set_tests_properties(pyramid_level${level}_prior_rollouts PROPERTIES LABELS unit TIMEOUT 300
                        PASS_REGULAR_EXPRESSION "\"falls\": [0-9]+")
-else()
-  message(STATUS "tests/apps: no committed pyramid (assets/models/pyramid/level1.manifest.json); pyramid_level1_still_tracks not added")
-endif()
+  if(level GREATER 1)
+    foreach(invert 0 1)
+      if(invert)
+        set(name pyramid_level${level}_orderings_check_can_fail)
+      else()
+        set(name pyramid_level${level}_orderings_hold)
+      endif()
+      add_test(NAME ${name}
+               COMMAND ${CMAKE_COMMAND} -DMPYR=$<TARGET_FILE:mpyr> -DPYRAMID=${PYRAMID_DIR} -DLEVEL=${level}
+                       -DINVERT=${invert} -P ${CMAKE_CURRENT_SOURCE_DIR}/pyramid_orderings_check.cmake)
+      set_tests_properties(${name} PROPERTIES LABELS unit TIMEOUT 300)
+      if(invert)
+        set_tests_properties(${name} PROPERTIES PASS_REGULAR_EXPRESSION "orderings of level ${level} against level [0-9] no longer hold")
+      endif()
+    endforeach()
+  endif()
+endforeach()
