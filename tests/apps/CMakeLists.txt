@@ -49,6 +49,14 @@ add_test(NAME train_pyramid_resume_and_export
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/pyramid_resume_check.cmake)
 set_tests_properties(train_pyramid_resume_and_export PROPERTIES LABELS unit TIMEOUT 600)
 
+# Downstream task training end to end: resume is bit-exact at one thread against two and the
+# periodic evaluation leaves training untouched (task_resume_check.cmake).
+add_test(NAME train_task_resume_and_eval
+         COMMAND ${CMAKE_COMMAND} -DMPYR=$<TARGET_FILE:mpyr> -DCONFIG=${CMAKE_CURRENT_SOURCE_DIR}/small_task.cfg
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/task_resume_check
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/task_resume_check.cmake)
+set_tests_properties(train_task_resume_and_eval PROPERTIES LABELS unit TIMEOUT 600)
+
 # The committed pyramid (assets/models/pyramid/) must still track at each level it holds: the
 # tracking evaluation of every bundled clip with the level's encoder mean, against the thresholds
 # its manifest derives from the evaluation at export time; the bar is enforced (a bar no level can

@@ -1,0 +1,117 @@
+// `mpyr train task`: PPO on a downstream task (speed, reach) through an action interface (raw PD
+// targets; the pyramid levels come with their interfaces). The run directory, JSONL log,
+// checkpoints and bit-exact --resume are those of apps/training_run.hpp; <run>/task.txt records
+// the task and interface, and every --eval-every iterations the deterministic policy is scored on
+// --eval-envs fixed episodes (rl/task_evaluator.hpp) into <run>/eval.jsonl, the best into
+// best.ckpt.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+
+#include "apps/cli.hpp"
+#include "apps/task_setup.hpp"
+#include "apps/training_run.hpp"
+#include "rl/task_evaluator.hpp"
+
+namespace mpyr::apps {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Evaluation episodes draw from their own seed, apart from the training episodes'.
+constexpr uint64_t kEvaluationSeedOffset = 1'000'003;
+
+// The downstream defaults of the paper's appendix, with the compact networks of our CPU budget
+// (docs/downstream.md, "Departures").
+rl::PpoConfig downstream_defaults(const TaskChoice& choice) {
+  rl::PpoConfig config;
+  config.minibatch_size = 1024;
+  config.actor_hidden = {512, 256};
+  config.critic_hidden = {512, 256};
+  config.log_std = choice.interface == "raw" ? -2.9 : -1.0;
+  config.actor_lr = nn::Schedule::constant(choice.interface == "raw" ? 1e-5 : 2e-5);
+  config.critic_lr = nn::Schedule::constant(2e-5);
+  return config;
+}
+
+TaskChoice run_task_choice(const TrainingRunOptions& run, const TaskChoice& requested, bool given) {
+  const fs::path path = fs::path(run.directory) / "task.txt";
+  if (!run.resume) {
+    fs::create_directories(run.directory);
+    std::ofstream(path) << to_string(requested);
+    return requested;
+  }
+  const TaskChoice stored = load_task_choice(path.string());
+  if (given && (stored.task != requested.task || stored.interface != requested.interface))
+    throw cli::UsageError("train task: " + run.directory + " trains " + stored.task + " through " +
+                          stored.interface +
+                          "; resume it without --task/--interface or with those");
+  return stored;
+}
+
+int train_task(cli::Args& args) {
+  TrainingRunOptions run = parse_run_options(args, "train task", 500);
+  const auto config_file = args.get_optional("config");
+  const bool choice_given =
+      args.get_optional("task").has_value() || args.get_optional("interface").has_value();
+  const TaskChoice requested = parse_task_choice(args);
+  run.record_path = args.get_string("record", "");
+  run.record_envs = static_cast<int>(args.get_int("record-envs", 4, 1, 64));
+  run.evaluate_every = args.get_int("eval-every", 25, 0, 100000000);
+  const int eval_envs = static_cast<int>(args.get_int("eval-envs", 64, 1, 65536));
+  const TeacherOptions options = parse_run_env_options(args, run, 512);
+  args.finish();
+  if (run.directory.empty())
+    throw cli::UsageError("train task: give --out DIR (new run) or --resume DIR");
+
+  rl::PpoConfig config = downstream_defaults(requested);
+  config.seed = options.engine.seed;
+  if (config_file) config = rl::load_ppo_config(*config_file, config);
+  run.command_line = args.command_line();
+  if (run.resume && !fs::exists(fs::path(run.directory) / "task.txt"))
+    throw std::runtime_error(run.directory + ": not a task run to resume (no task.txt)");
+  config = prepare_run_directory(run, config);
+  const TaskChoice choice = run_task_choice(run, requested, choice_given);
+
+  const engine::Model model = load_model(options.engine);
+  auto motions = load_motions(options.motions, model);
+  auto task = make_downstream_task(choice.task, model, options.engine.config, motions, config.seed);
+  rl::HumanoidEnv env(model, task_env_config(options, choice, options.envs), task);
+  rl::Ppo ppo(env.obs_dim(), env.action_dim(), options.envs, config);
+  auto eval_task = make_downstream_task(choice.task, model, options.engine.config, motions,
+                                        config.seed + kEvaluationSeedOffset);
+  rl::HumanoidEnv eval_env(model, task_env_config(options, choice, eval_envs), eval_task);
+  run.evaluate = [&](const nn::Checkpoint& policy_file) {
+    rl::GaussianPolicy policy = rl::GaussianPolicy::load(policy_file);
+    policy.set_matmul_precision(config.matmul_precision);
+    const rl::TaskEvaluation evaluation =
+        rl::evaluate_task(eval_env, policy, config.seed + kEvaluationSeedOffset);
+    TrainingRunOptions::Evaluation result;
+    result.json_members = "\"task\": " + rl::task_evaluation_json(evaluation);
+    result.score = evaluation.mean_return;
+    return result;
+  };
+  std::fprintf(stderr, "train task: %s through %s, %d envs, obs %d, actions %d, %d threads\n",
+               choice.task.c_str(), choice.interface.c_str(), options.envs, env.obs_dim(),
+               env.action_dim(), options.engine.threads);
+  run_training(env, ppo, run);
+  std::printf("run %s: %lld iterations; log %s/log.jsonl; checkpoint %s/checkpoint.ckpt\n",
+              run.directory.c_str(), static_cast<long long>(ppo.iterations()),
+              run.directory.c_str(), run.directory.c_str());
+  return 0;
+}
+
+const cli::Registrar registrar({"train task",
+                                "--out DIR | --resume DIR [--task speed|reach] [--interface raw] "
+                                "[--config FILE] [--iterations N] [--envs N (512)] "
+                                "[--checkpoint-every K] [--eval-every K (25; 0: off)] [--eval-envs "
+                                "N (64)] [--record FILE [--record-envs E]] "
+                                "[--motions SET] [--threads T] [--seed K] [--gain-scale G]",
+                                "train a downstream task policy with PPO through an action "
+                                "interface (resumable run directory)",
+                                train_task});
+
+}  // namespace
+}  // namespace mpyr::apps

@@ -1,0 +1,32 @@
+// Evaluation of a downstream task policy: every env of `env` runs one episode from a reset with
+// the policy's mean action (deterministic), taken where the env asks for a decision (the action
+// interface holds it otherwise); the figures are over those first episodes. The env's task holds
+// its own seed, so an evaluator env built with a fixed seed scores every checkpoint on the same
+// episode starts and goals.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "rl/gaussian_policy.hpp"
+#include "rl/humanoid_env.hpp"
+
+namespace mpyr::rl {
+
+struct TaskEvaluation {
+  int episodes = 0;
+  double mean_return = 0.0;       // undiscounted sum of the episode's rewards
+  double mean_step_reward = 0.0;  // return / length, averaged over episodes
+  double mean_length = 0.0;       // control steps
+  int terminated = 0;             // episodes that ended by a fall (or the task's own end)
+  int64_t decisions = 0;          // policy decisions taken over all episodes
+};
+
+// Runs at most max_steps control steps (the env's episode cap by default).
+TaskEvaluation evaluate_task(HumanoidEnv& env, GaussianPolicy& policy, uint64_t seed,
+                             int max_steps = 0);
+
+// {"episodes": ..., "mean_return": ..., ...}
+std::string task_evaluation_json(const TaskEvaluation& evaluation);
+
+}  // namespace mpyr::rl

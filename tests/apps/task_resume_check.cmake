@@ -1,0 +1,39 @@
+# `mpyr train task` end to end: a reach run through the raw interface stopped after 2 iterations
+# and resumed to 4 (1 thread, no evaluation) logs exactly what an uninterrupted 4-iteration run
+# (2 threads, evaluating every 2 iterations) logs, timing fields aside; the evaluating run writes
+# one eval.jsonl line per evaluation and keeps best.ckpt; a resume refuses another task.
+# cmake -DMPYR=<mpyr> -DCONFIG=<small_task.cfg> -DWORK=<scratch dir> -P task_resume_check.cmake
+include(${CMAKE_CURRENT_LIST_DIR}/resume_check_common.cmake)
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+set(common train task --checkpoint-every 2 --seed 3)
+set(new_run --task reach --interface raw --config ${CONFIG} --envs 32 --eval-envs 8)
+
+run(${common} ${new_run} --out ${WORK}/whole --iterations 4 --threads 2 --eval-every 2)
+run(${common} ${new_run} --out ${WORK}/halves --iterations 2 --threads 1 --eval-every 0)
+execute_process(COMMAND ${MPYR} ${common} --resume ${WORK}/halves --task speed --iterations 4
+                RESULT_VARIABLE status ERROR_VARIABLE err OUTPUT_QUIET)
+if(status EQUAL 0 OR NOT err MATCHES "trains reach through raw")
+  message(FATAL_ERROR "resuming a reach run as speed was not refused as expected (exit ${status}): ${err}")
+endif()
+run(${common} --resume ${WORK}/halves --iterations 4 --threads 1 --eval-every 0)
+check_resumed_equals_whole(${WORK}/whole ${WORK}/halves 4)
+
+foreach(file eval.jsonl best.ckpt best.json task.txt)
+  if(NOT EXISTS ${WORK}/whole/${file})
+    message(FATAL_ERROR "the evaluating run wrote no ${file}")
+  endif()
+endforeach()
+file(STRINGS ${WORK}/whole/eval.jsonl evals)
+list(LENGTH evals count)
+if(NOT count EQUAL 2)
+  message(FATAL_ERROR "expected 2 evaluations (iterations 2 and 4), eval.jsonl has ${count}")
+endif()
+foreach(line IN LISTS evals)
+  string(JSON episodes GET "${line}" task episodes)
+  string(JSON step_reward GET "${line}" task mean_step_reward)
+  if(NOT episodes EQUAL 8 OR step_reward LESS 0 OR step_reward GREATER 1)
+    message(FATAL_ERROR "eval.jsonl: ${episodes} episodes, mean step reward ${step_reward}: ${line}")
+  endif()
+endforeach()
+message(STATUS "4 iterations whole == 2 + resumed 2; evaluations: ${evals}")
