@@ -4,6 +4,8 @@
 #include <initializer_list>
 #include <stdexcept>
 
+#include "apps/pyramid_setup.hpp"
+#include "pyramid/latent_interface.hpp"
 #include "rl/config_text.hpp"
 #include "rl/reach_task.hpp"
 #include "rl/speed_task.hpp"
@@ -13,12 +15,16 @@ namespace mpyr::apps {
 TaskChoice parse_task_choice(cli::Args& args) {
   TaskChoice choice;
   choice.task = args.get_choice("task", choice.task, {"speed", "reach"});
-  choice.interface = args.get_choice("interface", choice.interface, {"raw"});
+  choice.interface = args.get_choice("interface", choice.interface, {"raw", "z1", "z2", "z3"});
+  const std::string pyramid = args.get_string("pyramid", default_pyramid_path());
+  if (choice.interface != "raw") choice.pyramid = pyramid;
   return choice;
 }
 
 std::string to_string(const TaskChoice& choice) {
-  return "task = " + choice.task + "\ninterface = " + choice.interface + "\n";
+  std::string text = "task = " + choice.task + "\ninterface = " + choice.interface + "\n";
+  if (!choice.pyramid.empty()) text += "pyramid = " + choice.pyramid + "\n";
+  return text;
 }
 
 TaskChoice load_task_choice(const std::string& path) {
@@ -31,13 +37,14 @@ TaskChoice load_task_choice(const std::string& path) {
     }
     throw std::invalid_argument("expected one of " + known + ", got \"" + value + "\"");
   };
-  const ct::Setters<TaskChoice> setters = {{"task",
-                                            [&](TaskChoice& c, const std::string& v) {
-                                              c.task = one_of(v, {"speed", "reach"});
-                                            }},
-                                           {"interface", [&](TaskChoice& c, const std::string& v) {
-                                              c.interface = one_of(v, {"raw"});
-                                            }}};
+  ct::Setters<TaskChoice> setters;
+  setters["task"] = [&](TaskChoice& c, const std::string& v) {
+    c.task = one_of(v, {"speed", "reach"});
+  };
+  setters["interface"] = [&](TaskChoice& c, const std::string& v) {
+    c.interface = one_of(v, {"raw", "z1", "z2", "z3"});
+  };
+  setters["pyramid"] = [](TaskChoice& c, const std::string& v) { c.pyramid = v; };
   return ct::parse<std::runtime_error>(ct::read_file<std::runtime_error>(path), path, setters,
                                        TaskChoice{});
 }
@@ -52,6 +59,26 @@ std::shared_ptr<rl::DownstreamTask> make_downstream_task(
   if (name == "reach")
     return std::make_shared<rl::ReachTask>(model, physics, std::move(motions), config);
   throw std::invalid_argument("unknown task '" + name + "' (speed or reach)");
+}
+
+std::unique_ptr<pyramid::PyramidModel> load_task_pyramid(const TaskChoice& choice) {
+  if (choice.level() == 0) return nullptr;
+  auto model = std::make_unique<pyramid::PyramidModel>(
+      pyramid::PyramidModel::load(pyramid_checkpoint_path(choice.pyramid)));
+  if (model->num_levels() < choice.level())
+    throw std::runtime_error(choice.pyramid + ": the pyramid has " +
+                             std::to_string(model->num_levels()) + " level(s); interface " +
+                             choice.interface + " needs level " + std::to_string(choice.level()));
+  return model;
+}
+
+std::shared_ptr<rl::ActionInterface> make_action_interface(const TaskChoice& choice,
+                                                           pyramid::PyramidModel* pyramid,
+                                                           const engine::Model& model, int envs,
+                                                           int obs_dim) {
+  if (choice.level() == 0) return nullptr;
+  return std::make_shared<pyramid::LatentInterface>(*pyramid, choice.level(), envs, obs_dim,
+                                                    rl::PdActionMap::from_model(model));
 }
 
 rl::HumanoidEnvConfig task_env_config(const TeacherOptions& options, const TaskChoice& choice,

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "apps/teacher_setup.hpp"
+#include "pyramid/pyramid_model.hpp"
 #include "rl/downstream_task.hpp"
 #include "rl/humanoid_env.hpp"
 
@@ -16,18 +17,32 @@ inline constexpr double kRawTaskActionScale = 0.3;
 
 struct TaskChoice {
   std::string task = "speed";     // speed | reach
-  std::string interface = "raw";  // raw (z1, z2, z3 come with the pyramid interfaces)
+  std::string interface = "raw";  // raw | z1 | z2 | z3
+  std::string pyramid;            // the frozen pyramid of z1..z3 (an exported model directory)
+  // 0 for raw, else the pyramid level the policy acts in
+  int level() const { return interface == "raw" ? 0 : interface[1] - '0'; }
 };
 
-// --task and --interface, checked against the tasks and interfaces that exist.
+// --task, --interface and --pyramid (default: the committed pyramid), checked against the tasks
+// and interfaces that exist.
 TaskChoice parse_task_choice(cli::Args& args);
-// "task = speed\ninterface = raw\n", and back (errors name the file and line).
+// "task = speed\ninterface = z2\npyramid = DIR\n", and back (errors name the file and line).
 std::string to_string(const TaskChoice& choice);
 TaskChoice load_task_choice(const std::string& path);
 
 std::shared_ptr<rl::DownstreamTask> make_downstream_task(
     const std::string& name, const engine::Model& model, const engine::StepConfig& physics,
     std::shared_ptr<const humanoid::MotionLibrary> motions, uint64_t seed);
+
+// The interface of a choice: null for raw (the env's own RawPdInterface with the action scale of
+// task_env_config), else the pyramid level's LatentInterface over `pyramid` (which must outlive
+// it).
+std::shared_ptr<rl::ActionInterface> make_action_interface(const TaskChoice& choice,
+                                                           pyramid::PyramidModel* pyramid,
+                                                           const engine::Model& model, int envs,
+                                                           int obs_dim);
+// The frozen pyramid of a latent choice, checked to hold its level (null for raw).
+std::unique_ptr<pyramid::PyramidModel> load_task_pyramid(const TaskChoice& choice);
 
 // The tracking env's settings (gains, substeps, 300-step episodes) for `envs` envs, with the
 // interface's action scale.

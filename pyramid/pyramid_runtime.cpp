@@ -82,18 +82,45 @@ void PyramidRuntime::step(const float* proprio, float* actions) {
     all.resize(static_cast<size_t>(num_envs_));
     for (int e = 0; e < num_envs_; ++e) all[static_cast<size_t>(e)] = e;
   }
-  std::vector<nn::LevelRequest> requests;
+  requests_.clear();
   for (int l = top_; l >= 1; --l) {
     float* out = l == 1 ? actions : latents_[static_cast<size_t>(l - 1)].data();
-    requests.push_back({envs_[static_cast<size_t>(l)], latents_[static_cast<size_t>(l)].data(),
-                        phase_[static_cast<size_t>(l)].data(), nullptr, out});
+    requests_.push_back({envs_[static_cast<size_t>(l)], latents_[static_cast<size_t>(l)].data(),
+                         phase_[static_cast<size_t>(l)].data(), nullptr, out});
   }
-  pass_.run(proprio, requests);
+  pass_.run(proprio, requests_);
   const int h = horizon_[static_cast<size_t>(top_)];
   for (int e = 0; e < num_envs_; ++e) {
     int& k = block_step_[static_cast<size_t>(e)];
     k = (k + 1) % h;
     top_boundary_[static_cast<size_t>(e)] = k == 0;
+  }
+}
+
+void PyramidRuntime::save(nn::Checkpoint& checkpoint, const std::string& prefix) const {
+  const int64_t n = num_envs_;
+  const std::vector<double> steps(block_step_.begin(), block_step_.end());
+  const std::vector<double> boundary(top_boundary_.begin(), top_boundary_.end());
+  checkpoint.put(prefix + ".block_step", {n}, std::span<const double>(steps));
+  checkpoint.put(prefix + ".top_boundary", {n}, std::span<const double>(boundary));
+  for (int l = 1; l <= top_; ++l) {
+    const nn::Tensor<float>& z = latents_[static_cast<size_t>(l)];
+    checkpoint.put(prefix + ".z" + std::to_string(l), {n, z.cols()},
+                   std::span<const float>(z.data(), static_cast<size_t>(z.size())));
+  }
+}
+
+void PyramidRuntime::load(const nn::Checkpoint& checkpoint, const std::string& prefix) {
+  const int64_t n = num_envs_;
+  std::vector<double> values(static_cast<size_t>(n));
+  checkpoint.get(prefix + ".block_step", {n}, std::span<double>(values));
+  block_step_.assign(values.begin(), values.end());
+  checkpoint.get(prefix + ".top_boundary", {n}, std::span<double>(values));
+  top_boundary_.assign(values.begin(), values.end());
+  for (int l = 1; l <= top_; ++l) {
+    nn::Tensor<float>& z = latents_[static_cast<size_t>(l)];
+    checkpoint.get(prefix + ".z" + std::to_string(l), {n, z.cols()},
+                   std::span<float>(z.data(), static_cast<size_t>(z.size())));
   }
 }
 

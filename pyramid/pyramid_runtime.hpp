@@ -10,8 +10,10 @@
 
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
+#include "nn/checkpoint.hpp"
 #include "nn/level_pass.hpp"
 #include "nn/tensor.hpp"
 #include "pyramid/pyramid_model.hpp"
@@ -48,6 +50,11 @@ class PyramidRuntime {
   // Control steps since env's top block began (0 .. H_T - 1), before the next step.
   int block_step(int env) const { return block_step_[static_cast<size_t>(env)]; }
 
+  // Every env's block step and held latents, so that a resumed run unfolds exactly as an
+  // uninterrupted one; load() throws nn::CheckpointError naming the tensor on another shape.
+  void save(nn::Checkpoint& checkpoint, const std::string& prefix) const;
+  void load(const nn::Checkpoint& checkpoint, const std::string& prefix);
+
  private:
   PyramidModel& model_;
   int top_, num_envs_;
@@ -57,6 +64,7 @@ class PyramidRuntime {
   std::vector<std::vector<int>> phase_;     // [level] child index j of each env
   std::vector<int> block_step_;
   std::vector<uint8_t> top_boundary_;
+  std::vector<nn::LevelRequest> requests_;
   nn::LevelPass pass_;
 };
 

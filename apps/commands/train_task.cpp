@@ -1,5 +1,6 @@
-// `mpyr train task`: PPO on a downstream task (speed, reach) through an action interface (raw PD
-// targets; the pyramid levels come with their interfaces). The run directory, JSONL log,
+// `mpyr train task`: PPO on a downstream task (speed, reach) through an action interface: raw PD
+// targets, or a residual around the prior mean of a frozen pyramid level (z1, z2, z3; one decision
+// every 1, 5, 10 control steps, SMDP transitions in PPO's storage). The run directory, JSONL log,
 // checkpoints and bit-exact --resume are those of apps/training_run.hpp; <run>/task.txt records
 // the task and interface, and every --eval-every iterations the deterministic policy is scored on
 // --eval-envs fixed episodes (rl/task_evaluator.hpp) into <run>/eval.jsonl, the best into
@@ -77,12 +78,17 @@ int train_task(cli::Args& args) {
 
   const engine::Model model = load_model(options.engine);
   auto motions = load_motions(options.motions, model);
+  const std::unique_ptr<pyramid::PyramidModel> pyramid = load_task_pyramid(choice);
   auto task = make_downstream_task(choice.task, model, options.engine.config, motions, config.seed);
-  rl::HumanoidEnv env(model, task_env_config(options, choice, options.envs), task);
+  rl::HumanoidEnv env(
+      model, task_env_config(options, choice, options.envs), task,
+      make_action_interface(choice, pyramid.get(), model, options.envs, task->obs_dim()));
   rl::Ppo ppo(env.obs_dim(), env.action_dim(), options.envs, config);
   auto eval_task = make_downstream_task(choice.task, model, options.engine.config, motions,
                                         config.seed + kEvaluationSeedOffset);
-  rl::HumanoidEnv eval_env(model, task_env_config(options, choice, eval_envs), eval_task);
+  rl::HumanoidEnv eval_env(
+      model, task_env_config(options, choice, eval_envs), eval_task,
+      make_action_interface(choice, pyramid.get(), model, eval_envs, eval_task->obs_dim()));
   run.evaluate = [&](const nn::Checkpoint& policy_file) {
     rl::GaussianPolicy policy = rl::GaussianPolicy::load(policy_file);
     policy.set_matmul_precision(config.matmul_precision);

@@ -50,10 +50,15 @@ add_test(NAME train_pyramid_resume_and_export
 set_tests_properties(train_pyramid_resume_and_export PROPERTIES LABELS unit TIMEOUT 600)
 
 # Downstream task training end to end: resume is bit-exact at one thread against two and the
-# periodic evaluation leaves training untouched (task_resume_check.cmake).
+# periodic evaluation leaves training untouched (task_resume_check.cmake), raw and through the
+# committed pyramid's z1 when there is one.
+set(TASK_PYRAMID "")
+if(EXISTS ${PROJECT_SOURCE_DIR}/assets/models/pyramid/level1.manifest.json)
+  set(TASK_PYRAMID ${PROJECT_SOURCE_DIR}/assets/models/pyramid)
+endif()
 add_test(NAME train_task_resume_and_eval
          COMMAND ${CMAKE_COMMAND} -DMPYR=$<TARGET_FILE:mpyr> -DCONFIG=${CMAKE_CURRENT_SOURCE_DIR}/small_task.cfg
-                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/task_resume_check
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/task_resume_check -DPYRAMID=${TASK_PYRAMID}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/task_resume_check.cmake)
 set_tests_properties(train_task_resume_and_eval PROPERTIES LABELS unit TIMEOUT 600)
 

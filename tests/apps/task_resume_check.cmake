@@ -1,8 +1,10 @@
 # `mpyr train task` end to end: a reach run through the raw interface stopped after 2 iterations
 # and resumed to 4 (1 thread, no evaluation) logs exactly what an uninterrupted 4-iteration run
 # (2 threads, evaluating every 2 iterations) logs, timing fields aside; the evaluating run writes
-# one eval.jsonl line per evaluation and keeps best.ckpt; a resume refuses another task.
-# cmake -DMPYR=<mpyr> -DCONFIG=<small_task.cfg> -DWORK=<scratch dir> -P task_resume_check.cmake
+# one eval.jsonl line per evaluation and keeps best.ckpt; a resume refuses another task. With
+# PYRAMID given, the same for speed through the z1 interface of that pyramid (decisions, held
+# latents and the runtime's blocks in the checkpoint).
+# cmake -DMPYR=<mpyr> -DCONFIG=<small_task.cfg> -DWORK=<scratch dir> [-DPYRAMID=<dir>] -P task_resume_check.cmake
 include(${CMAKE_CURRENT_LIST_DIR}/resume_check_common.cmake)
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
@@ -36,4 +38,15 @@ foreach(line IN LISTS evals)
     message(FATAL_ERROR "eval.jsonl: ${episodes} episodes, mean step reward ${step_reward}: ${line}")
   endif()
 endforeach()
+if(PYRAMID)
+  set(latent --task speed --interface z1 --pyramid ${PYRAMID} --config ${CONFIG} --envs 32 --eval-envs 8)
+  run(${common} ${latent} --out ${WORK}/z1_whole --iterations 4 --threads 2 --eval-every 2)
+  run(${common} ${latent} --out ${WORK}/z1_halves --iterations 2 --threads 1 --eval-every 0)
+  run(${common} --resume ${WORK}/z1_halves --iterations 4 --threads 1 --eval-every 0)
+  check_resumed_equals_whole(${WORK}/z1_whole ${WORK}/z1_halves 4)
+  file(READ ${WORK}/z1_whole/task.txt choice)
+  if(NOT choice MATCHES "interface = z1\npyramid = ${PYRAMID}")
+    message(FATAL_ERROR "task.txt does not record the z1 interface and its pyramid: ${choice}")
+  endif()
+endif()
 message(STATUS "4 iterations whole == 2 + resumed 2; evaluations: ${evals}")

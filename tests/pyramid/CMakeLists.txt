@@ -6,3 +6,4 @@ mpyr_add_test(pyramid_distillation_test SOURCES level1_distillation_test.cpp LIB
 mpyr_add_test(pyramid_runtime_test SOURCES pyramid_runtime_test.cpp LIBS mpyr_pyramid)
 mpyr_add_test(pyramid_level_distillation_test SOURCES level_distillation_test.cpp LIBS mpyr_pyramid)
 mpyr_add_test(pyramid_vae_trainer_test SOURCES vae_trainer_test.cpp LIBS mpyr_pyramid)
+mpyr_add_test(pyramid_latent_interface_test SOURCES latent_interface_test.cpp LIBS mpyr_pyramid)

@@ -1,0 +1,45 @@
+// The fixed latent interfaces of the downstream tasks (paper, "Downstream Control with Fixed
+// Interfaces"): the task policy acts in level l's latent space as a residual around the frozen
+// prior's mean, z_l = mu_l(s^p) + dz, one decision every H_l = 1, 5, 10 control steps, unfolded
+// through the frozen decoders D_l .. D_1 by the fused runtime into the teacher's action space and
+// from there to PD targets (the teacher's mapping). The policy's decision row is dz (latent_dim
+// numbers); its likelihood is over dz only. The observations' first proprio_dim columns must be
+// s^p (rl::DownstreamTask's layout). Block state and held latents go into the env checkpoint.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "nn/tensor.hpp"
+#include "pyramid/pyramid_runtime.hpp"
+#include "rl/action_interface.hpp"
+
+namespace mpyr::pyramid {
+
+class LatentInterface final : public rl::ActionInterface {
+ public:
+  // model: the frozen pyramid (outlives the interface); obs_dim: the env's observation width.
+  LatentInterface(PyramidModel& model, int level, int num_envs, int obs_dim, rl::PdActionMap map);
+  int action_dim() const override { return latent_dim_; }
+  int level() const { return level_; }
+  int horizon() const { return runtime_.top_horizon(); }
+  void targets(const float* decisions, const uint8_t* deciding, const float* observations,
+               int num_envs, engine::BatchState<float>& state) override;
+  void next_decisions(const uint8_t* ended, int num_envs, uint8_t* decision_mask) override;
+  void save(nn::Checkpoint& checkpoint, const std::string& prefix) const override;
+  void load(const nn::Checkpoint& checkpoint, const std::string& prefix) override;
+
+  // z_l of the envs' running decisions (prior mean + residual) [num_envs, latent_dim].
+  const float* latents() const { return runtime_.latents(level_); }
+
+ private:
+  PyramidModel& model_;
+  int level_, latent_dim_, obs_dim_, proprio_dim_;
+  rl::PdActionMap map_;
+  PyramidRuntime runtime_;
+  std::vector<int> deciding_envs_;
+  nn::Tensor<float> proprio_, inputs_, actions_;
+};
+
+}  // namespace mpyr::pyramid

@@ -1,0 +1,174 @@
+// The fixed latent interfaces (pyramid/latent_interface.hpp) on the bundled humanoid with a speed
+// task and a seeded three-level pyramid: decisions exactly at the level's boundaries (every H_l
+// steps of an episode, and at each episode start), held in between whatever the policy writes,
+// z = prior mean + residual against the prior network run by hand, and a checkpoint taken in the
+// middle of a block continues bit for bit.
+#include "pyramid/latent_interface.hpp"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cstring>
+#include <memory>
+#include <vector>
+
+#include "../rl/bundled_assets.hpp"
+#include "engine/batch_state.hpp"
+#include "nn/random.hpp"
+#include "rl/speed_task.hpp"
+
+namespace mpyr::pyramid {
+namespace {
+
+const int kSingleThread = [] {
+  omp_set_num_threads(1);
+  return 1;
+}();
+
+constexpr int kEnvs = 12;
+
+LevelSpec spec_of(int level) {
+  LevelSpec spec;  // level 1: 358-d s^p, 576-d goal, 69 actions
+  spec.level = level;
+  if (level > 1) {
+    spec.horizon = level == 2 ? 5 : 10;
+    spec.phases = level == 2 ? 5 : 2;
+    spec.output_dim = 32;
+  }
+  return spec;
+}
+
+struct Scene {
+  engine::Model model = rl::testing_assets::bundled_humanoid();
+  PyramidModel pyramid;
+  std::shared_ptr<rl::SpeedTask> task;
+
+  Scene() {
+    task = std::make_shared<rl::SpeedTask>(model, engine::StepConfig{},
+                                           rl::testing_assets::bundled_motions(model),
+                                           rl::DownstreamTaskConfig{});
+    // statistics from the start observations of a raw env, so the normalisers are not trivial
+    rl::HumanoidEnvConfig config;
+    config.num_envs = kEnvs;
+    rl::HumanoidEnv raw(model, config, task);
+    const rl::VecEnvStep start = raw.reset(1);
+    std::vector<float> rows(static_cast<size_t>(kEnvs) * (358 + 576));
+    for (int e = 0; e < kEnvs; ++e)
+      for (int j = 0; j < 358 + 576; ++j)
+        rows[static_cast<size_t>(e) * (358 + 576) + j] =
+            j < 358 ? start.observations[static_cast<size_t>(e) * raw.obs_dim() + j]
+                    : 0.1f * (j % 7);
+    for (int l = 1; l <= 3; ++l) {
+      LatentLevel level(spec_of(l), LevelSizes{{32}, {32}, {48}});
+      level.init(static_cast<uint64_t>(10 + l));
+      level.update_statistics(rows.data(), kEnvs);
+      pyramid.add_level(std::move(level));
+    }
+  }
+
+  std::unique_ptr<rl::HumanoidEnv> env(int level, std::shared_ptr<LatentInterface>* out = nullptr) {
+    rl::HumanoidEnvConfig config;
+    config.num_envs = kEnvs;
+    auto interface = std::make_shared<LatentInterface>(pyramid, level, kEnvs, task->obs_dim(),
+                                                       rl::PdActionMap::from_model(model));
+    if (out) *out = interface;
+    return std::make_unique<rl::HumanoidEnv>(model, config, task, interface);
+  }
+};
+
+// Residuals of step t: seeded, small.
+std::vector<float> residuals(int t, float scale = 0.5f) {
+  nn::Random random(100 + static_cast<uint64_t>(t));
+  std::vector<float> dz(static_cast<size_t>(kEnvs) * 32);
+  for (float& v : dz) v = scale * static_cast<float>(random.normal());
+  return dz;
+}
+
+TEST(LatentInterface, DecidesExactlyAtTheLevelsBoundariesAndEpisodeStarts) {
+  for (const int level : {1, 2, 3}) {
+    Scene s;
+    auto env = s.env(level);
+    const int h = level == 1 ? 1 : level == 2 ? 5 : 10;
+    rl::VecEnvStep step = env->reset(3);
+    std::vector<int> since_start(kEnvs, 0);
+    int ends = 0;
+    for (int t = 0; t < 60; ++t) {
+      for (int e = 0; e < kEnvs; ++e)
+        ASSERT_EQ(step.decision_mask[e] != 0, since_start[e] % h == 0)
+            << "level " << level << " env " << e << " step " << t;
+      const std::vector<float> dz = residuals(t);
+      step = env->step(dz.data());
+      for (int e = 0; e < kEnvs; ++e) {
+        const bool ended = step.terminated[e] || step.truncated[e];
+        since_start[e] = ended ? 0 : since_start[e] + 1;
+        ends += ended;
+      }
+    }
+    if (level == 3) {
+      EXPECT_GT(ends, 0) << "no episode ended: the restart case went untested";
+    }
+  }
+}
+
+TEST(LatentInterface, HoldsTheDecisionBetweenBoundariesWhateverThePolicyWrites) {
+  Scene s;
+  uint64_t hashes[2];
+  for (int run = 0; run < 2; ++run) {
+    auto env = s.env(3);
+    rl::VecEnvStep step = env->reset(5);
+    for (int t = 0; t < 40; ++t) {
+      std::vector<float> dz = residuals(t);
+      for (int e = 0; e < kEnvs; ++e)  // rows of envs that do not decide: garbage in run 1
+        if (!step.decision_mask[e] && run == 1)
+          for (int j = 0; j < 32; ++j) dz[static_cast<size_t>(e) * 32 + j] = 1e3f;
+      step = env->step(dz.data());
+    }
+    hashes[run] = engine::batch_state_hash(env->state());
+  }
+  EXPECT_EQ(hashes[0], hashes[1]);
+}
+
+TEST(LatentInterface, LatentIsThePriorMeanPlusTheResidual) {
+  Scene s;
+  std::shared_ptr<LatentInterface> interface;
+  auto env = s.env(2, &interface);
+  const rl::VecEnvStep step = env->reset(2);
+  std::vector<float> proprio(static_cast<size_t>(kEnvs) * 358);
+  for (int e = 0; e < kEnvs; ++e)
+    std::memcpy(proprio.data() + static_cast<size_t>(e) * 358,
+                step.observations.data() + static_cast<size_t>(e) * env->obs_dim(),
+                sizeof(float) * 358);
+  LatentLevel& level2 = s.pyramid.level(2);
+  level2.proprio_normalizer().normalize(proprio.data(), proprio.data(), kEnvs);
+  const float* heads = level2.prior().infer(proprio.data(), kEnvs);
+  std::vector<float> mean(heads, heads + static_cast<size_t>(kEnvs) * 64);
+  const std::vector<float> dz = residuals(0);
+  env->step(dz.data());
+  for (int e = 0; e < kEnvs; ++e)
+    for (int j = 0; j < 32; ++j)
+      ASSERT_EQ(interface->latents()[e * 32 + j],
+                mean[static_cast<size_t>(e) * 64 + j] + dz[e * 32 + j])
+          << "env " << e << " coordinate " << j;
+}
+
+TEST(LatentInterface, ACheckpointInTheMiddleOfABlockContinuesBitForBit) {
+  Scene s;
+  auto a = s.env(3), b = s.env(3);
+  a->reset(4);
+  b->reset(9);  // another start, so only load() can make b continue a
+  for (int t = 0; t < 7; ++t) a->step(residuals(t).data());
+  nn::Checkpoint checkpoint;
+  a->save(checkpoint, "env");
+  b->load(checkpoint, "env");
+  for (int t = 7; t < 30; ++t) {
+    const std::vector<float> dz = residuals(t);
+    const rl::VecEnvStep sa = a->step(dz.data());
+    const rl::VecEnvStep sb = b->step(dz.data());
+    ASSERT_EQ(engine::batch_state_hash(a->state()), engine::batch_state_hash(b->state()))
+        << "step " << t;
+    for (int e = 0; e < kEnvs; ++e) ASSERT_EQ(sa.decision_mask[e], sb.decision_mask[e]);
+  }
+}
+
+}  // namespace
+}  // namespace mpyr::pyramid
