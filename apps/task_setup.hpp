@@ -15,6 +15,9 @@ namespace mpyr::apps {
 // The paper's raw-action baseline scales PHC's PD action ranges by 0.3 (appendix table).
 inline constexpr double kRawTaskActionScale = 0.3;
 
+// Evaluation episodes draw from the run's seed plus this, apart from the training episodes'.
+inline constexpr uint64_t kTaskEvaluationSeedOffset = 1'000'003;
+
 struct TaskChoice {
   std::string task = "speed";     // speed | reach
   std::string interface = "raw";  // raw | z1 | z2 | z3

@@ -21,9 +21,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Evaluation episodes draw from their own seed, apart from the training episodes'.
-constexpr uint64_t kEvaluationSeedOffset = 1'000'003;
-
 // The downstream defaults of the paper's appendix, with the compact networks of our CPU budget
 // (docs/downstream.md, "Departures").
 rl::PpoConfig downstream_defaults(const TaskChoice& choice) {
@@ -85,7 +82,7 @@ int train_task(cli::Args& args) {
       make_action_interface(choice, pyramid.get(), model, options.envs, task->obs_dim()));
   rl::Ppo ppo(env.obs_dim(), env.action_dim(), options.envs, config);
   auto eval_task = make_downstream_task(choice.task, model, options.engine.config, motions,
-                                        config.seed + kEvaluationSeedOffset);
+                                        config.seed + kTaskEvaluationSeedOffset);
   rl::HumanoidEnv eval_env(
       model, task_env_config(options, choice, eval_envs), eval_task,
       make_action_interface(choice, pyramid.get(), model, eval_envs, eval_task->obs_dim()));
@@ -93,7 +90,7 @@ int train_task(cli::Args& args) {
     rl::GaussianPolicy policy = rl::GaussianPolicy::load(policy_file);
     policy.set_matmul_precision(config.matmul_precision);
     const rl::TaskEvaluation evaluation =
-        rl::evaluate_task(eval_env, policy, config.seed + kEvaluationSeedOffset);
+        rl::evaluate_task(eval_env, policy, config.seed + kTaskEvaluationSeedOffset);
     TrainingRunOptions::Evaluation result;
     result.json_members = "\"task\": " + rl::task_evaluation_json(evaluation);
     result.score = evaluation.mean_return;
