@@ -13,29 +13,15 @@ Needs Debian's python3-matplotlib (installed by scripts/setup.sh).
 import argparse
 import json
 import pathlib
-import sys
 
 import matplotlib
+
+from jsonl import read_jsonl
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
-def read_jsonl(path, required=True):
-    rows = []
-    if not path.exists():
-        if required:
-            sys.exit(f"{path}: missing")
-        return rows
-    for number, line in enumerate(path.read_text().splitlines(), 1):
-        if line.strip():
-            try:
-                rows.append(json.loads(line))
-            except json.JSONDecodeError as error:
-                sys.exit(f"{path}:{number}: not a JSON object ({error.msg})")
-    if required and not rows:
-        sys.exit(f"{path}: no iterations logged yet")
-    return rows
 
 
 def plot(runs, teacher, out, max_steps=None, title=None):

@@ -8,30 +8,14 @@ usage: scripts/plot_training.py RUN_DIR [--out FILE.png] [--title TEXT]
 Needs Debian's python3-matplotlib (installed by scripts/setup.sh).
 """
 import argparse
-import json
 import pathlib
-import sys
 
 import matplotlib
 
+from jsonl import read_jsonl
+
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-
-
-def read_log(path, required=True):
-    rows = []
-    if not required and not path.exists():
-        return rows
-    for number, line in enumerate(path.read_text().splitlines(), 1):
-        if not line.strip():
-            continue
-        try:
-            rows.append(json.loads(line))
-        except json.JSONDecodeError as error:
-            sys.exit(f"{path}:{number}: not a JSON object ({error.msg})")
-    if not rows and required:
-        sys.exit(f"{path}: no iterations logged yet")
-    return rows
 
 
 def main():
@@ -40,7 +24,7 @@ def main():
     parser.add_argument("--out", type=pathlib.Path)
     parser.add_argument("--title", default=None)
     args = parser.parse_args()
-    rows = read_log(args.run / "log.jsonl")
+    rows = read_jsonl(args.run / "log.jsonl")
     steps, total = [], 0.0
     for row in rows:  # older logs have no running total
         total = row.get("total_env_steps", total + row["env_steps"])
@@ -50,7 +34,7 @@ def main():
         ("mean episode length (control steps)", "mean_episode_length"),
         ("episodes ended without failing", "success_rate"),
     ]
-    evals = read_log(args.run / "eval.jsonl", required=False)
+    evals = read_jsonl(args.run / "eval.jsonl", required=False)
     panels = len(series) + (1 if evals else 0)
     figure, axes = plt.subplots(panels, 1, figsize=(7, 2.5 * panels), sharex=True)
     for axis, (label, key) in zip(axes, series):
