@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# The fixed-interface experiment of docs/downstream.md: every task x interface x seed cell trains
+# `mpyr train task` in runs/downstream/<task>_<interface>_s<seed> and, once it has all its
+# iterations, exports its record to results/downstream/<cell>/ (task.txt, config.txt,
+# invocations.tsv, eval.jsonl and log.jsonl), which is committed. Cells already exported are
+# skipped and an unfinished run is resumed, so the matrix continues across sittings; cells run one
+# at a time (the machine has 2 cores). Plot with scripts/plot_downstream.py results/downstream.
+#
+# usage: scripts/downstream_matrix.sh [--tasks speed,reach] [--interfaces raw,z1,z2,z3]
+#          [--seeds 1,2,3] [--iterations N] [--threads T] [--pyramid DIR] [--config FILE]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+tasks=speed,reach interfaces=raw,z1,z2,z3 seeds=1,2,3 iterations=400 threads=$(nproc)
+pyramid=assets/models/pyramid config=configs/downstream.cfg
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --tasks) tasks=$2 ;; --interfaces) interfaces=$2 ;; --seeds) seeds=$2 ;;
+    --iterations) iterations=$2 ;; --threads) threads=$2 ;; --pyramid) pyramid=$2 ;;
+    --config) config=$2 ;;
+    *) echo "downstream_matrix.sh: unknown option $1" >&2; exit 2 ;;
+  esac
+  shift 2
+done
+mpyr=${MPYR:-./build/release/bin/mpyr}
+[ -x "$mpyr" ] || { echo "downstream_matrix.sh: no $mpyr; build it (cmake --preset release && cmake --build --preset release --target mpyr) or set MPYR" >&2; exit 1; }
+export OMP_WAIT_POLICY=passive
+for task in ${tasks//,/ }; do
+  for interface in ${interfaces//,/ }; do
+    for seed in ${seeds//,/ }; do
+      cell=${task}_${interface}_s${seed}
+      result=results/downstream/$cell run=runs/downstream/$cell
+      if [ -f "$result/eval.jsonl" ]; then echo "== $cell: exported, skipped"; continue; fi
+      echo "== $cell"
+      if [ -f "$run/checkpoint.ckpt" ]; then
+        "$mpyr" train task --resume "$run" --iterations "$iterations" --threads "$threads"
+      else
+        rm -rf "$run"
+        "$mpyr" train task --task "$task" --interface "$interface" --pyramid "$pyramid" --config "$config" \
+          --seed "$seed" --out "$run" --iterations "$iterations" --threads "$threads"
+      fi
+      done_iterations=$(tail -n 1 "$run/log.jsonl" | sed -n 's/.*"iteration": \([0-9]*\).*/\1/p')
+      if [ "${done_iterations:-0}" -lt "$iterations" ]; then
+        echo "== $cell stopped at iteration ${done_iterations:-0} of $iterations; run the script again to resume" >&2
+        exit 1
+      fi
+      mkdir -p "$result"
+      cp "$run"/{task.txt,config.txt,invocations.tsv,eval.jsonl,log.jsonl} "$result"/
+    done
+  done
+done
+echo "== all cells exported; plot: scripts/plot_downstream.py results/downstream --out docs/images/downstream.png"
