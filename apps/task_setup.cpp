@@ -1,20 +1,24 @@
 // Tasks and interfaces by name, and the run's task.txt.
 #include "apps/task_setup.hpp"
 
+#include <filesystem>
 #include <initializer_list>
 #include <stdexcept>
 
 #include "apps/pyramid_setup.hpp"
+#include "engine/mjcf_loader.hpp"
+#include "engine/model_compose.hpp"
 #include "pyramid/latent_interface.hpp"
 #include "rl/config_text.hpp"
 #include "rl/reach_task.hpp"
 #include "rl/speed_task.hpp"
+#include "rl/strike_task.hpp"
 
 namespace mpyr::apps {
 
 TaskChoice parse_task_choice(cli::Args& args) {
   TaskChoice choice;
-  choice.task = args.get_choice("task", choice.task, {"speed", "reach"});
+  choice.task = args.get_choice("task", choice.task, {"speed", "reach", "strike"});
   choice.interface = args.get_choice("interface", choice.interface, {"raw", "z1", "z2", "z3"});
   const std::string pyramid = args.get_string("pyramid", default_pyramid_path());
   if (choice.interface != "raw") choice.pyramid = pyramid;
@@ -39,7 +43,7 @@ TaskChoice load_task_choice(const std::string& path) {
   };
   ct::Setters<TaskChoice> setters;
   setters["task"] = [&](TaskChoice& c, const std::string& v) {
-    c.task = one_of(v, {"speed", "reach"});
+    c.task = one_of(v, {"speed", "reach", "strike"});
   };
   setters["interface"] = [&](TaskChoice& c, const std::string& v) {
     c.interface = one_of(v, {"raw", "z1", "z2", "z3"});
@@ -58,7 +62,19 @@ std::shared_ptr<rl::DownstreamTask> make_downstream_task(
     return std::make_shared<rl::SpeedTask>(model, physics, std::move(motions), config);
   if (name == "reach")
     return std::make_shared<rl::ReachTask>(model, physics, std::move(motions), config);
-  throw std::invalid_argument("unknown task '" + name + "' (speed or reach)");
+  if (name == "strike")
+    return std::make_shared<rl::StrikeTask>(model, physics, std::move(motions), config);
+  throw std::invalid_argument("unknown task '" + name + "' (speed, reach or strike)");
+}
+
+std::string default_strike_target_path() {
+  return (std::filesystem::path(default_model_path()).parent_path() / "strike_target.xml").string();
+}
+
+engine::Model load_task_model(const EngineOptions& options, const TaskChoice& choice) {
+  engine::Model humanoid = load_model(options);
+  if (choice.task != "strike") return humanoid;
+  return engine::compose(humanoid, engine::load_mjcf(default_strike_target_path()));
 }
 
 std::unique_ptr<pyramid::PyramidModel> load_task_pyramid(const TaskChoice& choice) {

@@ -19,7 +19,7 @@ inline constexpr double kRawTaskActionScale = 0.3;
 inline constexpr uint64_t kTaskEvaluationSeedOffset = 1'000'003;
 
 struct TaskChoice {
-  std::string task = "speed";     // speed | reach
+  std::string task = "speed";     // speed | reach | strike
   std::string interface = "raw";  // raw | z1 | z2 | z3
   std::string pyramid;            // the frozen pyramid of z1..z3 (an exported model directory)
   // 0 for raw, else the pyramid level the policy acts in
@@ -32,6 +32,11 @@ TaskChoice parse_task_choice(cli::Args& args);
 // "task = speed\ninterface = z2\npyramid = DIR\n", and back (errors name the file and line).
 std::string to_string(const TaskChoice& choice);
 TaskChoice load_task_choice(const std::string& path);
+
+// The bundled strike target (assets/strike_target.xml, beside the bundled humanoid).
+std::string default_strike_target_path();
+// The scene a task runs in: the humanoid of --model, composed with the strike target for strike.
+engine::Model load_task_model(const EngineOptions& options, const TaskChoice& choice);
 
 std::shared_ptr<rl::DownstreamTask> make_downstream_task(
     const std::string& name, const engine::Model& model, const engine::StepConfig& physics,

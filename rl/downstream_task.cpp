@@ -10,6 +10,7 @@
 #include "engine/contact_report.hpp"
 #include "engine/random.hpp"
 #include "humanoid/body_state.hpp"
+#include "humanoid/smpl_skeleton.hpp"
 #include "humanoid/tracking.hpp"
 
 namespace mpyr::rl {
@@ -17,6 +18,7 @@ namespace {
 
 constexpr uint64_t kGoalStream = 0x60a1'd4a3ull;  // goal draws apart from the episode starts
 constexpr int kDrawsPerGoal = 64;                 // uniforms one goal draw may use
+constexpr uint64_t kPlacementDraw = 1ull << 40;   // the draw index of an episode's object placement
 
 }  // namespace
 
@@ -36,18 +38,16 @@ DownstreamTask::DownstreamTask(const engine::Model& model, const engine::StepCon
       layout_(humanoid::HingeLayout::build(model)),
       motions_(std::move(motions)),
       config_(std::move(config)),
-      counts_for_fall_(static_cast<size_t>(model.nbody()), 1) {
+      counts_for_fall_(static_cast<size_t>(humanoid::kSmplJointCount), 1) {
   if (!motions_ || motions_->clip_count() == 0)
     throw std::invalid_argument(
         "DownstreamTask: episodes start from reference states and need a "
         "motion library with at least one clip");
-  counts_for_fall_[0] = 0;  // the world
   for (const std::string& foot : config_.feet) {
-    const int body = model.find_body(foot);
-    if (body < 0)
-      throw std::invalid_argument("DownstreamTask: foot body '" + foot + "' is not in model " +
-                                  model.name);
-    counts_for_fall_[static_cast<size_t>(body)] = 0;
+    const int joint = humanoid::smpl_joint_index(foot);
+    if (joint < 0)
+      throw std::invalid_argument("DownstreamTask: foot '" + foot + "' is not an SMPL body");
+    counts_for_fall_[static_cast<size_t>(joint)] = 0;
   }
 }
 
@@ -122,6 +122,12 @@ void DownstreamTask::begin_episodes(const uint8_t* start, const int64_t* episode
   humanoid::body_state_from_engine(model_, layout_, state, humanoid_, start);
   humanoid_fresh_ = false;
   const std::vector<int> started = envs_;
+  pending_.clear();
+  for (const int e : started)  // the placement's draws: draw index kPlacementDraw of the episode
+    pending_.push_back({config_.seed, static_cast<uint64_t>(e),
+                        static_cast<uint64_t>(episode_[static_cast<size_t>(e)]), kPlacementDraw});
+  place_objects(started, pending_, humanoid_, state);
+  if (!started.empty()) humanoid::body_state_from_engine(model_, layout_, state, humanoid_, start);
   redraw(started, nullptr);
 }
 
@@ -140,7 +146,7 @@ void DownstreamTask::observe(const engine::BatchState<float>& state, const int32
     std::memcpy(observations + static_cast<size_t>(e) * dim,
                 proprio_.data() + static_cast<size_t>(e) * p, sizeof(float) * p);
   }
-  observe_goals(humanoid_, goals_.data(), mask, observations + p, static_cast<int>(dim));
+  observe_goals(state, humanoid_, goals_.data(), mask, observations + p, static_cast<int>(dim));
 }
 
 void DownstreamTask::fall(const engine::BatchState<float>& state, const int32_t* episode_step,
@@ -150,11 +156,11 @@ void DownstreamTask::fall(const engine::BatchState<float>& state, const int32_t*
   for (int e = 0; e < n; ++e) {
     if (episode_step[e] <= 1) continue;  // ASE: not on the first step of an episode
     bool touches = false, low = false;
-    for (int b = 1; b < model_.nbody(); ++b) {
-      if (!counts_for_fall_[static_cast<size_t>(b)]) continue;
-      touches =
-          touches || body_forces_[static_cast<size_t>(b) * n + e] > config_.fall_contact_force;
-      low = low || humanoid_.at(humanoid_.body_position, 3 * (b - 1) + 2, e) < config_.fall_height;
+    for (int j = 0; j < humanoid::kSmplJointCount; ++j) {  // the humanoid's bodies only
+      if (!counts_for_fall_[static_cast<size_t>(j)]) continue;
+      const size_t body = static_cast<size_t>(layout_.body[static_cast<size_t>(j)]);
+      touches = touches || body_forces_[body * n + e] > config_.fall_contact_force;
+      low = low || humanoid_.at(humanoid_.body_position, 3 * j + 2, e) < config_.fall_height;
     }
     if (touches && low) terminated[e] = 1;
   }
@@ -166,7 +172,7 @@ void DownstreamTask::score(const engine::BatchState<float>& state, const int32_t
   ensure_size(n);
   humanoid::body_state_from_engine(model_, layout_, state, humanoid_);
   humanoid_fresh_ = true;
-  reward(humanoid_, goals_.data(), rewards);
+  reward(state, humanoid_, goals_.data(), rewards);
   fall(state, episode_step, terminated);
   extra_terminations(state, terminated, truncated);
   envs_.clear();

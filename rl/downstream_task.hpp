@@ -78,11 +78,18 @@ class DownstreamTask : public HumanoidTask {
   // draws[i] and the humanoid's current body state.
   virtual void draw_goals(std::span<const int> envs, std::span<const GoalDraw> draws,
                           const humanoid::MotionFrameBatch& humanoid, float* goals) = 0;
+  // Objects of the scene (strike: the target) placed for each env envs[i] at its episode start,
+  // after the humanoid took its reference state; nothing by default.
+  virtual void place_objects(std::span<const int> /*envs*/, std::span<const GoalDraw> /*draws*/,
+                             const humanoid::MotionFrameBatch& /*humanoid*/,
+                             engine::BatchState<float>& /*state*/) {}
   // Goal observations of the envs with mask[e] != 0 (every env when null) into out + e * stride.
-  virtual void observe_goals(const humanoid::MotionFrameBatch& humanoid, const float* goals,
+  virtual void observe_goals(const engine::BatchState<float>& state,
+                             const humanoid::MotionFrameBatch& humanoid, const float* goals,
                              const uint8_t* mask, float* out, int stride) = 0;
   // The reward of the control step just taken for every env (the goals it pursued).
-  virtual void reward(const humanoid::MotionFrameBatch& humanoid, const float* goals,
+  virtual void reward(const engine::BatchState<float>& state,
+                      const humanoid::MotionFrameBatch& humanoid, const float* goals,
                       float* rewards) = 0;
   // A task may also end episodes itself (strike: the target knocked over); none by default.
   virtual void extra_terminations(const engine::BatchState<float>&, uint8_t*, uint8_t*) {}
@@ -101,7 +108,7 @@ class DownstreamTask : public HumanoidTask {
   humanoid::HingeLayout layout_;
   std::shared_ptr<const humanoid::MotionLibrary> motions_;
   DownstreamTaskConfig config_;
-  std::vector<uint8_t> counts_for_fall_;  // per engine body: 0 for the feet and the world
+  std::vector<uint8_t> counts_for_fall_;  // per SMPL body: 0 for the feet
   humanoid::MotionFrameBatch humanoid_, initial_;
   bool humanoid_fresh_ = false;  // humanoid_ is the state score() just read
   std::vector<float> goals_;

@@ -32,7 +32,8 @@ void ReachTask::draw_goals(std::span<const int> envs, std::span<const GoalDraw> 
   }
 }
 
-void ReachTask::observe_goals(const humanoid::MotionFrameBatch& humanoid, const float* goals,
+void ReachTask::observe_goals(const engine::BatchState<float>&,
+                              const humanoid::MotionFrameBatch& humanoid, const float* goals,
                               const uint8_t* mask, float* out, int stride) {
   for (int e = 0; e < humanoid.num_envs; ++e) {
     if (mask && !mask[e]) continue;
@@ -48,8 +49,8 @@ void ReachTask::observe_goals(const humanoid::MotionFrameBatch& humanoid, const 
   }
 }
 
-void ReachTask::reward(const humanoid::MotionFrameBatch& humanoid, const float* goals,
-                       float* rewards) {
+void ReachTask::reward(const engine::BatchState<float>&, const humanoid::MotionFrameBatch& humanoid,
+                       const float* goals, float* rewards) {
   for (int e = 0; e < humanoid.num_envs; ++e) {
     const float* goal = goals + static_cast<size_t>(e) * 3;
     double squared = 0.0;

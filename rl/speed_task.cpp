@@ -30,7 +30,8 @@ void SpeedTask::draw_goals(std::span<const int> envs, std::span<const GoalDraw> 
   }
 }
 
-void SpeedTask::observe_goals(const humanoid::MotionFrameBatch& humanoid, const float* goals,
+void SpeedTask::observe_goals(const engine::BatchState<float>&,
+                              const humanoid::MotionFrameBatch& humanoid, const float* goals,
                               const uint8_t* mask, float* out, int stride) {
   for (int e = 0; e < humanoid.num_envs; ++e) {
     if (mask && !mask[e]) continue;
@@ -44,8 +45,8 @@ void SpeedTask::observe_goals(const humanoid::MotionFrameBatch& humanoid, const 
   }
 }
 
-void SpeedTask::reward(const humanoid::MotionFrameBatch& humanoid, const float* goals,
-                       float* rewards) {
+void SpeedTask::reward(const engine::BatchState<float>&, const humanoid::MotionFrameBatch& humanoid,
+                       const float* goals, float* rewards) {
   for (int e = 0; e < humanoid.num_envs; ++e) {
     const float* goal = goals + static_cast<size_t>(e) * 2;
     rewards[e] = static_cast<float>(speed_reward(humanoid.at(humanoid.body_linear_velocity, 0, e),

@@ -31,10 +31,11 @@ class SpeedTask final : public DownstreamTask {
   Schedule schedule() const override { return {speed_.min_hold, speed_.max_hold}; }
   void draw_goals(std::span<const int> envs, std::span<const GoalDraw> draws,
                   const humanoid::MotionFrameBatch& humanoid, float* goals) override;
-  void observe_goals(const humanoid::MotionFrameBatch& humanoid, const float* goals,
+  void observe_goals(const engine::BatchState<float>& state,
+                     const humanoid::MotionFrameBatch& humanoid, const float* goals,
                      const uint8_t* mask, float* out, int stride) override;
-  void reward(const humanoid::MotionFrameBatch& humanoid, const float* goals,
-              float* rewards) override;
+  void reward(const engine::BatchState<float>& state, const humanoid::MotionFrameBatch& humanoid,
+              const float* goals, float* rewards) override;
 
  private:
   SpeedTaskConfig speed_;

@@ -36,8 +36,8 @@ int eval_task(cli::Args& args) {
   rl::GaussianPolicy policy = rl::GaussianPolicy::load(nn::Checkpoint::load(checkpoint));
   policy.set_matmul_precision(config.matmul_precision);
 
-  const engine::Model model = load_model(options.engine);
-  auto motions = load_motions(options.motions, model);
+  const engine::Model model = load_task_model(options.engine, choice);
+  auto motions = load_motions(options.motions, load_model(options.engine));
   const uint64_t eval_seed = seed ? std::stoull(*seed) : config.seed + kTaskEvaluationSeedOffset;
   auto task = make_downstream_task(choice.task, model, options.engine.config, motions, eval_seed);
   const std::unique_ptr<pyramid::PyramidModel> pyramid = load_task_pyramid(choice);

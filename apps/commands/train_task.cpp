@@ -1,8 +1,9 @@
-// `mpyr train task`: PPO on a downstream task (speed, reach) through an action interface: raw PD
-// targets, or a residual around the prior mean of a frozen pyramid level (z1, z2, z3; one decision
-// every 1, 5, 10 control steps, SMDP transitions in PPO's storage). The run directory, JSONL log,
-// checkpoints and bit-exact --resume are those of apps/training_run.hpp; <run>/task.txt records
-// the task and interface, and every --eval-every iterations the deterministic policy is scored on
+// `mpyr train task`: PPO on a downstream task (speed, reach, strike) through an action interface:
+// raw PD targets, or a residual around the prior mean of a frozen pyramid level (z1, z2, z3; one
+// decision every 1, 5, 10 control steps, SMDP transitions in PPO's storage). The run directory,
+// JSONL log, checkpoints and bit-exact --resume are those of apps/training_run.hpp; <run>/task.txt
+// records the task and interface, and every --eval-every iterations the deterministic policy is
+// scored on
 // --eval-envs fixed episodes (rl/task_evaluator.hpp) into <run>/eval.jsonl, the best into
 // best.ckpt.
 #include <cstdio>
@@ -73,8 +74,8 @@ int train_task(cli::Args& args) {
   config = prepare_run_directory(run, config);
   const TaskChoice choice = run_task_choice(run, requested, choice_given);
 
-  const engine::Model model = load_model(options.engine);
-  auto motions = load_motions(options.motions, model);
+  const engine::Model model = load_task_model(options.engine, choice);
+  auto motions = load_motions(options.motions, load_model(options.engine));
   const std::unique_ptr<pyramid::PyramidModel> pyramid = load_task_pyramid(choice);
   auto task = make_downstream_task(choice.task, model, options.engine.config, motions, config.seed);
   rl::HumanoidEnv env(
@@ -106,15 +107,16 @@ int train_task(cli::Args& args) {
   return 0;
 }
 
-const cli::Registrar registrar({"train task",
-                                "--out DIR | --resume DIR [--task speed|reach] [--interface raw] "
-                                "[--config FILE] [--iterations N] [--envs N (512)] "
-                                "[--checkpoint-every K] [--eval-every K (25; 0: off)] [--eval-envs "
-                                "N (64)] [--record FILE [--record-envs E]] "
-                                "[--motions SET] [--threads T] [--seed K] [--gain-scale G]",
-                                "train a downstream task policy with PPO through an action "
-                                "interface (resumable run directory)",
-                                train_task});
+const cli::Registrar registrar(
+    {"train task",
+     "--out DIR | --resume DIR [--task speed|reach|strike] [--interface raw] "
+     "[--config FILE] [--iterations N] [--envs N (512)] "
+     "[--checkpoint-every K] [--eval-every K (25; 0: off)] [--eval-envs "
+     "N (64)] [--record FILE [--record-envs E]] "
+     "[--motions SET] [--threads T] [--seed K] [--gain-scale G]",
+     "train a downstream task policy with PPO through an action "
+     "interface (resumable run directory)",
+     train_task});
 
 }  // namespace
 }  // namespace mpyr::apps

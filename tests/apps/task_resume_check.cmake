@@ -1,7 +1,8 @@
 # `mpyr train task` end to end: a reach run through the raw interface stopped after 2 iterations
 # and resumed to 4 (1 thread, no evaluation) logs exactly what an uninterrupted 4-iteration run
 # (2 threads, evaluating every 2 iterations) logs, timing fields aside; the evaluating run writes
-# one eval.jsonl line per evaluation and keeps best.ckpt; a resume refuses another task. With
+# one eval.jsonl line per evaluation and keeps best.ckpt; a resume refuses another task; the same
+# resume check for strike (the target's state resumes with the env). With
 # PYRAMID given, the same for speed through the z1 interface of that pyramid (decisions, held
 # latents and the runtime's blocks in the checkpoint).
 # cmake -DMPYR=<mpyr> -DCONFIG=<small_task.cfg> -DWORK=<scratch dir> [-DPYRAMID=<dir>] -P task_resume_check.cmake
@@ -38,6 +39,13 @@ foreach(line IN LISTS evals)
     message(FATAL_ERROR "eval.jsonl: ${episodes} episodes, mean step reward ${step_reward}: ${line}")
   endif()
 endforeach()
+# strike: the target is a body of the scene, its state part of the env's
+set(strike --task strike --interface raw --config ${CONFIG} --envs 32)
+run(${common} ${strike} --out ${WORK}/strike_whole --iterations 4 --threads 2 --eval-every 0)
+run(${common} ${strike} --out ${WORK}/strike_halves --iterations 2 --threads 1 --eval-every 0)
+run(${common} --resume ${WORK}/strike_halves --iterations 4 --threads 1 --eval-every 0)
+check_resumed_equals_whole(${WORK}/strike_whole ${WORK}/strike_halves 4)
+
 # eval task on the run's best checkpoint reproduces the evaluation that chose it
 file(READ ${WORK}/whole/best.json best)
 string(JSON best_return GET "${best}" task mean_return)
