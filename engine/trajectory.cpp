@@ -34,7 +34,8 @@ void put(std::string& out, const T& value) {
 }
 void put_string(std::string& out, const std::string& s, const std::string& path) {
   if (s.size() > std::numeric_limits<std::uint16_t>::max()) {
-    throw std::runtime_error(path + ": string '" + s.substr(0, 40) + "...' is longer than 65535 bytes");
+    throw std::runtime_error(path + ": string '" + s.substr(0, 40) +
+                             "...' is longer than 65535 bytes");
   }
   put<std::uint16_t>(out, static_cast<std::uint16_t>(s.size()));
   out += s;
@@ -48,7 +49,8 @@ void put_floats(std::string& out, const std::vector<float>& values) {
 size_t checked_product(std::initializer_list<size_t> factors) {
   size_t product = 1;
   for (size_t f : factors) {
-    if (f != 0 && product > std::numeric_limits<size_t>::max() / f) return std::numeric_limits<size_t>::max();
+    if (f != 0 && product > std::numeric_limits<size_t>::max() / f)
+      return std::numeric_limits<size_t>::max();
     product *= f;
   }
   return product;
@@ -56,13 +58,14 @@ size_t checked_product(std::initializer_list<size_t> factors) {
 
 struct Reader {
   const std::string& bytes;
-  size_t end;  // the checksum starts here
+  size_t end;          // the checksum starts here
   std::string prefix;  // "path: version N trajectory" once the version is known
   size_t at = 0;
   void need(size_t n, const std::string& what) const {
     if (n > end - at) {
-      throw std::runtime_error(prefix + " is truncated (reading " + what + " at byte " + std::to_string(at) +
-                               ": " + std::to_string(n) + " bytes expected, " + std::to_string(end - at) + " left)");
+      throw std::runtime_error(prefix + " is truncated (reading " + what + " at byte " +
+                               std::to_string(at) + ": " + std::to_string(n) + " bytes expected, " +
+                               std::to_string(end - at) + " left)");
     }
   }
   template <class T>
@@ -87,20 +90,23 @@ struct Reader {
     at += count * sizeof(float);
     return values;
   }
-  [[noreturn]] void fail(const std::string& problem) const { throw std::runtime_error(prefix + ": " + problem); }
+  [[noreturn]] void fail(const std::string& problem) const {
+    throw std::runtime_error(prefix + ": " + problem);
+  }
 };
 
 void check_size(const std::string& where, const std::string& part, size_t have, size_t expected) {
   if (have != expected) {
-    throw std::runtime_error(where + ": " + part + " has " + std::to_string(have) + " values, expected " +
-                             std::to_string(expected));
+    throw std::runtime_error(where + ": " + part + " has " + std::to_string(have) +
+                             " values, expected " + std::to_string(expected));
   }
 }
 
-GeomType geom_type_from(std::uint8_t code, const Reader& r, const std::string& what, bool allow_plane) {
+GeomType geom_type_from(std::uint8_t code, const Reader& r, const std::string& what,
+                        bool allow_plane) {
   if (code > static_cast<std::uint8_t>(GeomType::Box) || (!allow_plane && code == 0)) {
-    r.fail(what + " type " + std::to_string(code) + ", expected " + (allow_plane ? "0..3" : "1..3") +
-           " (plane, sphere, capsule, box)");
+    r.fail(what + " type " + std::to_string(code) + ", expected " +
+           (allow_plane ? "0..3" : "1..3") + " (plane, sphere, capsule, box)");
   }
   return static_cast<GeomType>(code);
 }
@@ -115,7 +121,8 @@ int Trajectory::find_channel(const std::string& name) const {
 }
 
 void validate_trajectory(const Trajectory& t, const std::string& where) {
-  if (t.env_count < 0 || t.frame_count < 0) throw std::runtime_error(where + ": negative env or frame count");
+  if (t.env_count < 0 || t.frame_count < 0)
+    throw std::runtime_error(where + ": negative env or frame count");
   if (t.body_parent.size() != t.body_name.size()) {
     check_size(where, "body_parent", t.body_parent.size(), t.body_name.size());
   }
@@ -123,18 +130,23 @@ void validate_trajectory(const Trajectory& t, const std::string& where) {
   check_size(where, "poses", t.poses.size(), per_frame * t.body_count() * 7);
   for (const auto& g : t.geoms) {
     if (g.body < 0 || static_cast<size_t>(g.body) >= t.body_count()) {
-      throw std::runtime_error(where + ": geom '" + g.name + "' is on body " + std::to_string(g.body) +
-                               ", expected 0.." + std::to_string(t.body_count() - 1));
+      throw std::runtime_error(where + ": geom '" + g.name + "' is on body " +
+                               std::to_string(g.body) + ", expected 0.." +
+                               std::to_string(t.body_count() - 1));
     }
   }
-  if (!t.env_labels.empty()) check_size(where, "env_labels", t.env_labels.size(), static_cast<size_t>(t.env_count));
+  if (!t.env_labels.empty())
+    check_size(where, "env_labels", t.env_labels.size(), static_cast<size_t>(t.env_count));
   for (const auto& o : t.objects) {
-    if (o.type == GeomType::Plane) throw std::runtime_error(where + ": object '" + o.name + "' is a plane");
+    if (o.type == GeomType::Plane)
+      throw std::runtime_error(where + ": object '" + o.name + "' is a plane");
     check_size(where, "object '" + o.name + "' poses", o.poses.size(), per_frame * 7);
   }
-  for (const auto& c : t.channels) check_size(where, "channel '" + c.name + "' values", c.values.size(), per_frame);
+  for (const auto& c : t.channels)
+    check_size(where, "channel '" + c.name + "' values", c.values.size(), per_frame);
   for (const auto& r : t.references) {
-    check_size(where, "reference '" + r.name + "' poses", r.poses.size(), per_frame * t.body_count() * 7);
+    check_size(where, "reference '" + r.name + "' poses", r.poses.size(),
+               per_frame * t.body_count() * 7);
   }
 }
 
@@ -210,19 +222,24 @@ Trajectory parse_trajectory(const std::string& bytes, const std::string& path) {
   if (bytes.size() < sizeof(kMagic) || std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0) {
     throw std::runtime_error(path + ": not a MotionPyramid trajectory file (bad magic)");
   }
-  if (bytes.size() < sizeof(kMagic) + 4 + 8) throw std::runtime_error(path + ": trajectory file is truncated");
+  if (bytes.size() < sizeof(kMagic) + 4 + 8)
+    throw std::runtime_error(path + ": trajectory file is truncated");
   std::uint32_t version;
   std::memcpy(&version, bytes.data() + sizeof(kMagic), 4);
   std::uint64_t stored;
   const size_t end = bytes.size() - 8;
   std::memcpy(&stored, bytes.data() + end, 8);
-  const bool checksum_ok = fnv1a(bytes.data(), end, kFnvOffsetBasis) == stored ||
-                           (version == 1 && fnv1a(bytes.data(), end, kLegacyV1OffsetBasis) == stored);
-  if (!checksum_ok) throw std::runtime_error(path + ": trajectory checksum mismatch (file corrupt or truncated)");
+  const bool checksum_ok =
+      fnv1a(bytes.data(), end, kFnvOffsetBasis) == stored ||
+      (version == 1 && fnv1a(bytes.data(), end, kLegacyV1OffsetBasis) == stored);
+  if (!checksum_ok)
+    throw std::runtime_error(path + ": trajectory checksum mismatch (file corrupt or truncated)");
   if (version != 1 && version != 2) {
-    throw std::runtime_error(path + ": trajectory version " + std::to_string(version) + ", expected 1 or 2");
+    throw std::runtime_error(path + ": trajectory version " + std::to_string(version) +
+                             ", expected 1 or 2");
   }
-  Reader r{bytes, end, path + ": version " + std::to_string(version) + " trajectory", sizeof(kMagic) + 4};
+  Reader r{bytes, end, path + ": version " + std::to_string(version) + " trajectory",
+           sizeof(kMagic) + 4};
   Trajectory t;
   const auto nbody = r.get<std::uint32_t>("body count");
   const auto ngeom = r.get<std::uint32_t>("geom count");
@@ -230,7 +247,8 @@ Trajectory parse_trajectory(const std::string& bytes, const std::string& path) {
   t.frame_count = static_cast<int>(r.get<std::uint32_t>("frame count"));
   if (t.env_count < 0 || t.frame_count < 0) r.fail("env or frame count above 2^31");
   t.frame_dt = r.get<double>("frame dt");
-  if (!std::isfinite(t.frame_dt) || t.frame_dt < 0) r.fail("frame dt " + std::to_string(t.frame_dt) + ", expected >= 0");
+  if (!std::isfinite(t.frame_dt) || t.frame_dt < 0)
+    r.fail("frame dt " + std::to_string(t.frame_dt) + ", expected >= 0");
   for (std::uint32_t b = 0; b < nbody; ++b) {
     t.body_name.push_back(r.get_string("body name"));
     t.body_parent.push_back(r.get<std::int32_t>("body parent"));
@@ -238,8 +256,8 @@ Trajectory parse_trajectory(const std::string& bytes, const std::string& path) {
   // Checked after the whole table so a wrong body count reads as the truncation it causes.
   for (std::uint32_t b = 0; b < nbody; ++b) {
     if (t.body_parent[b] < -1 || t.body_parent[b] >= static_cast<int>(b)) {
-      r.fail("body " + std::to_string(b) + " has parent " + std::to_string(t.body_parent[b]) + ", expected -1.." +
-             std::to_string(static_cast<int>(b) - 1));
+      r.fail("body " + std::to_string(b) + " has parent " + std::to_string(t.body_parent[b]) +
+             ", expected -1.." + std::to_string(static_cast<int>(b) - 1));
     }
   }
   for (std::uint32_t g = 0; g < ngeom; ++g) {
@@ -250,14 +268,16 @@ Trajectory parse_trajectory(const std::string& bytes, const std::string& path) {
       r.fail("geom '" + geom.name + "' is on body " + std::to_string(geom.body) + ", expected 0.." +
              std::to_string(static_cast<long>(nbody) - 1));
     }
-    geom.type = geom_type_from(r.get<std::uint8_t>("geom type"), r, "geom '" + geom.name + "'", true);
+    geom.type =
+        geom_type_from(r.get<std::uint8_t>("geom type"), r, "geom '" + geom.name + "'", true);
     for (float& x : geom.size) x = r.get<float>("geom size");
     for (float& x : geom.pos) x = r.get<float>("geom pos");
     for (float& x : geom.quat) x = r.get<float>("geom quat");
     for (float& x : geom.rgba) x = r.get<float>("geom rgba");
     t.geoms.push_back(geom);
   }
-  const size_t frame_env = checked_product({static_cast<size_t>(t.frame_count), static_cast<size_t>(t.env_count)});
+  const size_t frame_env =
+      checked_product({static_cast<size_t>(t.frame_count), static_cast<size_t>(t.env_count)});
   const size_t count = checked_product({frame_env, nbody, 7});
   if (version == 1) {
     // Version 1 ends with the poses, so their size is fixed by the file length.
@@ -281,10 +301,12 @@ Trajectory parse_trajectory(const std::string& bytes, const std::string& path) {
   for (std::uint32_t o = 0; o < nobject; ++o) {
     TrajectoryObject object;
     object.name = r.get_string("object name");
-    object.type = geom_type_from(r.get<std::uint8_t>("object type"), r, "object '" + object.name + "'", false);
+    object.type = geom_type_from(r.get<std::uint8_t>("object type"), r,
+                                 "object '" + object.name + "'", false);
     for (float& x : object.size) x = r.get<float>("object size");
     for (float& x : object.rgba) x = r.get<float>("object rgba");
-    object.poses = r.get_floats(checked_product({frame_env, 7}), "object '" + object.name + "' poses");
+    object.poses =
+        r.get_floats(checked_product({frame_env, 7}), "object '" + object.name + "' poses");
     t.objects.push_back(std::move(object));
   }
   const auto nchannel = r.get<std::uint32_t>("channel count");
@@ -302,7 +324,8 @@ Trajectory parse_trajectory(const std::string& bytes, const std::string& path) {
     t.references.push_back(std::move(reference));
   }
   if (r.at != end) {
-    r.fail(std::to_string(end - r.at) + " unexpected bytes after the last reference (expected the checksum)");
+    r.fail(std::to_string(end - r.at) +
+           " unexpected bytes after the last reference (expected the checksum)");
   }
   return t;
 }
@@ -336,7 +359,8 @@ void TrajectoryRecorder::capture(const BatchState<Real>& state) {
     for (int b = 0; b < model_.nbody(); ++b) {
       const auto& p = kin_.body_pos[b];
       const auto& q = kin_.body_quat[b];
-      for (double x : {p.x, p.y, p.z, q.w, q.x, q.y, q.z}) trajectory_.poses.push_back(static_cast<float>(x));
+      for (double x : {p.x, p.y, p.z, q.w, q.x, q.y, q.z})
+        trajectory_.poses.push_back(static_cast<float>(x));
     }
   }
   trajectory_.frame_count += 1;
@@ -344,9 +368,9 @@ void TrajectoryRecorder::capture(const BatchState<Real>& state) {
 
 void TrajectoryRecorder::capture_channel(const std::string& name, std::span<const float> per_env) {
   if (per_env.size() != static_cast<size_t>(trajectory_.env_count)) {
-    throw std::invalid_argument("TrajectoryRecorder: channel '" + name + "' got " + std::to_string(per_env.size()) +
-                                " values, expected one per recorded env (" +
-                                std::to_string(trajectory_.env_count) + ")");
+    throw std::invalid_argument(
+        "TrajectoryRecorder: channel '" + name + "' got " + std::to_string(per_env.size()) +
+        " values, expected one per recorded env (" + std::to_string(trajectory_.env_count) + ")");
   }
   int c = trajectory_.find_channel(name);
   if (c < 0) {
@@ -358,10 +382,12 @@ void TrajectoryRecorder::capture_channel(const std::string& name, std::span<cons
 }
 
 void TrajectoryRecorder::capture_reference(const std::string& name, std::span<const float> poses) {
-  const size_t per_frame = static_cast<size_t>(trajectory_.env_count) * trajectory_.body_count() * 7;
+  const size_t per_frame =
+      static_cast<size_t>(trajectory_.env_count) * trajectory_.body_count() * 7;
   if (poses.size() != per_frame) {
     throw std::invalid_argument("TrajectoryRecorder::capture_reference('" + name + "'): expected " +
-                                std::to_string(per_frame) + " values, got " + std::to_string(poses.size()));
+                                std::to_string(per_frame) + " values, got " +
+                                std::to_string(poses.size()));
   }
   TrajectoryReference* track = nullptr;
   for (auto& r : trajectory_.references)
@@ -371,6 +397,27 @@ void TrajectoryRecorder::capture_reference(const std::string& name, std::span<co
     track = &trajectory_.references.back();
   }
   track->poses.insert(track->poses.end(), poses.begin(), poses.end());
+}
+
+void TrajectoryRecorder::capture_object(const std::string& name, GeomType type,
+                                        std::array<float, 3> size, std::array<float, 4> rgba,
+                                        std::span<const float> poses) {
+  const size_t per_frame = static_cast<size_t>(trajectory_.env_count) * 7;
+  if (poses.size() != per_frame)
+    throw std::invalid_argument("TrajectoryRecorder::capture_object('" + name + "'): expected " +
+                                std::to_string(per_frame) + " values, got " +
+                                std::to_string(poses.size()));
+  TrajectoryObject* object = nullptr;
+  for (auto& o : trajectory_.objects)
+    if (o.name == name) object = &o;
+  if (!object) {
+    trajectory_.objects.push_back({name, type, size, rgba, {}});
+    object = &trajectory_.objects.back();
+  } else if (object->type != type || object->size != size) {
+    throw std::invalid_argument("TrajectoryRecorder::capture_object('" + name +
+                                "'): another shape than the object was created with");
+  }
+  object->poses.insert(object->poses.end(), poses.begin(), poses.end());
 }
 
 template void TrajectoryRecorder::capture<float>(const BatchState<float>&);

@@ -23,7 +23,8 @@ struct TrajectoryGeom {
 };
 
 // A shape that is not part of the skeleton (a target marker, a strike object), with its own
-// world pose per frame and env. Size follows TrajectoryGeom (sphere r, capsule r + half length, box half sizes).
+// world pose per frame and env. Size follows TrajectoryGeom (sphere r, capsule r + half length, box
+// half sizes).
 struct TrajectoryObject {
   std::string name;
   GeomType type = GeomType::Sphere;
@@ -38,7 +39,8 @@ struct TrajectoryChannel {
   std::vector<float> values;  // [frame][env]
 };
 
-// Another set of body poses of the same skeleton (e.g. the motion clip a policy tracks), drawn as a ghost.
+// Another set of body poses of the same skeleton (e.g. the motion clip a policy tracks), drawn as a
+// ghost.
 struct TrajectoryReference {
   std::string name;
   std::vector<float> poses;  // [frame][env][body][x y z qw qx qy qz], like Trajectory::poses
@@ -65,10 +67,12 @@ struct Trajectory {
 
   size_t body_count() const { return body_name.size(); }
   bool uses_version2() const {
-    return !label.empty() || !env_labels.empty() || !objects.empty() || !channels.empty() || !references.empty();
+    return !label.empty() || !env_labels.empty() || !objects.empty() || !channels.empty() ||
+           !references.empty();
   }
   const float* pose(int frame, int env, int body) const {
-    return poses.data() + ((static_cast<size_t>(frame) * env_count + env) * body_name.size() + body) * 7;
+    return poses.data() +
+           ((static_cast<size_t>(frame) * env_count + env) * body_name.size() + body) * 7;
   }
   const float* reference_pose(int reference, int frame, int env, int body) const {
     return references[reference].poses.data() +
@@ -107,8 +111,15 @@ class TrajectoryRecorder {
   // Appends this frame's poses of reference track `name` (created on first use): env_count x
   // body_count x (x y z qw qx qy qz), world frame; call once per capture.
   void capture_reference(const std::string& name, std::span<const float> poses);
+  // Appends this frame's poses of object `name` (created on first use with its shape; a later
+  // call with another shape throws): env_count x (x y z qw qx qy qz), world frame; once per
+  // capture.
+  void capture_object(const std::string& name, GeomType type, std::array<float, 3> size,
+                      std::array<float, 4> rgba, std::span<const float> poses);
   void set_label(std::string label) { trajectory_.label = std::move(label); }
-  void set_env_labels(std::vector<std::string> labels) { trajectory_.env_labels = std::move(labels); }
+  void set_env_labels(std::vector<std::string> labels) {
+    trajectory_.env_labels = std::move(labels);
+  }
   void write(const std::string& path) const { write_trajectory(trajectory_, path); }
   const Trajectory& trajectory() const { return trajectory_; }
 

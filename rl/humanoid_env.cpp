@@ -9,9 +9,12 @@
 
 namespace mpyr::rl {
 
-HumanoidEnv::HumanoidEnv(const engine::Model& model, HumanoidEnvConfig config, std::shared_ptr<HumanoidTask> task,
+HumanoidEnv::HumanoidEnv(const engine::Model& model, HumanoidEnvConfig config,
+                         std::shared_ptr<HumanoidTask> task,
                          std::shared_ptr<ActionInterface> interface)
-    : config_(std::move(config)), task_(std::move(task)), simulator_(model, config_.physics),
+    : config_(std::move(config)),
+      task_(std::move(task)),
+      simulator_(model, config_.physics),
       state_(simulator_.make_state(config_.num_envs)),
       actions_(PdActionMap::from_model(simulator_.model(), config_.action_scale)),
       interface_(interface ? std::move(interface) : std::make_shared<RawPdInterface>(actions_)) {
@@ -40,7 +43,8 @@ void HumanoidEnv::update_guide_actions() {
 }
 
 VecEnvStep HumanoidEnv::view() const {
-  return {observations_, rewards_, terminated_, truncated_, final_observations_, decision_mask_, guide_actions_};
+  return {observations_,       rewards_,       terminated_,   truncated_,
+          final_observations_, decision_mask_, guide_actions_};
 }
 
 VecEnvStep HumanoidEnv::reset(uint64_t seed) {
@@ -76,11 +80,13 @@ VecEnvStep HumanoidEnv::step(const float* actions) {
   for (int e = 0; e < n; ++e) episode_step_[e] += 1;
   std::fill(terminated_.begin(), terminated_.end(), 0);
   std::fill(truncated_.begin(), truncated_.end(), 0);
-  task_->score(state_, episode_step_.data(), rewards_.data(), terminated_.data(), truncated_.data());
+  task_->score(state_, episode_step_.data(), rewards_.data(), terminated_.data(),
+               truncated_.data());
   if (recorder_) {  // the state this step ended in, before any reset
     const size_t recorded = std::min<size_t>(n, recorder_->trajectory().env_count);
     recorder_->capture(state_);
     recorder_->capture_channel("reward", std::span<const float>(rewards_.data(), recorded));
+    task_->record(*recorder_);
   }
   task_->observe(state_, episode_step_.data(), nullptr, observations_.data());
   reset_envs_.clear();
@@ -88,11 +94,13 @@ VecEnvStep HumanoidEnv::step(const float* actions) {
   for (int e = 0; e < n; ++e) {
     const bool flagged = state_.flagged[e] != 0;
     if (flagged) terminated_[e] = 1;
-    truncated_[e] = !terminated_[e] && (truncated_[e] || episode_step_[e] >= config_.max_episode_steps);
+    truncated_[e] =
+        !terminated_[e] && (truncated_[e] || episode_step_[e] >= config_.max_episode_steps);
     episode_return_[e] += rewards_[e];
     ended_[e] = terminated_[e] || truncated_[e];
     if (!ended_[e]) continue;
-    std::memcpy(final_observations_.data() + e * dim, observations_.data() + e * dim, dim * sizeof(float));
+    std::memcpy(final_observations_.data() + e * dim, observations_.data() + e * dim,
+                dim * sizeof(float));
     stats_.episodes += 1;
     stats_.terminated += terminated_[e] && !flagged;
     stats_.truncated += truncated_[e];

@@ -26,18 +26,22 @@ class HumanoidTask {
   virtual int obs_dim() const = 0;
   // Puts every env with start[e] != 0 at the beginning of episode episode_index[e]: its state
   // (qpos, qvel, PD targets) in `state`, and whatever the task tracks per env.
-  virtual void begin_episodes(const uint8_t* start, const int64_t* episode_index, engine::BatchState<float>& state) = 0;
+  virtual void begin_episodes(const uint8_t* start, const int64_t* episode_index,
+                              engine::BatchState<float>& state) = 0;
   // Observations of the envs with mask[e] != 0 (every env when mask is null), rows of obs_dim().
-  virtual void observe(const engine::BatchState<float>& state, const int32_t* episode_step, const uint8_t* mask,
-                       float* observations) = 0;
+  virtual void observe(const engine::BatchState<float>& state, const int32_t* episode_step,
+                       const uint8_t* mask, float* observations) = 0;
   // Reward and termination of the control step just taken, every env; a task may also end an
   // episode without failure (truncated, e.g. its reference clip ran out). Both arrive zeroed.
-  virtual void score(const engine::BatchState<float>& state, const int32_t* episode_step, float* rewards,
-                     uint8_t* terminated, uint8_t* truncated) = 0;
+  virtual void score(const engine::BatchState<float>& state, const int32_t* episode_step,
+                     float* rewards, uint8_t* terminated, uint8_t* truncated) = 0;
   // Whether the task writes guide_targets(): PD targets [num_envs, nu] that imitate its reference
   // for the next control step (as of the last observe()), for an auxiliary imitation loss.
   virtual bool provides_guide() const { return false; }
   virtual void guide_targets(float* /*targets*/) const {}
+  // What the task shows in a recorded trajectory beside the bodies (target markers, channels),
+  // for its first recorder.trajectory().env_count envs, once per captured frame; none by default.
+  virtual void record(engine::TrajectoryRecorder& /*recorder*/) const {}
   // Per-env task state for checkpoints (e.g. which clip an env tracks); none by default.
   virtual void save(nn::Checkpoint&, const std::string& /*prefix*/) const {}
   virtual void load(const nn::Checkpoint&, const std::string& /*prefix*/) {}
@@ -54,7 +58,8 @@ struct HumanoidEnvConfig {
 class HumanoidEnv final : public VecEnv {
  public:
   // interface: null for the raw PD interface (RawPdInterface with config.action_scale).
-  HumanoidEnv(const engine::Model& model, HumanoidEnvConfig config, std::shared_ptr<HumanoidTask> task,
+  HumanoidEnv(const engine::Model& model, HumanoidEnvConfig config,
+              std::shared_ptr<HumanoidTask> task,
               std::shared_ptr<ActionInterface> interface = nullptr);
   int num_envs() const override { return config_.num_envs; }
   int obs_dim() const override { return task_->obs_dim(); }

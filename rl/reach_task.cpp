@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include "humanoid/smpl_skeleton.hpp"
 #include "rl/heading.hpp"
@@ -60,6 +61,21 @@ void ReachTask::reward(const engine::BatchState<float>&, const humanoid::MotionF
     }
     rewards[e] = static_cast<float>(std::exp(-reach_.error_scale * squared));
   }
+}
+
+void ReachTask::record(engine::TrajectoryRecorder& recorder) const {
+  const int n = recorder.trajectory().env_count;
+  std::vector<float> poses(static_cast<size_t>(n) * 7, 0.0f);
+  for (int e = 0; e < n; ++e) {
+    const auto g = goal(e);
+    float* p = poses.data() + static_cast<size_t>(e) * 7;
+    p[0] = g[0];
+    p[1] = g[1];
+    p[2] = g[2];
+    p[3] = 1.0f;
+  }
+  recorder.capture_object("target", engine::GeomType::Sphere, {0.06f, 0.0f, 0.0f},
+                          {0.2f, 0.7f, 0.3f, 1.0f}, poses);
 }
 
 }  // namespace mpyr::rl

@@ -21,6 +21,7 @@ class ReachTask final : public DownstreamTask {
   ReachTask(const engine::Model& model, const engine::StepConfig& physics,
             std::shared_ptr<const humanoid::MotionLibrary> motions, DownstreamTaskConfig config,
             ReachTaskConfig reach = {});
+  void record(engine::TrajectoryRecorder& recorder) const override;
   std::string name() const override { return "reach"; }
   int goal_observation_dim() const override { return 3; }
   int goal_dim() const override { return 3; }

@@ -2,6 +2,7 @@
 #include "rl/speed_task.hpp"
 
 #include <cmath>
+#include <vector>
 
 #include "rl/heading.hpp"
 
@@ -53,6 +54,25 @@ void SpeedTask::reward(const engine::BatchState<float>&, const humanoid::MotionF
                                                  humanoid.at(humanoid.body_linear_velocity, 1, e),
                                                  goal[0], goal[1]));
   }
+}
+
+void SpeedTask::record(engine::TrajectoryRecorder& recorder) const {
+  // a marker 1 m from the root along the target direction, and the target speed as a channel
+  const int n = recorder.trajectory().env_count;
+  const humanoid::MotionFrameBatch& h = humanoid();
+  std::vector<float> poses(static_cast<size_t>(n) * 7, 0.0f), speeds(static_cast<size_t>(n));
+  for (int e = 0; e < n; ++e) {
+    const auto g = goal(e);
+    float* p = poses.data() + static_cast<size_t>(e) * 7;
+    p[0] = static_cast<float>(h.at(h.body_position, 0, e) + std::cos(g[0]));
+    p[1] = static_cast<float>(h.at(h.body_position, 1, e) + std::sin(g[0]));
+    p[2] = 0.05f;
+    p[3] = 1.0f;
+    speeds[static_cast<size_t>(e)] = g[1];
+  }
+  recorder.capture_object("target direction", engine::GeomType::Sphere, {0.05f, 0.0f, 0.0f},
+                          {0.2f, 0.7f, 0.3f, 1.0f}, poses);
+  recorder.capture_channel("target_speed", speeds);
 }
 
 }  // namespace mpyr::rl

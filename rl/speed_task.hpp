@@ -21,6 +21,7 @@ class SpeedTask final : public DownstreamTask {
   SpeedTask(const engine::Model& model, const engine::StepConfig& physics,
             std::shared_ptr<const humanoid::MotionLibrary> motions, DownstreamTaskConfig config,
             SpeedTaskConfig speed = {});
+  void record(engine::TrajectoryRecorder& recorder) const override;
   std::string name() const override { return "speed"; }
   int goal_observation_dim() const override { return 3; }
   int goal_dim() const override { return 2; }
