@@ -2,6 +2,7 @@
 // (mj_loadXML of generated models) for the capsule's hemisphere terms on random sizes, and the
 // parallel-axis sum of a body.
 #include "engine/mass_properties.hpp"
+#include "tests/support/temp_files.hpp"
 
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
@@ -67,7 +68,7 @@ TEST(MassProperties, CapsuleMatchesMuJoCoOnRandomSizes) {
         << "\" density=\"" << densities[i] << "\"/></body>\n";
   }
   xml << "</worldbody></mujoco>\n";
-  const std::string path = testing::TempDir() + "/mpyr_capsules.xml";
+  const std::string path = mpyr::testing::temp_path("mpyr_mass_properties_test", "capsules.xml");
   std::ofstream(path) << xml.str();
   char error[1000] = "";
   mjModel* m = mj_loadXML(path.c_str(), nullptr, error, sizeof error);

@@ -19,6 +19,7 @@
 #include <string>
 
 #include "engine/mass_properties.hpp"
+#include "tests/support/temp_files.hpp"
 
 namespace mpyr::engine {
 namespace {
@@ -42,7 +43,7 @@ MjModelPtr mujoco_load_file(const std::string& path) {
 
 // MuJoCo 2.2.2 reads XML only from files (or a VFS); a temporary file is simplest.
 std::string write_temp_xml(const std::string& xml, const std::string& stem) {
-  const std::string path = testing::TempDir() + "/mpyr_" + stem + ".xml";
+  const std::string path = mpyr::testing::temp_path("mpyr_mjcf_loader_test", stem + ".xml");
   std::ofstream(path) << xml;
   return path;
 }
@@ -654,7 +655,7 @@ TEST(MjcfLoaderErrors, SlideJointIsUnsupported) {
 }
 
 TEST(MjcfLoaderErrors, MissingFile) {
-  const std::string path = testing::TempDir() + "/mpyr_no_such_model.xml";
+  const std::string path = ::testing::TempDir() + "/mpyr_no_such_model.xml";
   try {
     load_mjcf(path);
     ADD_FAILURE() << "no error";

@@ -17,6 +17,7 @@
 #include "engine/mjcf_loader.hpp"
 #include "engine/pd_scenario.hpp"
 #include "engine/step.hpp"
+#include "tests/support/temp_files.hpp"
 
 namespace mpyr::engine {
 namespace {
@@ -329,7 +330,7 @@ EnergyRecord chain_energy(double h, double seconds, bool implicit_coriolis,
 
 // The same chain in MuJoCo 2.2.2 (loading the same XML), with its energy from mj_energyPos/Vel.
 EnergyRecord mujoco_chain_energy(double h, double seconds, int integrator, double amplitude = 1.0) {
-  const std::string path = ::testing::TempDir() + "/physics_sanity_chain.xml";
+  const std::string path = mpyr::testing::temp_path("mpyr_physics_sanity_test", "chain.xml");
   {
     std::FILE* f = std::fopen(path.c_str(), "w");
     EXPECT_NE(f, nullptr);

@@ -10,6 +10,7 @@
 
 #include "humanoid/npz.hpp"
 #include "tests/humanoid/npz_fixture.hpp"
+#include "tests/support/temp_files.hpp"
 
 namespace mpyr::humanoid {
 namespace {
@@ -197,7 +198,7 @@ TEST(AmassNpzErrors, MutatedArchivesNeverEscape) {
 }
 
 TEST(AmassNpz, LoadsFromDisk) {
-  const std::string path = std::string(MPYR_BINARY_DIR) + "/humanoid_npz_test_fixture.npz";
+  const std::string path = mpyr::testing::temp_path("mpyr_npz_test", "fixture.npz");
   const Bytes archive = zip(amass_members(4, 156, "<f8", true, true));
   std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(archive.data()), static_cast<long>(archive.size()));
   const AmassMotion m = load_amass_npz(path);

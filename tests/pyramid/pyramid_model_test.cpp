@@ -9,6 +9,7 @@
 
 #include "nn/random.hpp"
 #include "nn/state_io.hpp"
+#include "tests/support/temp_files.hpp"
 
 namespace mpyr::pyramid {
 namespace {
@@ -50,7 +51,8 @@ std::vector<float> outputs(LatentLevel& level) {
 
 TEST(PyramidModel, RoundTripsThroughOneFile) {
   PyramidModel model = small_pyramid();
-  const auto path = std::filesystem::path(testing::TempDir()) / "pyramid_model_round_trip.ckpt";
+  const std::filesystem::path path =
+      mpyr::testing::temp_path("mpyr_pyramid_model_test", "round_trip.ckpt");
   model.save(path);
   PyramidModel loaded = PyramidModel::load(path);
   ASSERT_EQ(loaded.num_levels(), 1);

@@ -11,6 +11,7 @@
 #include "bundled_assets.hpp"
 #include "rl/ppo.hpp"
 #include "rl/stand_task.hpp"
+#include "tests/support/temp_files.hpp"
 
 namespace mpyr::rl {
 namespace {
@@ -120,7 +121,7 @@ TEST(HumanoidEnv, ResumeFromCheckpointIsBitExact) {
   Ppo straight(straight_env.obs_dim(), straight_env.action_dim(), config.num_envs, ppo_config);
   for (int i = 0; i < 4; ++i) straight.iterate(straight_env);
 
-  const std::string path = std::string(MPYR_BINARY_DIR) + "/rl_resume_test.ckpt";
+  const std::string path = mpyr::testing::temp_path("mpyr_humanoid_env_test", "resume.ckpt");
   {
     HumanoidEnv env = make_env();
     Ppo first(env.obs_dim(), env.action_dim(), config.num_envs, ppo_config);

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "rl/ppo_config.hpp"
+#include "tests/support/temp_files.hpp"
 
 namespace mpyr::rl {
 namespace {
@@ -88,7 +89,7 @@ TEST(PpoConfig, ErrorsNameFileLineAndKey) {
 }
 
 TEST(PpoConfig, LoadsAFileAndReportsAMissingOne) {
-  const std::string path = testing::TempDir() + "ppo_config_test.cfg";
+  const std::string path = mpyr::testing::temp_path("mpyr_ppo_config_test", "run.cfg");
   std::ofstream(path) << "epochs = 3\nlog_std = -1.0\n";
   const PpoConfig c = load_ppo_config(path);
   EXPECT_EQ(c.epochs, 3);

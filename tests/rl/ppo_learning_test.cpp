@@ -15,6 +15,7 @@
 #include "nn/gaussian.hpp"
 #include "rl/pendulum_balance.hpp"
 #include "rl/ppo.hpp"
+#include "tests/support/temp_files.hpp"
 
 namespace mpyr::rl {
 namespace {
@@ -158,7 +159,7 @@ TEST(PpoLearning, LearnerStateRoundTripsThroughACheckpoint) {
   Ppo& trained = *owned;
   nn::Checkpoint checkpoint;
   trained.save_learner(checkpoint);
-  const std::string path = testing::TempDir() + "ppo_learner_test.ckpt";
+  const std::string path = mpyr::testing::temp_path("mpyr_ppo_learning_test", "learner.ckpt");
   checkpoint.save(path);
   Ppo restored(env.obs_dim(), env.action_dim(), env.num_envs(), test_config(5));
   restored.load_learner(nn::Checkpoint::load(path));
