@@ -58,7 +58,10 @@ CollisionPlan CollisionPlan::build(const Model& model, const StepConfig& config)
       pair.geom_b = gb;
       pair.kernel = kernel;
       pair.margin = model.geom_margin[ga] + model.geom_margin[gb];
-      pair.friction = std::max(model.geom_friction[ga][0], model.geom_friction[gb][0]);
+      // MuJoCo's pair condim is the larger of the two; condim 1 is a frictionless contact
+      const int condim = std::max(model.geom_condim[ga], model.geom_condim[gb]);
+      pair.friction =
+          condim == 1 ? 0.0 : std::max(model.geom_friction[ga][0], model.geom_friction[gb][0]);
       pair.reach = plan.geom_bounding_radius[ga] + plan.geom_bounding_radius[gb] + pair.margin;
       plan.pairs.push_back(pair);
     }

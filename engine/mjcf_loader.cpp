@@ -405,6 +405,7 @@ void Reader::read_option(const XMLElement* e) {
   if (e->Attribute("timestep")) {
     model_.timestep = number(e, "timestep");
     if (!(model_.timestep > 0.0)) fail_attribute(e, "timestep", "must be positive");
+    model_.timestep_from_file = true;
   }
   if (e->Attribute("gravity")) model_.gravity = vec3(e, "gravity");
   if (e->FirstChildElement()) fail(e->FirstChildElement(), "unsupported element in <option>");
@@ -576,6 +577,12 @@ void Reader::apply_geom_attributes(const XMLElement* e, GeomSpec& geom) const {
     geom.condim = integer(e, "condim");
     if (geom.condim != 1 && geom.condim != 3 && geom.condim != 4 && geom.condim != 6) {
       fail_attribute(e, "condim", "expected 1, 3, 4 or 6, got " + std::to_string(geom.condim));
+    }
+    if (geom.condim == 4 || geom.condim == 6) {
+      fail_attribute(e, "condim",
+                     std::to_string(geom.condim) +
+                         " (torsional or rolling friction) is not simulated; contacts are "
+                         "frictionless (1) or have sliding friction (3)");
     }
   }
   if (e->Attribute("margin")) geom.margin = number(e, "margin");

@@ -29,6 +29,9 @@ struct Model {
 
   // ---- options ----
   double timestep = 1.0 / 120.0;   // s
+  // The file set it (<option timestep>): a simulator with another step config timestep refuses
+  // the model rather than ignore the file's value.
+  bool timestep_from_file = false;
   Vec3d gravity{0.0, 0.0, -9.81};  // m/s^2, world frame
 
   // ---- bodies (nbody, world included) ----

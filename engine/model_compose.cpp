@@ -42,6 +42,7 @@ Model compose(const Model& base, const Model& object) {
 
   Model scene = base;
   scene.source_path = files;
+  scene.timestep_from_file = base.timestep_from_file || object.timestep_from_file;
   const int body_offset = base.nbody() - 1, joint_offset = base.njoint();
   const auto body = [&](int b) { return b == 0 ? 0 : b + body_offset; };
   // bodies, world (0) excluded

@@ -142,6 +142,11 @@ template <class Real>
 Simulator<Real>::Simulator(Model model, StepConfig config)
     : model_(std::move(model)), config_(config), layout_(TreeLayout::build(model_)),
       plan_(CollisionPlan::build(model_, config_)) {
+  if (model_.timestep_from_file && model_.timestep != config_.timestep)
+    throw std::invalid_argument(
+        model_.source_path + ": <option timestep=\"" + std::to_string(model_.timestep) +
+        "\"> differs from the step config's " + std::to_string(config_.timestep) +
+        " s; step at the file's timestep (--dt) or remove the option");
   model_.timestep = config_.timestep;
 }
 
