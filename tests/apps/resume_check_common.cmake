@@ -1,6 +1,7 @@
 # What the resume checks of the training commands share (train_resume_check.cmake,
 # pyramid_resume_check.cmake, task_resume_check.cmake): running mpyr, a run's log without the
-# fields that measure time, and the check that a resumed run logged what an uninterrupted one did.
+# fields that measure time, the check that a resumed run logged what an uninterrupted one did, and
+# the files and evaluation lines an evaluating run keeps.
 
 # mpyr ARGS...: fails the test with both outputs on a non-zero exit; stdout in last_output.
 function(run)
@@ -33,4 +34,20 @@ function(check_resumed_equals_whole whole halves iterations)
   if(NOT whole_log STREQUAL halves_log)
     message(FATAL_ERROR "resumed run differs from the uninterrupted one\nwhole:\n${whole_log}\nhalves:\n${halves_log}")
   endif()
+endfunction()
+
+# The evaluating run in `dir` kept its files (eval.jsonl, best.ckpt, best.json and any given
+# further) and logged `count` evaluations; their lines in `out_var`.
+function(check_evaluations dir count out_var)
+  foreach(file eval.jsonl best.ckpt best.json ${ARGN})
+    if(NOT EXISTS ${dir}/${file})
+      message(FATAL_ERROR "the evaluating run wrote no ${file}")
+    endif()
+  endforeach()
+  file(STRINGS ${dir}/eval.jsonl lines)
+  list(LENGTH lines logged)
+  if(NOT logged EQUAL count)
+    message(FATAL_ERROR "expected ${count} evaluations, ${dir}/eval.jsonl has ${logged}")
+  endif()
+  set(${out_var} "${lines}" PARENT_SCOPE)
 endfunction()

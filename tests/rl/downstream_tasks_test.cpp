@@ -14,6 +14,7 @@
 #include "nn/checkpoint.hpp"
 #include "rl/reach_task.hpp"
 #include "rl/speed_task.hpp"
+#include "task_bench.hpp"
 
 namespace mpyr::rl {
 namespace {
@@ -25,54 +26,19 @@ const int kSingleThread = [] {
 
 constexpr int kProprio = humanoid::kProprioceptionSize;
 
-DownstreamTaskConfig seeded(uint64_t seed) {
-  DownstreamTaskConfig config;
-  config.seed = seed;
-  return config;
-}
+using testing_assets::seeded;
 
-// A task with its own simulator and batch state, driven without HumanoidEnv so a test can set
-// the state between the task's calls.
+// The task on the bundled humanoid and clips.
 template <class Task>
-struct Bench {
-  engine::Model model = testing_assets::bundled_humanoid();
-  engine::StepConfig physics;
-  engine::Simulator<float> sim{model, physics};
-  std::shared_ptr<Task> task;
-  engine::BatchState<float> state;
-  std::vector<float> observations, rewards;
-  std::vector<uint8_t> terminated, truncated;
-  std::vector<int32_t> steps;
+struct Bench : testing_assets::TaskBench<Task> {
   explicit Bench(int envs, uint64_t seed = 7, int64_t episode = 0)
-      : task(std::make_shared<Task>(model, physics, testing_assets::bundled_motions(model),
-                                    seeded(seed))),
-        state(sim.make_state(envs)),
-        observations(static_cast<size_t>(envs) * task->obs_dim()),
-        rewards(envs),
-        terminated(envs),
-        truncated(envs),
-        steps(envs, 0) {
-    const std::vector<uint8_t> all(envs, 1);
-    std::vector<int64_t> episodes(envs, episode);
-    task->begin_episodes(all.data(), episodes.data(), state);
-  }
-  void observe() { task->observe(state, steps.data(), nullptr, observations.data()); }
-  void score() {
-    std::fill(terminated.begin(), terminated.end(), 0);
-    std::fill(truncated.begin(), truncated.end(), 0);
-    task->score(state, steps.data(), rewards.data(), terminated.data(), truncated.data());
-  }
-  const float* goal_observation(int env) const {
-    return observations.data() + static_cast<size_t>(env) * task->obs_dim() + kProprio;
-  }
-  // Root yaw `yaw` (upright), at rest; the free joint's qpos 3..6 is (w, x, y, z).
-  void set_root_yaw(int env, double yaw) {
-    state.q(3, env) = static_cast<float>(std::cos(yaw / 2));
-    state.q(4, env) = 0.0f;
-    state.q(5, env) = 0.0f;
-    state.q(6, env) = static_cast<float>(std::sin(yaw / 2));
-    for (int i = 0; i < model.nv; ++i) state.v(i, env) = 0.0f;
-  }
+      : testing_assets::TaskBench<Task>(
+            testing_assets::bundled_humanoid(), envs,
+            [seed](const engine::Model& model, const engine::StepConfig& physics) {
+              return std::make_shared<Task>(model, physics, testing_assets::bundled_motions(model),
+                                            seeded(seed));
+            },
+            episode) {}
 };
 
 TEST(SpeedTask, RewardAgainstHandComputedCases) {

@@ -19,6 +19,7 @@
 #include "engine/model_compose.hpp"
 #include "engine/step.hpp"
 #include "humanoid/smpl_skeleton.hpp"
+#include "task_bench.hpp"
 
 namespace mpyr::rl {
 namespace {
@@ -28,42 +29,22 @@ const int kSingleThread = [] {
   return 1;
 }();
 
-DownstreamTaskConfig seeded() {
-  DownstreamTaskConfig config;
-  config.seed = 5;
-  return config;
-}
-
 engine::Model strike_scene() {
   const std::string assets = std::string(MPYR_SOURCE_DIR) + "/assets/";
   return engine::load_scene(assets + "smpl_humanoid.xml", {assets + "strike_target.xml"});
 }
 
-struct Bench {
-  engine::Model model = strike_scene();
-  engine::StepConfig physics;
-  engine::Simulator<float> sim{model, physics};
-  std::shared_ptr<StrikeTask> task;
-  engine::BatchState<float> state;
-  std::vector<float> observations, rewards;
-  std::vector<uint8_t> terminated, truncated;
-  std::vector<int32_t> steps;
+// The task in the composed scene; steps start at 2, past the first step that no fall counts in.
+struct Bench : testing_assets::TaskBench<StrikeTask> {
   explicit Bench(int envs, StrikeTaskConfig config = {})
-      : task(std::make_shared<StrikeTask>(model, physics, testing_assets::bundled_motions(model),
-                                          seeded(), config)),
-        state(sim.make_state(envs)),
-        observations(static_cast<size_t>(envs) * task->obs_dim()),
-        rewards(envs),
-        terminated(envs),
-        truncated(envs),
-        steps(envs, 2) {
-    const std::vector<uint8_t> all(envs, 1);
-    const std::vector<int64_t> episodes(envs, 0);
-    task->begin_episodes(all.data(), episodes.data(), state);
-  }
-  void score() {
-    std::fill(terminated.begin(), terminated.end(), 0);
-    task->score(state, steps.data(), rewards.data(), terminated.data(), truncated.data());
+      : testing_assets::TaskBench<StrikeTask>(
+            strike_scene(), envs,
+            [config](const engine::Model& model, const engine::StepConfig& physics) {
+              return std::make_shared<StrikeTask>(model, physics,
+                                                  testing_assets::bundled_motions(model),
+                                                  testing_assets::seeded(5), config);
+            }) {
+    steps.assign(static_cast<size_t>(envs), 2);
   }
   // Env e's target at (x, y) relative to its root, yaw 0, tilted by `tilt` about x, at rest.
   void put_target(int e, double x, double y, double z, double tilt = 0.0) {
