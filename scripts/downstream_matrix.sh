@@ -2,7 +2,7 @@
 # The fixed-interface experiment of docs/downstream.md: every task x interface x seed cell trains
 # `mpyr train task` in runs/downstream/<task>_<interface>_s<seed> and, once it has all its
 # iterations, exports its record to results/downstream/<cell>/ (task.txt, config.txt,
-# invocations.tsv, eval.jsonl and log.jsonl), which is committed. Cells already exported are
+# invocations.tsv, eval.jsonl and a thinned log.jsonl), which is committed. Cells already exported are
 # skipped and an unfinished run is resumed, so the matrix continues across sittings; cells run one
 # at a time (the machine has 2 cores). Plot with scripts/plot_downstream.py results/downstream.
 #
@@ -44,7 +44,15 @@ for task in ${tasks//,/ }; do
         exit 1
       fi
       mkdir -p "$result"
-      cp "$run"/{task.txt,config.txt,invocations.tsv,eval.jsonl,log.jsonl} "$result"/
+      cp "$run"/{task.txt,config.txt,invocations.tsv,eval.jsonl} "$result"/
+      # the training log, thinned to what the curves and the throughput need
+      python3 -c '
+import json, sys
+keep = ("iteration", "total_env_steps", "wall_s", "samples_per_s", "mean_reward", "episodes",
+        "mean_episode_length", "mean_episode_return", "terminated", "truncated", "flagged")
+for line in open(sys.argv[1]):
+    row = json.loads(line)
+    print(json.dumps({k: row[k] for k in keep if k in row}))' "$run/log.jsonl" > "$result/log.jsonl"
     done
   done
 done
