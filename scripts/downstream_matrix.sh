@@ -7,15 +7,16 @@
 # at a time (the machine has 2 cores). Plot with scripts/plot_downstream.py results/downstream.
 #
 # usage: scripts/downstream_matrix.sh [--tasks speed,reach] [--interfaces raw,z1,z2,z3]
-#          [--seeds 1,2,3] [--iterations N] [--threads T] [--pyramid DIR] [--config FILE]
+#          [--seeds 1,2,3] [--iterations N] [--eval-every K] [--threads T] [--pyramid DIR] [--config FILE]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-tasks=speed,reach interfaces=raw,z1,z2,z3 seeds=1,2,3 iterations=400 threads=$(nproc)
+tasks=speed,reach,strike interfaces=raw,z1,z2,z3 seeds=1,2,3 iterations=400 eval_every=20 threads=$(nproc)
 pyramid=assets/models/pyramid config=configs/downstream.cfg
 while [ $# -gt 0 ]; do
   case "$1" in
     --tasks) tasks=$2 ;; --interfaces) interfaces=$2 ;; --seeds) seeds=$2 ;;
-    --iterations) iterations=$2 ;; --threads) threads=$2 ;; --pyramid) pyramid=$2 ;;
+    --iterations) iterations=$2 ;; --eval-every) eval_every=$2 ;; --threads) threads=$2 ;;
+    --pyramid) pyramid=$2 ;;
     --config) config=$2 ;;
     *) echo "downstream_matrix.sh: unknown option $1" >&2; exit 2 ;;
   esac
@@ -32,15 +33,15 @@ for task in ${tasks//,/ }; do
       if [ -f "$result/eval.jsonl" ]; then echo "== $cell: exported, skipped"; continue; fi
       echo "== $cell"
       if [ -f "$run/checkpoint.ckpt" ]; then
-        "$mpyr" train task --resume "$run" --iterations "$iterations" --threads "$threads"
+        "$mpyr" train task --resume "$run" --iterations "$iterations" --eval-every "$eval_every" --threads "$threads"
       else
         rm -rf "$run"
         "$mpyr" train task --task "$task" --interface "$interface" --pyramid "$pyramid" --config "$config" \
-          --seed "$seed" --out "$run" --iterations "$iterations" --threads "$threads"
+          --seed "$seed" --out "$run" --iterations "$iterations" --eval-every "$eval_every" --threads "$threads"
       fi
       done_iterations=$(tail -n 1 "$run/log.jsonl" | sed -n 's/.*"iteration": \([0-9]*\).*/\1/p')
-      if [ "${done_iterations:-0}" -lt "$iterations" ]; then
-        echo "== $cell stopped at iteration ${done_iterations:-0} of $iterations; run the script again to resume" >&2
+      if [ "${done_iterations:-0}" -lt "$iterations" ] || [ ! -s "$run/eval.jsonl" ]; then
+        echo "== $cell stopped at iteration ${done_iterations:-0} of $iterations (or evaluated never); run the script again to resume" >&2
         exit 1
       fi
       mkdir -p "$result"
