@@ -28,8 +28,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Differences smaller than this fraction of the level below's figure are ties, not orderings.
-constexpr double kTieFraction = 0.02;
+// Differences smaller than this fraction of the level below's figure are ties, not orderings. The
+// levels are f32 and evaluate alike on this project's CPUs, so the margin only has to cover a
+// GEMM library's rounding on another CPU, far below 0.5 % of a tracking error.
+constexpr double kTieFraction = 0.005;
 
 // +1 when `upper` is above `lower` by more than the tie margin, -1 below, 0 a tie.
 int ordering(double upper, double lower) {
