@@ -29,6 +29,12 @@ class ActionInterface {
   // After the step: which envs decide before the next one. ended[e]: env e's episode just ended
   // (it decides anew). Writes decision_mask [num_envs].
   virtual void next_decisions(const uint8_t* ended, int num_envs, uint8_t* decision_mask) = 0;
+  // After next_decisions: which columns of the coming decisions take effect, [num_envs,
+  // action_dim] into columns; returns false (columns untouched) when all of them always do.
+  virtual bool decision_columns(const uint8_t* /*decision_mask*/, int /*num_envs*/,
+                                uint8_t* /*columns*/) const {
+    return false;
+  }
   // Per-env interface state for checkpoints; none by default.
   virtual void save(nn::Checkpoint&, const std::string& /*prefix*/) const {}
   virtual void load(const nn::Checkpoint&, const std::string& /*prefix*/) {}

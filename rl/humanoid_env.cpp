@@ -43,8 +43,16 @@ void HumanoidEnv::update_guide_actions() {
 }
 
 VecEnvStep HumanoidEnv::view() const {
-  return {observations_,       rewards_,       terminated_,   truncated_,
-          final_observations_, decision_mask_, guide_actions_};
+  VecEnvStep step{observations_,       rewards_,       terminated_,   truncated_,
+                  final_observations_, decision_mask_, guide_actions_};
+  if (has_columns_) step.decision_columns = decision_columns_;
+  return step;
+}
+
+void HumanoidEnv::update_decision_columns() {
+  decision_columns_.resize(static_cast<size_t>(config_.num_envs) * interface_->action_dim());
+  has_columns_ = interface_->decision_columns(decision_mask_.data(), config_.num_envs,
+                                              decision_columns_.data());
 }
 
 VecEnvStep HumanoidEnv::reset(uint64_t seed) {
@@ -61,6 +69,7 @@ VecEnvStep HumanoidEnv::reset(uint64_t seed) {
   std::fill(terminated_.begin(), terminated_.end(), 0);
   std::fill(truncated_.begin(), truncated_.end(), 0);
   interface_->next_decisions(ended_.data(), n, decision_mask_.data());  // every env decides
+  update_decision_columns();
   const auto start = std::chrono::steady_clock::now();
   task_->begin_episodes(ended_.data(), episode_index_.data(), state_);
   task_->observe(state_, episode_step_.data(), nullptr, observations_.data());
@@ -120,6 +129,7 @@ VecEnvStep HumanoidEnv::step(const float* actions) {
   update_guide_actions();
   task_seconds_ += seconds_since(start);
   interface_->next_decisions(ended_.data(), n, decision_mask_.data());
+  update_decision_columns();
   return view();
 }
 
@@ -205,6 +215,7 @@ void HumanoidEnv::load(const nn::Checkpoint& c, const std::string& prefix) {
   seed_ = static_cast<uint64_t>(get_doubles(".seed", 1)[0]);
   task_->load(c, prefix + ".task");
   interface_->load(c, prefix + ".interface");
+  update_decision_columns();  // a function of the loaded interface state and decision mask
 }
 
 }  // namespace mpyr::rl

@@ -107,6 +107,9 @@ class HumanoidEnv final : public VecEnv {
   std::vector<float> observations_, final_observations_, rewards_;
   std::vector<float> guide_targets_, guide_actions_;  // empty when the task gives no guide
   std::vector<uint8_t> terminated_, truncated_, decision_mask_, ended_;
+  std::vector<uint8_t> decision_columns_;  // [num_envs, action_dim] when the interface gives them
+  bool has_columns_ = false;
+  void update_decision_columns();
   std::vector<int32_t> episode_step_;
   std::vector<int64_t> episode_index_;
   std::vector<int> reset_envs_;  // envs whose episode ended in this step

@@ -15,6 +15,14 @@
 namespace mpyr::rl {
 namespace {
 
+// A decision's columns that do not take effect (columns[j] == 0) score as if they were the mean:
+// their log-density term is then a constant, the same at the rollout and at every update, so
+// they change neither the likelihood ratio nor any gradient.
+void hold_inactive_columns(const float* mean, const uint8_t* columns, int dim, float* action) {
+  for (int j = 0; j < dim; ++j)
+    if (!columns[j]) action[j] = mean[j];
+}
+
 std::vector<int> layer_sizes(int input, const std::vector<int>& hidden, int output) {
   std::vector<int> sizes = {input};
   sizes.insert(sizes.end(), hidden.begin(), hidden.end());
@@ -52,6 +60,7 @@ Ppo::Ppo(int obs_dim, int action_dim, int num_envs, PpoConfig config)
   gathered_obs_ = nn::Tensor<float>(num_envs, obs_dim);
   noise_ = nn::Tensor<float>(num_envs, action_dim);
   sampled_ = nn::Tensor<float>(num_envs, action_dim);
+  scored_ = nn::Tensor<float>(num_envs, action_dim);
   gathered_log_prob_.resize(static_cast<size_t>(num_envs));
   batch_obs_ = nn::Tensor<float>(num_envs, obs_dim);
   batch_actions_ = nn::Tensor<float>(num_envs, action_dim);
@@ -61,6 +70,7 @@ Ppo::Ppo(int obs_dim, int action_dim, int num_envs, PpoConfig config)
   flat_advantage_.resize(static_cast<size_t>(max_decisions));
   mb_obs_ = nn::Tensor<float>(max_minibatch, obs_dim);
   mb_actions_ = nn::Tensor<float>(max_minibatch, action_dim);
+  mb_slots_.resize(static_cast<size_t>(max_minibatch));
   if (config_.uses_imitation()) mb_guides_ = nn::Tensor<float>(max_minibatch, action_dim);
   d_mean_ = nn::Tensor<float>(max_minibatch, action_dim);
   for (auto* v : {&mb_old_log_prob_, &mb_old_value_, &mb_return_, &mb_advantage_, &mb_log_prob_, &mb_entropy_,
@@ -101,7 +111,17 @@ void Ppo::collect_rollout(VecEnv& env) {
       nn::fill_standard_normal(noise_.data(), static_cast<int64_t>(acting) * action_dim_, noise_stream);
       const nn::DiagGaussian<float> policy{mean, policy_.log_std().data(), true, acting, action_dim_};
       nn::gaussian_sample(policy, noise_.data(), sampled_.data());
-      nn::gaussian_log_prob(policy, sampled_.data(), gathered_log_prob_.data());
+      const float* scored = sampled_.data();
+      if (!current_.decision_columns.empty()) {  // the likelihood of the columns in effect
+        std::memcpy(scored_.data(), sampled_.data(), sizeof(float) * static_cast<size_t>(acting) * action_dim_);
+        for (int i = 0; i < acting; ++i)
+          hold_inactive_columns(mean + static_cast<size_t>(i) * action_dim_,
+                                current_.decision_columns.data() +
+                                    static_cast<size_t>(acting_envs_[static_cast<size_t>(i)]) * action_dim_,
+                                action_dim_, scored_.row(i));
+        scored = scored_.data();
+      }
+      nn::gaussian_log_prob(policy, scored, gathered_log_prob_.data());
       const float* value = critic_.forward(gathered_obs_.data(), acting);
       for (int i = 0; i < acting; ++i) {
         const int e = acting_envs_[static_cast<size_t>(i)];
@@ -115,7 +135,8 @@ void Ppo::collect_rollout(VecEnv& env) {
       }
     }
     storage_.begin_decisions(current_.decision_mask.data(), batch_obs_.data(), batch_actions_.data(),
-                             batch_log_prob_.data(), batch_value_.data(), imitate ? batch_guides_.data() : nullptr);
+                             batch_log_prob_.data(), batch_value_.data(), imitate ? batch_guides_.data() : nullptr,
+                             current_.decision_columns.empty() ? nullptr : current_.decision_columns.data());
     current_ = env.step(batch_actions_.data());
 
     // Truncated episodes bootstrap from the value of their last observation.
@@ -183,6 +204,7 @@ PpoUpdateStats Ppo::update() {
         const size_t s = static_cast<size_t>(slot), b = static_cast<size_t>(i);
         std::memcpy(mb_obs_.row(i), storage_.observation(slot), sizeof(float) * obs_dim_);
         std::memcpy(mb_actions_.row(i), storage_.action(slot), sizeof(float) * action_dim_);
+        mb_slots_[b] = slot;
         if (imitate) std::memcpy(mb_guides_.row(i), storage_.guide(slot), sizeof(float) * action_dim_);
         mb_old_log_prob_[b] = storage_.log_probs()[s];
         mb_old_value_[b] = storage_.values()[s];
@@ -191,6 +213,9 @@ PpoUpdateStats Ppo::update() {
       }
       nn::Mlp<float>& actor = policy_.actor();
       const float* mean = actor.forward(mb_obs_.data(), batch);
+      for (int i = 0; i < batch; ++i)
+        if (const uint8_t* columns = storage_.columns(mb_slots_[static_cast<size_t>(i)]))
+          hold_inactive_columns(mean + static_cast<size_t>(i) * action_dim_, columns, action_dim_, mb_actions_.row(i));
       const nn::DiagGaussian<float> policy{mean, policy_.log_std().data(), true, batch, action_dim_};
       nn::gaussian_log_prob(policy, mb_actions_.data(), mb_log_prob_.data());
       nn::gaussian_entropy(policy, mb_entropy_.data());

@@ -106,7 +106,7 @@ class Ppo {
 
   // Rollout buffers: per env [num_envs, ...] and gathered over the envs that act at a step.
   std::vector<int> acting_envs_;
-  nn::Tensor<float> gathered_raw_, gathered_obs_, noise_, sampled_;
+  nn::Tensor<float> gathered_raw_, gathered_obs_, noise_, sampled_, scored_;
   std::vector<float> gathered_log_prob_;
   nn::Tensor<float> batch_obs_, batch_actions_, batch_guides_;
   std::vector<float> batch_log_prob_, batch_value_, truncation_value_, next_value_;
@@ -114,6 +114,7 @@ class Ppo {
   std::vector<int32_t> order_;
   std::vector<float> flat_advantage_;
   nn::Tensor<float> mb_obs_, mb_actions_, mb_guides_, d_mean_;
+  std::vector<int> mb_slots_;  // the minibatch rows' storage slots
   std::vector<float> mb_old_log_prob_, mb_old_value_, mb_return_, mb_advantage_, mb_log_prob_, mb_entropy_,
       d_log_prob_, d_value_, d_entropy_;
 };

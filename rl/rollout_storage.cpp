@@ -46,6 +46,9 @@ void RolloutStorage::begin_rollout() {
       std::memcpy(observations_.row(to), observations_.row(from), sizeof(float) * obs_dim_);
       std::memcpy(actions_.row(to), actions_.row(from), sizeof(float) * action_dim_);
       if (with_guides_) std::memcpy(guides_.row(to), guides_.row(from), sizeof(float) * action_dim_);
+      if (!columns_.empty())
+        std::memcpy(columns_.data() + static_cast<size_t>(to) * action_dim_,
+                    columns_.data() + static_cast<size_t>(from) * action_dim_, action_dim_);
       const size_t f = static_cast<size_t>(from), t = static_cast<size_t>(to);
       log_probs_[t] = log_probs_[f];
       values_[t] = values_[f];
@@ -70,8 +73,11 @@ void RolloutStorage::close_running(int env, float next_value) {
 
 void RolloutStorage::begin_decisions(const uint8_t* decision_mask, const float* obs,
                                      const float* actions, const float* log_probs,
-                                     const float* values, const float* guides) {
+                                     const float* values, const float* guides,
+                                     const uint8_t* columns) {
   if (step_ >= horizon_) throw std::logic_error("RolloutStorage: more steps than the horizon");
+  if (columns && columns_.empty())
+    columns_.assign(static_cast<size_t>(num_envs_) * slots_per_env_ * action_dim_, 1);
   if (with_guides_ && !guides) throw std::invalid_argument("RolloutStorage: built with guides but given none");
   for (int env = 0; env < num_envs_; ++env) {
     if (!decision_mask[env]) continue;
@@ -85,6 +91,13 @@ void RolloutStorage::begin_decisions(const uint8_t* decision_mask, const float* 
                 sizeof(float) * action_dim_);
     if (with_guides_)
       std::memcpy(guides_.row(s), guides + static_cast<size_t>(env) * action_dim_, sizeof(float) * action_dim_);
+    if (!columns_.empty()) {
+      uint8_t* row = columns_.data() + si * action_dim_;
+      if (columns)
+        std::memcpy(row, columns + static_cast<size_t>(env) * action_dim_, action_dim_);
+      else
+        std::fill(row, row + action_dim_, uint8_t{1});
+    }
     log_probs_[si] = log_probs[env];
     values_[si] = values[env];
     reward_sums_[si] = 0.0f;

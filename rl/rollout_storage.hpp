@@ -31,8 +31,11 @@ class RolloutStorage {
   // arrays obs [num_envs, obs_dim], actions [num_envs, action_dim], log_probs and values
   // [num_envs], and guides [num_envs, action_dim] (read only when built with_guides). Rows of
   // other envs are not read.
+  // columns [num_envs, action_dim] (VecEnvStep::decision_columns), when given, are kept per
+  // decision (columns(slot)); without them every column counts.
   void begin_decisions(const uint8_t* decision_mask, const float* obs, const float* actions,
-                       const float* log_probs, const float* values, const float* guides = nullptr);
+                       const float* log_probs, const float* values, const float* guides = nullptr,
+                       const uint8_t* columns = nullptr);
   // After step t: adds gamma^m * reward to each env's running decision (m = steps it has run).
   // A terminated episode closes it with γ̄ = 0; a truncated one closes it with γ̄ = gamma^m (m
   // now counting this step) and bootstrap value truncation_values[e] = V(final observation),
@@ -68,6 +71,10 @@ class RolloutStorage {
   const float* observation(int slot) const { return observations_.row(slot); }
   const float* action(int slot) const { return actions_.row(slot); }
   const float* guide(int slot) const { return guides_.row(slot); }  // only when built with_guides
+  // The decision's columns that take effect [action_dim]; null when every column does.
+  const uint8_t* columns(int slot) const {
+    return columns_.empty() ? nullptr : columns_.data() + static_cast<size_t>(slot) * action_dim_;
+  }
   std::span<const float> log_probs() const { return log_probs_; }
   std::span<const float> values() const { return values_; }
   std::span<const float> reward_sums() const { return reward_sums_; }      // r̄_n
@@ -92,6 +99,7 @@ class RolloutStorage {
   nn::Tensor<float> observations_;  // [slots, obs_dim]
   nn::Tensor<float> actions_;       // [slots, action_dim]
   nn::Tensor<float> guides_;        // [slots, action_dim] when with_guides_
+  std::vector<uint8_t> columns_;    // [slots, action_dim] once columns were given
   std::vector<float> log_probs_, values_, reward_sums_, discounts_, next_values_;
   std::vector<float> advantages_, returns_;
   std::vector<uint8_t> episode_ends_;

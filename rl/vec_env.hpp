@@ -24,6 +24,11 @@ struct VecEnvStep {
   // for the next decision (for tracking, the action whose PD targets are the reference pose),
   // which PPO can use for an auxiliary imitation loss (PpoConfig::imitation_coef).
   std::span<const float> guide_actions = {};
+  // [num_envs, action_dim], or empty when every column of a new decision takes effect: for each
+  // env about to decide, which columns of its decision the env will use (a residual interface
+  // refreshes its coarser residuals only at their own boundaries). A learner scores a decision's
+  // likelihood over those columns only.
+  std::span<const uint8_t> decision_columns = {};
 };
 
 // One virtual call per batch step, never one per env.
