@@ -9,6 +9,7 @@
 #include "engine/mjcf_loader.hpp"
 #include "engine/model_compose.hpp"
 #include "pyramid/latent_interface.hpp"
+#include "pyramid/residual_interface.hpp"
 #include "rl/config_text.hpp"
 #include "rl/reach_task.hpp"
 #include "rl/speed_task.hpp"
@@ -19,7 +20,8 @@ namespace mpyr::apps {
 TaskChoice parse_task_choice(cli::Args& args) {
   TaskChoice choice;
   choice.task = args.get_choice("task", choice.task, {"speed", "reach", "strike"});
-  choice.interface = args.get_choice("interface", choice.interface, {"raw", "z1", "z2", "z3"});
+  choice.interface =
+      args.get_choice("interface", choice.interface, {"raw", "z1", "z2", "z3", "residual"});
   const std::string pyramid = args.get_string("pyramid", default_pyramid_path());
   if (choice.interface != "raw") choice.pyramid = pyramid;
   return choice;
@@ -46,7 +48,7 @@ TaskChoice load_task_choice(const std::string& path) {
     c.task = one_of(v, {"speed", "reach", "strike"});
   };
   setters["interface"] = [&](TaskChoice& c, const std::string& v) {
-    c.interface = one_of(v, {"raw", "z1", "z2", "z3"});
+    c.interface = one_of(v, {"raw", "z1", "z2", "z3", "residual"});
   };
   setters["pyramid"] = [](TaskChoice& c, const std::string& v) { c.pyramid = v; };
   return ct::parse<std::runtime_error>(ct::read_file<std::runtime_error>(path), path, setters,
@@ -93,6 +95,9 @@ std::shared_ptr<rl::ActionInterface> make_action_interface(const TaskChoice& cho
                                                            const engine::Model& model, int envs,
                                                            int obs_dim) {
   if (choice.level() == 0) return nullptr;
+  if (choice.interface == "residual")
+    return std::make_shared<pyramid::ResidualInterface>(*pyramid, choice.level(), envs, obs_dim,
+                                                        rl::PdActionMap::from_model(model));
   return std::make_shared<pyramid::LatentInterface>(*pyramid, choice.level(), envs, obs_dim,
                                                     rl::PdActionMap::from_model(model));
 }

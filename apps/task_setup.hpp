@@ -20,10 +20,13 @@ inline constexpr uint64_t kTaskEvaluationSeedOffset = 1'000'003;
 
 struct TaskChoice {
   std::string task = "speed";     // speed | reach | strike
-  std::string interface = "raw";  // raw | z1 | z2 | z3
+  std::string interface = "raw";  // raw | z1 | z2 | z3 | residual
   std::string pyramid;            // the frozen pyramid of z1..z3 (an exported model directory)
-  // 0 for raw, else the pyramid level the policy acts in
-  int level() const { return interface == "raw" ? 0 : interface[1] - '0'; }
+  // The pyramid level the policy acts in: 0 for raw, 1..3 for zL, and for the residual cascade
+  // the level it starts from (3: dz3, dz2, dz1).
+  int level() const {
+    return interface == "raw" ? 0 : interface == "residual" ? 3 : interface[1] - '0';
+  }
 };
 
 // --task, --interface and --pyramid (default: the committed pyramid), checked against the tasks

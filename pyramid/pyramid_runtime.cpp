@@ -52,7 +52,16 @@ PyramidRuntime::PyramidRuntime(PyramidModel& model, int top_level, int num_envs)
   }
   block_step_.assign(static_cast<size_t>(num_envs), 0);
   top_boundary_.assign(static_cast<size_t>(num_envs), 1);
+  residual_.assign(static_cast<size_t>(top_ + 1), nullptr);
   pass_.reserve(num_envs);
+}
+
+void PyramidRuntime::set_residual(int level, const float* residual) {
+  if (level < 1 || level >= top_)
+    throw std::invalid_argument("PyramidRuntime: a residual on z" + std::to_string(level) +
+                                " of a runtime decoding from z" + std::to_string(top_) +
+                                " (levels 1 .. " + std::to_string(top_ - 1) + " are decoded)");
+  residual_[static_cast<size_t>(level)] = residual;
 }
 
 void PyramidRuntime::begin_episodes(const uint8_t* started) {
@@ -86,7 +95,8 @@ void PyramidRuntime::step(const float* proprio, float* actions) {
   for (int l = top_; l >= 1; --l) {
     float* out = l == 1 ? actions : latents_[static_cast<size_t>(l - 1)].data();
     requests_.push_back({envs_[static_cast<size_t>(l)], latents_[static_cast<size_t>(l)].data(),
-                         phase_[static_cast<size_t>(l)].data(), nullptr, out});
+                         phase_[static_cast<size_t>(l)].data(),
+                         l == 1 ? nullptr : residual_[static_cast<size_t>(l - 1)], out});
   }
   pass_.run(proprio, requests_);
   const int h = horizon_[static_cast<size_t>(top_)];

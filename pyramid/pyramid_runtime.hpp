@@ -38,6 +38,10 @@ class PyramidRuntime {
   // [num_envs, latent_dim(top)]: z_T of each env (held between its boundaries).
   float* top_latents() { return latents_[static_cast<size_t>(top_)].data(); }
 
+  // Residual Interfaces: residual [num_envs, latent_dim(level)] is added to z_level each time it
+  // is decoded (level 1 .. top - 1), from the next step() on; null removes it. The caller owns it.
+  void set_residual(int level, const float* residual);
+
   // One control step: proprio [num_envs, proprio_dim] raw s^p -> actions [num_envs, 69]; then each
   // env advances one step in its block.
   void step(const float* proprio, float* actions);
@@ -65,6 +69,7 @@ class PyramidRuntime {
   std::vector<int> block_step_;
   std::vector<uint8_t> top_boundary_;
   std::vector<nn::LevelRequest> requests_;
+  std::vector<const float*> residual_;  // [level] added to z_level when decoded; index 0 unused
   nn::LevelPass pass_;
 };
 

@@ -53,12 +53,17 @@ set_tests_properties(train_pyramid_resume_and_export PROPERTIES LABELS unit TIME
 # periodic evaluation leaves training untouched (task_resume_check.cmake), raw and through the
 # committed pyramid's z1 when there is one.
 set(TASK_PYRAMID "")
+set(TASK_PYRAMID3 "")
 if(EXISTS ${PROJECT_SOURCE_DIR}/assets/models/pyramid/level1.manifest.json)
   set(TASK_PYRAMID ${PROJECT_SOURCE_DIR}/assets/models/pyramid)
+endif()
+if(EXISTS ${PROJECT_SOURCE_DIR}/assets/models/pyramid/level3.manifest.json)
+  set(TASK_PYRAMID3 ${PROJECT_SOURCE_DIR}/assets/models/pyramid)
 endif()
 add_test(NAME train_task_resume_and_eval
          COMMAND ${CMAKE_COMMAND} -DMPYR=$<TARGET_FILE:mpyr> -DCONFIG=${CMAKE_CURRENT_SOURCE_DIR}/small_task.cfg
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/task_resume_check -DPYRAMID=${TASK_PYRAMID}
+                 -DPYRAMID3=${TASK_PYRAMID3}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/task_resume_check.cmake)
 set_tests_properties(train_task_resume_and_eval PROPERTIES LABELS unit TIMEOUT 600)
 

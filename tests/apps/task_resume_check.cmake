@@ -5,7 +5,8 @@
 # resume check for strike (the target's state resumes with the env). With
 # PYRAMID given, the same for speed through the z1 interface of that pyramid (decisions, held
 # latents and the runtime's blocks in the checkpoint).
-# cmake -DMPYR=<mpyr> -DCONFIG=<small_task.cfg> -DWORK=<scratch dir> [-DPYRAMID=<dir>] -P task_resume_check.cmake
+# With PYRAMID3 (a pyramid of three levels), the same for reach through the Residual Interfaces.
+# cmake -DMPYR=<mpyr> -DCONFIG=<small_task.cfg> -DWORK=<scratch dir> [-DPYRAMID=<dir>] [-DPYRAMID3=<dir>] -P task_resume_check.cmake
 include(${CMAKE_CURRENT_LIST_DIR}/resume_check_common.cmake)
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
@@ -56,5 +57,12 @@ if(PYRAMID)
   if(NOT choice MATCHES "interface = z1\npyramid = ${PYRAMID}")
     message(FATAL_ERROR "task.txt does not record the z1 interface and its pyramid: ${choice}")
   endif()
+endif()
+if(PYRAMID3)  # the Residual Interfaces cascade: held residuals and blocks resume with the env
+  set(cascade --task reach --interface residual --pyramid ${PYRAMID3} --config ${CONFIG} --envs 32)
+  run(${common} ${cascade} --out ${WORK}/residual_whole --iterations 4 --threads 2 --eval-every 0)
+  run(${common} ${cascade} --out ${WORK}/residual_halves --iterations 2 --threads 1 --eval-every 0)
+  run(${common} --resume ${WORK}/residual_halves --iterations 4 --threads 1 --eval-every 0)
+  check_resumed_equals_whole(${WORK}/residual_whole ${WORK}/residual_halves 4)
 endif()
 message(STATUS "4 iterations whole == 2 + resumed 2; evaluations: ${evals}")
