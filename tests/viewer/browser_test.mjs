@@ -76,8 +76,12 @@ try {
   check((await sample()).hash === first.hash, 'back at frame 0 the picture is the same again');
 
   await page.click('#mpyr-play');
-  await page.waitForTimeout(500);
-  check(await page.evaluate(() => window.__mpyr.time) > 0, 'play advances the time');
+  // wait for the first animation frames rather than a fixed time: on a loaded machine (the suite
+  // runs in parallel) the browser may not draw within half a second
+  const advanced = await page
+    .waitForFunction(() => window.__mpyr.time > 0, null, { timeout: 20000 })
+    .then(() => true, () => false);
+  check(advanced, 'play advances the time');
   await page.click('#mpyr-play');
 
   for (const bad of [malformed, truncated]) {
