@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 #include "nn/random.hpp"
@@ -174,6 +175,24 @@ void split_gaussian_head_backward(const LevelSpec& spec, const float* heads, int
       out[d + i] =
           lv >= low && lv <= high ? 0.5f * d_log_std[static_cast<size_t>(r) * d + i] : 0.0f;
     }
+  }
+}
+
+void prior_mean_plus_residual(LatentLevel& level, std::span<const int> envs,
+                              const nn::Tensor<float>& proprio, const float* residuals,
+                              int residual_stride, nn::Tensor<float>& inputs, float* z) {
+  const int rows = static_cast<int>(envs.size()), d = level.spec().latent_dim;
+  if (rows == 0) return;
+  const size_t width = static_cast<size_t>(level.spec().proprio_dim);
+  for (int i = 0; i < rows; ++i)
+    std::memcpy(inputs.row(i), proprio.row(envs[static_cast<size_t>(i)]), sizeof(float) * width);
+  level.proprio_normalizer().normalize(inputs.data(), inputs.data(), rows);
+  const float* heads = level.prior().infer(inputs.data(), rows);  // [rows, 2 d]: mean, log-var
+  for (int i = 0; i < rows; ++i) {
+    const size_t e = static_cast<size_t>(envs[static_cast<size_t>(i)]);
+    const float* mean = heads + static_cast<size_t>(i) * 2 * d;
+    const float* dz = residuals + e * static_cast<size_t>(residual_stride);
+    for (int j = 0; j < d; ++j) z[e * d + j] = mean[j] + dz[j];
   }
 }
 

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 
 #include "nn/checkpoint.hpp"
@@ -63,6 +64,14 @@ inline constexpr int kReferenceColumns = 576;
 // heads [rows, 2 * latent] -> mean [rows, latent] and log_std [rows, latent].
 void split_gaussian_head(const LevelSpec& spec, const float* heads, int rows, float* mean,
                          float* log_std);
+
+// The fixed and residual interfaces' top latent: for each env e of envs, z[e] = the mean of the
+// level's prior on env e's raw proprioception (row e of proprio) + dz[e], the latent_dim numbers
+// at residuals + e * residual_stride; z is [num_envs, latent_dim]. inputs is a scratch of at
+// least envs.size() rows of proprio_dim.
+void prior_mean_plus_residual(LatentLevel& level, std::span<const int> envs,
+                              const nn::Tensor<float>& proprio, const float* residuals,
+                              int residual_stride, nn::Tensor<float>& inputs, float* z);
 // Backward of split_gaussian_head: d_heads [rows, 2 * latent] from d_mean and d_log_std (zero
 // where the clamp was active).
 void split_gaussian_head_backward(const LevelSpec& spec, const float* heads, int rows,

@@ -70,28 +70,10 @@ void ResidualInterface::targets(const float* decisions, const uint8_t* deciding,
   const auto boundary = runtime_.top_boundary();
   for (int e = 0; e < num_envs; ++e)
     if (boundary[static_cast<size_t>(e)]) deciding_envs_.push_back(e);
-  const int rows = static_cast<int>(deciding_envs_.size());
-  if (rows > 0) {
-    LatentLevel& level = model_.level(top_);
-    for (int i = 0; i < rows; ++i)
-      std::memcpy(inputs_.row(i), proprio_.row(deciding_envs_[static_cast<size_t>(i)]),
-                  sizeof(float) * proprio_dim_);
-    level.proprio_normalizer().normalize(inputs_.data(), inputs_.data(), rows);
-    const float* heads = level.prior().infer(inputs_.data(), rows);
-    float* z = runtime_.top_latents();
-    for (int i = 0; i < rows; ++i) {
-      const int e = deciding_envs_[static_cast<size_t>(i)];
-      const float* mean = heads + static_cast<size_t>(i) * 2 * latent_dim_;
-      const float* dz = decisions + static_cast<size_t>(e) * width + column_of(top_);
-      for (int j = 0; j < latent_dim_; ++j)
-        z[static_cast<size_t>(e) * latent_dim_ + j] = mean[j] + dz[j];
-    }
-  }
+  prior_mean_plus_residual(model_.level(top_), deciding_envs_, proprio_,
+                           decisions + column_of(top_), width, inputs_, runtime_.top_latents());
   runtime_.step(proprio_.data(), actions_.data());
-  const int nu = map_.size();
-  for (int e = 0; e < num_envs; ++e)
-    for (int u = 0; u < nu; ++u)
-      state.u(u, e) = static_cast<float>(map_.target(u, actions_.row(e)[u]));
+  rl::write_pd_targets(map_, actions_.data(), num_envs, state);
 }
 
 void ResidualInterface::next_decisions(const uint8_t* ended, int num_envs, uint8_t* decision_mask) {

@@ -5,14 +5,18 @@
 
 namespace mpyr::rl {
 
+void write_pd_targets(const PdActionMap& map, const float* actions, int num_envs,
+                      engine::BatchState<float>& state) {
+  const int nu = map.size();
+  for (int e = 0; e < num_envs; ++e)
+    for (int u = 0; u < nu; ++u)
+      state.u(u, e) = static_cast<float>(map.target(u, actions[static_cast<size_t>(e) * nu + u]));
+}
+
 void RawPdInterface::targets(const float* decisions, const uint8_t* /*deciding*/,
                              const float* /*observations*/, int num_envs,
                              engine::BatchState<float>& state) {
-  const int nu = map_.size();
-  for (int e = 0; e < num_envs; ++e)
-    for (int u = 0; u < nu; ++u)
-      state.u(u, e) =
-          static_cast<float>(map_.target(u, decisions[static_cast<size_t>(e) * nu + u]));
+  write_pd_targets(map_, decisions, num_envs, state);
 }
 
 void RawPdInterface::next_decisions(const uint8_t* /*ended*/, int num_envs,

@@ -40,6 +40,11 @@ class ActionInterface {
   virtual void load(const nn::Checkpoint&, const std::string& /*prefix*/) {}
 };
 
+// PD targets of num_envs rows of actions [num_envs, map.size()] in [-1, 1] into state.target:
+// what every interface ends in (the raw one directly, the pyramid's after decoding).
+void write_pd_targets(const PdActionMap& map, const float* actions, int num_envs,
+                      engine::BatchState<float>& state);
+
 // z0: actions in [-1, 1] per hinge, PD target = offset + scale * action, a decision every step.
 class RawPdInterface final : public ActionInterface {
  public:
