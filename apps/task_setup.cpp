@@ -9,6 +9,7 @@
 #include "engine/mjcf_loader.hpp"
 #include "engine/model_compose.hpp"
 #include "pyramid/latent_interface.hpp"
+#include "pyramid/mixture_interface.hpp"
 #include "pyramid/residual_interface.hpp"
 #include "rl/config_text.hpp"
 #include "rl/reach_task.hpp"
@@ -21,7 +22,7 @@ TaskChoice parse_task_choice(cli::Args& args) {
   TaskChoice choice;
   choice.task = args.get_choice("task", choice.task, {"speed", "reach", "strike"});
   choice.interface =
-      args.get_choice("interface", choice.interface, {"raw", "z1", "z2", "z3", "residual"});
+      args.get_choice("interface", choice.interface, {"raw", "z1", "z2", "z3", "residual", "moi"});
   const std::string pyramid = args.get_string("pyramid", default_pyramid_path());
   if (choice.interface != "raw") choice.pyramid = pyramid;
   return choice;
@@ -48,7 +49,7 @@ TaskChoice load_task_choice(const std::string& path) {
     c.task = one_of(v, {"speed", "reach", "strike"});
   };
   setters["interface"] = [&](TaskChoice& c, const std::string& v) {
-    c.interface = one_of(v, {"raw", "z1", "z2", "z3", "residual"});
+    c.interface = one_of(v, {"raw", "z1", "z2", "z3", "residual", "moi"});
   };
   setters["pyramid"] = [](TaskChoice& c, const std::string& v) { c.pyramid = v; };
   return ct::parse<std::runtime_error>(ct::read_file<std::runtime_error>(path), path, setters,
@@ -95,6 +96,9 @@ std::shared_ptr<rl::ActionInterface> make_action_interface(const TaskChoice& cho
                                                            const engine::Model& model, int envs,
                                                            int obs_dim) {
   if (choice.level() == 0) return nullptr;
+  if (choice.interface == "moi")
+    return std::make_shared<pyramid::MixtureInterface>(*pyramid, envs, obs_dim,
+                                                       rl::PdActionMap::from_model(model));
   if (choice.interface == "residual")
     return std::make_shared<pyramid::ResidualInterface>(*pyramid, choice.level(), envs, obs_dim,
                                                         rl::PdActionMap::from_model(model));

@@ -20,12 +20,12 @@ inline constexpr uint64_t kTaskEvaluationSeedOffset = 1'000'003;
 
 struct TaskChoice {
   std::string task = "speed";     // speed | reach | strike
-  std::string interface = "raw";  // raw | z1 | z2 | z3 | residual
+  std::string interface = "raw";  // raw | z1 | z2 | z3 | residual | moi
   std::string pyramid;            // the frozen pyramid of z1..z3 (an exported model directory)
   // The pyramid level the policy acts in: 0 for raw, 1..3 for zL, and for the residual cascade
-  // the level it starts from (3: dz3, dz2, dz1).
+  // the level it starts from (3: dz3, dz2, dz1); Mixture of Interfaces chooses among levels 1..3.
   int level() const {
-    return interface == "raw" ? 0 : interface == "residual" ? 3 : interface[1] - '0';
+    return interface == "raw" ? 0 : interface == "residual" || interface == "moi" ? 3 : interface[1] - '0';
   }
 };
 

@@ -32,6 +32,8 @@ class LatentInterface final : public rl::ActionInterface {
 
   // z_l of the envs' running decisions (prior mean + residual) [num_envs, latent_dim].
   const float* latents() const { return runtime_.latents(level_); }
+  // z_l (l = 1 .. level) as used in the last step [num_envs, latent_dim(l)].
+  const float* decoded_latents(int level) const { return runtime_.latents(level); }
 
  private:
   PyramidModel& model_;

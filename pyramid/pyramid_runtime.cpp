@@ -51,6 +51,7 @@ PyramidRuntime::PyramidRuntime(PyramidModel& model, int top_level, int num_envs)
     phase_[static_cast<size_t>(l)].assign(static_cast<size_t>(num_envs), 0);
   }
   block_step_.assign(static_cast<size_t>(num_envs), 0);
+  option_level_.assign(static_cast<size_t>(num_envs), top_);
   top_boundary_.assign(static_cast<size_t>(num_envs), 1);
   residual_.assign(static_cast<size_t>(top_ + 1), nullptr);
   pass_.reserve(num_envs);
@@ -62,6 +63,19 @@ void PyramidRuntime::set_residual(int level, const float* residual) {
                                 " of a runtime decoding from z" + std::to_string(top_) +
                                 " (levels 1 .. " + std::to_string(top_ - 1) + " are decoded)");
   residual_[static_cast<size_t>(level)] = residual;
+}
+
+void PyramidRuntime::set_option_level(int env, int level) {
+  if (env < 0 || env >= num_envs_ || level < 1 || level > top_)
+    throw std::invalid_argument("PyramidRuntime::set_option_level: env " + std::to_string(env) +
+                                " level " + std::to_string(level) + " (envs 0 .. " +
+                                std::to_string(num_envs_ - 1) + ", levels 1 .. " +
+                                std::to_string(top_) + ")");
+  if (!top_boundary_[static_cast<size_t>(env)])
+    throw std::logic_error("PyramidRuntime::set_option_level: env " + std::to_string(env) +
+                           " is inside a block (step " +
+                           std::to_string(block_step_[static_cast<size_t>(env)]) + ")");
+  option_level_[static_cast<size_t>(env)] = level;
 }
 
 void PyramidRuntime::begin_episodes(const uint8_t* started) {
@@ -80,6 +94,7 @@ void PyramidRuntime::step(const float* proprio, float* actions) {
     std::vector<int>& phase = phase_[static_cast<size_t>(l)];
     envs.clear();
     for (int e = 0; e < num_envs_; ++e) {
+      if (option_level_[static_cast<size_t>(e)] < l) continue;  // its block starts below D_l
       const int in_block = block_step_[static_cast<size_t>(e)] % h;
       if (in_block % child != 0) continue;
       envs.push_back(e);
@@ -99,10 +114,9 @@ void PyramidRuntime::step(const float* proprio, float* actions) {
                          l == 1 ? nullptr : residual_[static_cast<size_t>(l - 1)], out});
   }
   pass_.run(proprio, requests_);
-  const int h = horizon_[static_cast<size_t>(top_)];
   for (int e = 0; e < num_envs_; ++e) {
     int& k = block_step_[static_cast<size_t>(e)];
-    k = (k + 1) % h;
+    k = (k + 1) % horizon_[static_cast<size_t>(option_level_[static_cast<size_t>(e)])];
     top_boundary_[static_cast<size_t>(e)] = k == 0;
   }
 }
@@ -113,6 +127,8 @@ void PyramidRuntime::save(nn::Checkpoint& checkpoint, const std::string& prefix)
   const std::vector<double> boundary(top_boundary_.begin(), top_boundary_.end());
   checkpoint.put(prefix + ".block_step", {n}, std::span<const double>(steps));
   checkpoint.put(prefix + ".top_boundary", {n}, std::span<const double>(boundary));
+  const std::vector<double> levels(option_level_.begin(), option_level_.end());
+  checkpoint.put(prefix + ".option_level", {n}, std::span<const double>(levels));
   for (int l = 1; l <= top_; ++l) {
     const nn::Tensor<float>& z = latents_[static_cast<size_t>(l)];
     checkpoint.put(prefix + ".z" + std::to_string(l), {n, z.cols()},
@@ -127,6 +143,11 @@ void PyramidRuntime::load(const nn::Checkpoint& checkpoint, const std::string& p
   block_step_.assign(values.begin(), values.end());
   checkpoint.get(prefix + ".top_boundary", {n}, std::span<double>(values));
   top_boundary_.assign(values.begin(), values.end());
+  option_level_.assign(static_cast<size_t>(n), top_);  // runtimes saved before MoI: every block at the top
+  if (checkpoint.contains(prefix + ".option_level")) {
+    checkpoint.get(prefix + ".option_level", {n}, std::span<double>(values));
+    option_level_.assign(values.begin(), values.end());
+  }
   for (int l = 1; l <= top_; ++l) {
     nn::Tensor<float>& z = latents_[static_cast<size_t>(l)];
     checkpoint.get(prefix + ".z" + std::to_string(l), {n, z.cols()},

@@ -6,6 +6,9 @@
 // GEMM chain over exactly those rows. Distillation, evaluation, probes and downstream training all
 // decode through it. The caller supplies z_T at the top boundaries (an encoder mean, a prior
 // sample, a policy's decision).
+// Mixture of Interfaces: at its boundary an env may instead start an option at a lower level g
+// (set_option_level): its block then covers H_g steps, the caller supplies z_g, and only D_g ..
+// D_1 run for it; the pass stays one per step over all envs, whatever their levels.
 #pragma once
 
 #include <cstdint>
@@ -37,6 +40,12 @@ class PyramidRuntime {
   std::span<const uint8_t> top_boundary() const { return top_boundary_; }
   // [num_envs, latent_dim(top)]: z_T of each env (held between its boundaries).
   float* top_latents() { return latents_[static_cast<size_t>(top_)].data(); }
+  // Mixture of Interfaces: env (at a boundary) starts its next block at `level` (1 .. top) instead
+  // of the top level; the level holds until its next boundary. Its z_level row of
+  // latents_to_write(level) must be written before step(). Throws off a boundary.
+  void set_option_level(int env, int level);
+  int option_level(int env) const { return option_level_[static_cast<size_t>(env)]; }
+  float* latents_to_write(int level) { return latents_[static_cast<size_t>(level)].data(); }
 
   // Residual Interfaces: residual [num_envs, latent_dim(level)] is added to z_level each time it
   // is decoded (level 1 .. top - 1), from the next step() on; null removes it. The caller owns it.
@@ -51,7 +60,7 @@ class PyramidRuntime {
   const float* latents(int level) const { return latents_[static_cast<size_t>(level)].data(); }
   // Which envs each level's decoder ran for in the last step (level 1: every env).
   std::span<const int> decoded_envs(int level) const { return envs_[static_cast<size_t>(level)]; }
-  // Control steps since env's top block began (0 .. H_T - 1), before the next step.
+  // Control steps since env's block began (0 .. H - 1 of its option level), before the next step.
   int block_step(int env) const { return block_step_[static_cast<size_t>(env)]; }
 
   // Every env's block step and held latents, so that a resumed run unfolds exactly as an
@@ -67,6 +76,7 @@ class PyramidRuntime {
   std::vector<std::vector<int>> envs_;      // [level] envs whose D_l runs this step
   std::vector<std::vector<int>> phase_;     // [level] child index j of each env
   std::vector<int> block_step_;
+  std::vector<int> option_level_;  // [env] the level its current block decodes from (top_ unless set)
   std::vector<uint8_t> top_boundary_;
   std::vector<nn::LevelRequest> requests_;
   std::vector<const float*> residual_;  // [level] added to z_level when decoded; index 0 unused

@@ -6,11 +6,13 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "nn/categorical.hpp"
 #include "nn/gaussian.hpp"
 #include "nn/grad_clip.hpp"
 #include "nn/random.hpp"
 #include "nn/state_io.hpp"
 #include "rl/gae.hpp"
+#include "rl/option_likelihood.hpp"
 
 namespace mpyr::rl {
 namespace {
@@ -31,7 +33,18 @@ std::vector<int> layer_sizes(int input, const std::vector<int>& hidden, int outp
 }
 
 // Random streams of one run, keyed by purpose and counters so no draw depends on another.
-constexpr uint64_t kActorInit = 1, kCriticInit = 2, kActionNoise = 3, kShuffle = 4;
+constexpr uint64_t kActorInit = 1, kCriticInit = 2, kActionNoise = 3, kShuffle = 4, kChoiceNoise = 5;
+
+GaussianPolicy make_policy(int obs_dim, int action_dim, const PpoConfig& config) {
+  if (config.selector_choices == 0)
+    return GaussianPolicy(obs_dim, action_dim, config.actor_hidden, config.log_std, config.obs_clip);
+  return GaussianPolicy(obs_dim, action_dim - 1, config.actor_hidden, config.log_std, config.obs_clip,
+                        config.selector_choices, config.selector_hidden);
+}
+
+int64_t selector_size(GaussianPolicy& policy) {
+  return policy.has_selector() ? static_cast<int64_t>(policy.selector().parameters().size()) : 0;
+}
 
 
 }  // namespace
@@ -41,11 +54,16 @@ Ppo::Ppo(int obs_dim, int action_dim, int num_envs, PpoConfig config)
       obs_dim_(obs_dim),
       action_dim_(action_dim),
       num_envs_(num_envs),
-      policy_(obs_dim, action_dim, config_.actor_hidden, config_.log_std, config_.obs_clip),
+      policy_(make_policy(obs_dim, action_dim, config_)),
+      gaussian_dim_(policy_.gaussian_dim()),
+      choices_(policy_.choices()),
       critic_({layer_sizes(obs_dim, config_.critic_hidden, 1), nn::Activation::SiLU, nn::Activation::Identity}),
       actor_adam_(static_cast<int64_t>(policy_.actor().parameters().size())),
       critic_adam_(static_cast<int64_t>(critic_.parameters().size())),
+      selector_adam_(selector_size(policy_)),
       storage_(num_envs, config_.horizon, obs_dim, action_dim, config_.gamma, config_.uses_imitation()) {
+  if (choices_ > 0 && config_.uses_imitation())
+    throw std::invalid_argument("Ppo: the imitation loss and an interface selector do not combine");
   policy_.init(nn::stream_key(kActorInit, config_.seed, 0));
   critic_.init(nn::stream_key(kCriticInit, config_.seed, 0));
   policy_.set_matmul_precision(config_.matmul_precision);  // throws where the CPU has no bf16 matmul
@@ -56,12 +74,16 @@ Ppo::Ppo(int obs_dim, int action_dim, int num_envs, PpoConfig config)
   policy_.actor().reserve(std::max(num_envs, max_minibatch));
   critic_.reserve(std::max(num_envs, max_minibatch));
   acting_envs_.resize(static_cast<size_t>(num_envs));
+  columns_.assign(static_cast<size_t>(num_envs) * action_dim, 1);
   gathered_raw_ = nn::Tensor<float>(num_envs, obs_dim);
   gathered_obs_ = nn::Tensor<float>(num_envs, obs_dim);
-  noise_ = nn::Tensor<float>(num_envs, action_dim);
-  sampled_ = nn::Tensor<float>(num_envs, action_dim);
-  scored_ = nn::Tensor<float>(num_envs, action_dim);
+  noise_ = nn::Tensor<float>(num_envs, gaussian_dim_);
+  sampled_ = nn::Tensor<float>(num_envs, gaussian_dim_);
+  scored_ = nn::Tensor<float>(num_envs, gaussian_dim_);
   gathered_log_prob_.resize(static_cast<size_t>(num_envs));
+  gathered_choice_log_prob_.resize(static_cast<size_t>(num_envs));
+  gathered_choice_.resize(static_cast<size_t>(num_envs));
+  costed_rewards_.resize(static_cast<size_t>(num_envs));
   batch_obs_ = nn::Tensor<float>(num_envs, obs_dim);
   batch_actions_ = nn::Tensor<float>(num_envs, action_dim);
   if (config_.uses_imitation()) batch_guides_ = nn::Tensor<float>(num_envs, action_dim);
@@ -72,7 +94,13 @@ Ppo::Ppo(int obs_dim, int action_dim, int num_envs, PpoConfig config)
   mb_actions_ = nn::Tensor<float>(max_minibatch, action_dim);
   mb_slots_.resize(static_cast<size_t>(max_minibatch));
   if (config_.uses_imitation()) mb_guides_ = nn::Tensor<float>(max_minibatch, action_dim);
-  d_mean_ = nn::Tensor<float>(max_minibatch, action_dim);
+  d_mean_ = nn::Tensor<float>(max_minibatch, gaussian_dim_);
+  if (choices_ > 0) {
+    mb_gaussian_ = nn::Tensor<float>(max_minibatch, gaussian_dim_);
+    d_logits_ = nn::Tensor<float>(max_minibatch, choices_);
+    mb_choice_.resize(static_cast<size_t>(max_minibatch));
+    policy_.selector().reserve(std::max(num_envs, max_minibatch));
+  }
   for (auto* v : {&mb_old_log_prob_, &mb_old_value_, &mb_return_, &mb_advantage_, &mb_log_prob_, &mb_entropy_,
                   &d_log_prob_, &d_value_, &d_entropy_})
     v->assign(static_cast<size_t>(max_minibatch), 0.0f);
@@ -108,17 +136,32 @@ void Ppo::collect_rollout(VecEnv& env) {
       const float* mean = policy_.actor().forward(gathered_obs_.data(), acting);
       nn::Random noise_stream(config_.seed,
                               nn::stream_key(kActionNoise, static_cast<uint64_t>(iteration_), static_cast<uint64_t>(t)));
-      nn::fill_standard_normal(noise_.data(), static_cast<int64_t>(acting) * action_dim_, noise_stream);
-      const nn::DiagGaussian<float> policy{mean, policy_.log_std().data(), true, acting, action_dim_};
+      nn::fill_standard_normal(noise_.data(), static_cast<int64_t>(acting) * gaussian_dim_, noise_stream);
+      const nn::DiagGaussian<float> policy{mean, policy_.log_std().data(), true, acting, gaussian_dim_};
       nn::gaussian_sample(policy, noise_.data(), sampled_.data());
+      if (choices_ > 0) {  // the interface choice, from its own stream
+        const float* logits = policy_.selector().forward(gathered_obs_.data(), acting);
+        nn::Random choice_stream(config_.seed,
+                                 nn::stream_key(kChoiceNoise, static_cast<uint64_t>(iteration_), static_cast<uint64_t>(t)));
+        nn::categorical_sample(logits, acting, choices_, choice_stream, gathered_choice_.data());
+        nn::categorical_log_prob(logits, acting, choices_, gathered_choice_.data(), gathered_choice_log_prob_.data());
+      }
+      const bool some_columns = choices_ > 0 || !current_.decision_columns.empty();
       const float* scored = sampled_.data();
-      if (!current_.decision_columns.empty()) {  // the likelihood of the columns in effect
-        std::memcpy(scored_.data(), sampled_.data(), sizeof(float) * static_cast<size_t>(acting) * action_dim_);
-        for (int i = 0; i < acting; ++i)
-          hold_inactive_columns(mean + static_cast<size_t>(i) * action_dim_,
-                                current_.decision_columns.data() +
-                                    static_cast<size_t>(acting_envs_[static_cast<size_t>(i)]) * action_dim_,
-                                action_dim_, scored_.row(i));
+      if (some_columns) {  // the likelihood of the columns in effect
+        std::memcpy(scored_.data(), sampled_.data(), sizeof(float) * static_cast<size_t>(acting) * gaussian_dim_);
+        for (int i = 0; i < acting; ++i) {
+          const int e = acting_envs_[static_cast<size_t>(i)];
+          uint8_t* columns = columns_.data() + static_cast<size_t>(e) * action_dim_;
+          if (current_.decision_columns.empty()) std::fill_n(columns, action_dim_, static_cast<uint8_t>(1));
+          else std::memcpy(columns, current_.decision_columns.data() + static_cast<size_t>(e) * action_dim_, static_cast<size_t>(action_dim_));
+          if (choices_ > 0) {  // only the chosen interface's block takes effect
+            const int block = policy_.block_dim(), chosen = gathered_choice_[static_cast<size_t>(i)];
+            for (int j = 0; j < gaussian_dim_; ++j)
+              if (j / block != chosen) columns[j] = 0;
+          }
+          hold_inactive_columns(mean + static_cast<size_t>(i) * gaussian_dim_, columns, gaussian_dim_, scored_.row(i));
+        }
         scored = scored_.data();
       }
       nn::gaussian_log_prob(policy, scored, gathered_log_prob_.data());
@@ -126,7 +169,11 @@ void Ppo::collect_rollout(VecEnv& env) {
       for (int i = 0; i < acting; ++i) {
         const int e = acting_envs_[static_cast<size_t>(i)];
         std::memcpy(batch_obs_.row(e), gathered_obs_.row(i), sizeof(float) * obs_dim_);
-        std::memcpy(batch_actions_.row(e), sampled_.row(i), sizeof(float) * action_dim_);
+        std::memcpy(batch_actions_.row(e), sampled_.row(i), sizeof(float) * gaussian_dim_);
+        if (choices_ > 0) {
+          batch_actions_.row(e)[gaussian_dim_] = static_cast<float>(gathered_choice_[static_cast<size_t>(i)]);
+          gathered_log_prob_[static_cast<size_t>(i)] += gathered_choice_log_prob_[static_cast<size_t>(i)];
+        }
         batch_log_prob_[static_cast<size_t>(e)] = gathered_log_prob_[static_cast<size_t>(i)];
         batch_value_[static_cast<size_t>(e)] = value[i];
         if (imitate)
@@ -134,9 +181,15 @@ void Ppo::collect_rollout(VecEnv& env) {
                       sizeof(float) * action_dim_);
       }
     }
+    const bool some_columns = choices_ > 0 || !current_.decision_columns.empty();
     storage_.begin_decisions(current_.decision_mask.data(), batch_obs_.data(), batch_actions_.data(),
                              batch_log_prob_.data(), batch_value_.data(), imitate ? batch_guides_.data() : nullptr,
-                             current_.decision_columns.empty() ? nullptr : current_.decision_columns.data());
+                             some_columns ? columns_.data() : nullptr);
+    // Budgeted MoI: a decision taken at this step pays the option cost in its first reward.
+    const double cost = config_.option_cost * option_cost_ramp_;
+    if (cost > 0.0)
+      for (int e = 0; e < num_envs_; ++e)
+        costed_rewards_[static_cast<size_t>(e)] = current_.decision_mask[static_cast<size_t>(e)] ? static_cast<float>(cost) : 0.0f;
     current_ = env.step(batch_actions_.data());
 
     // Truncated episodes bootstrap from the value of their last observation.
@@ -148,8 +201,13 @@ void Ppo::collect_rollout(VecEnv& env) {
       const float* value = critic_.forward(gathered_obs_.data(), truncated);
       for (int i = 0; i < truncated; ++i) truncation_value_[static_cast<size_t>(acting_envs_[static_cast<size_t>(i)])] = value[i];
     }
-    storage_.add_step(current_.rewards.data(), current_.terminated.data(), current_.truncated.data(),
-                      truncation_value_.data());
+    const float* rewards = current_.rewards.data();
+    if (cost > 0.0) {
+      for (int e = 0; e < num_envs_; ++e)
+        costed_rewards_[static_cast<size_t>(e)] = current_.rewards[static_cast<size_t>(e)] - costed_rewards_[static_cast<size_t>(e)];
+      rewards = costed_rewards_.data();
+    }
+    storage_.add_step(rewards, current_.terminated.data(), current_.truncated.data(), truncation_value_.data());
     for (int e = 0; e < num_envs_; ++e) rollout_reward_sum_ += current_.rewards[static_cast<size_t>(e)];
   }
   // Decisions that end at the rollout boundary bootstrap from V(o_T); running ones carry over.
@@ -168,10 +226,18 @@ PpoUpdateStats Ppo::update() {
   PpoUpdateStats stats;
   stats.env_steps = static_cast<int64_t>(config_.horizon) * num_envs_;
   stats.mean_reward = rollout_reward_sum_ / static_cast<double>(stats.env_steps);
+  stats.option_cost = config_.option_cost * option_cost_ramp_;
+  // the ramp opens after rollouts that earned more than the gate, for the next rollout on
+  if (config_.option_cost > 0.0 && stats.mean_reward > config_.option_cost_gate)
+    option_cost_ramp_ = std::min(1.0, option_cost_ramp_ + config_.option_cost_ramp);
   compute_advantages(storage_, config_.lambda);
   const auto completed = storage_.completed();
   const int count = static_cast<int>(completed.size());
   stats.decisions = count;
+  if (choices_ > 0) {
+    stats.choice_counts.assign(static_cast<size_t>(choices_), 0);
+    for (const int32_t slot : completed) ++stats.choice_counts[static_cast<size_t>(storage_.action(slot)[gaussian_dim_])];
+  }
   if (count == 0) {
     ++iteration_;
     return stats;
@@ -213,27 +279,59 @@ PpoUpdateStats Ppo::update() {
       }
       nn::Mlp<float>& actor = policy_.actor();
       const float* mean = actor.forward(mb_obs_.data(), batch);
+      // the Gaussian part of the rows (the whole row without a selector)
+      float* gaussian_actions = mb_actions_.data();
+      if (choices_ > 0) {
+        for (int i = 0; i < batch; ++i) {
+          std::memcpy(mb_gaussian_.row(i), mb_actions_.row(i), sizeof(float) * gaussian_dim_);
+          mb_choice_[static_cast<size_t>(i)] = static_cast<int>(mb_actions_.row(i)[gaussian_dim_]);
+        }
+        gaussian_actions = mb_gaussian_.data();
+      }
       for (int i = 0; i < batch; ++i)
         if (const uint8_t* columns = storage_.columns(mb_slots_[static_cast<size_t>(i)]))
-          hold_inactive_columns(mean + static_cast<size_t>(i) * action_dim_, columns, action_dim_, mb_actions_.row(i));
-      const nn::DiagGaussian<float> policy{mean, policy_.log_std().data(), true, batch, action_dim_};
-      nn::gaussian_log_prob(policy, mb_actions_.data(), mb_log_prob_.data());
-      nn::gaussian_entropy(policy, mb_entropy_.data());
+          hold_inactive_columns(mean + static_cast<size_t>(i) * gaussian_dim_, columns, gaussian_dim_,
+                                gaussian_actions + static_cast<size_t>(i) * gaussian_dim_);
+      const nn::DiagGaussian<float> policy{mean, policy_.log_std().data(), true, batch, gaussian_dim_};
+      const float* logits = nullptr;
+      if (choices_ > 0) {  // the joint likelihood log p(g) + log N(block g) (rl/option_likelihood.hpp)
+        logits = policy_.selector().forward(mb_obs_.data(), batch);
+        option_log_prob(policy, gaussian_actions, logits, choices_, mb_choice_.data(), mb_log_prob_.data(),
+                        mb_entropy_.data());
+      } else {
+        nn::gaussian_log_prob(policy, gaussian_actions, mb_log_prob_.data());
+        nn::gaussian_entropy(policy, mb_entropy_.data());
+      }
       const float* value = critic_.forward(mb_obs_.data(), batch);
       const PpoLossTerms terms =
           ppo_loss<float>(config_.loss, batch, mb_log_prob_.data(), mb_old_log_prob_.data(), mb_advantage_.data(),
                           value, mb_old_value_.data(), mb_return_.data(), mb_entropy_.data(), d_log_prob_.data(),
                           d_value_.data(), d_entropy_.data());
-      std::fill(d_mean_.data(), d_mean_.data() + static_cast<size_t>(batch) * action_dim_, 0.0f);
-      nn::gaussian_log_prob_backward(policy, mb_actions_.data(), d_log_prob_.data(), {d_mean_.data(), nullptr});
+      std::fill(d_mean_.data(), d_mean_.data() + static_cast<size_t>(batch) * gaussian_dim_, 0.0f);
+      if (choices_ > 0) {
+        std::fill(d_logits_.data(), d_logits_.data() + static_cast<size_t>(batch) * choices_, 0.0f);
+        option_log_prob_backward(policy, gaussian_actions, logits, choices_, mb_choice_.data(), d_log_prob_.data(),
+                                 d_entropy_.data(), d_mean_.data(), d_logits_.data());
+      } else {
+        nn::gaussian_log_prob_backward(policy, gaussian_actions, d_log_prob_.data(), {d_mean_.data(), nullptr});
+      }
       ImitationTerms imitation;
       if (imitate)
         imitation = imitation_loss<float>(batch, action_dim_, mean, policy_.log_std().data(), mb_guides_.data(), imitation_coef,
                                           d_mean_.data());
-      // The entropy depends only on the fixed log-std, so d_entropy reaches no parameter.
+      // The Gaussian's entropy depends only on the fixed log-std, so d_entropy reaches only the
+      // selector.
       actor.backward(d_mean_.data(), nullptr, false);
       critic_.backward(d_value_.data(), nullptr, false);
-      const double norm = nn::clip_grad_norm<float>({actor.gradients(), critic_.gradients()}, config_.max_grad_norm);
+      double norm = 0.0;
+      if (choices_ > 0) {
+        nn::Mlp<float>& selector = policy_.selector();
+        selector.backward(d_logits_.data(), nullptr, false);
+        norm = nn::clip_grad_norm<float>({actor.gradients(), critic_.gradients(), selector.gradients()}, config_.max_grad_norm);
+        selector_adam_.step(selector.parameters(), selector.gradients(), actor_lr * lr_factor_);
+      } else {
+        norm = nn::clip_grad_norm<float>({actor.gradients(), critic_.gradients()}, config_.max_grad_norm);
+      }
       actor_adam_.step(actor.parameters(), actor.gradients(), actor_lr * lr_factor_);
       critic_adam_.step(critic_.parameters(), critic_.gradients(), critic_lr * lr_factor_);
       if (config_.desired_kl > 0.0) {
@@ -266,6 +364,11 @@ void Ppo::save_learner(nn::Checkpoint& checkpoint) const {
   nn::save_adam(checkpoint, "ppo.actor_adam", actor_adam_);
   nn::save_adam(checkpoint, "ppo.critic_adam", critic_adam_);
   checkpoint.put("ppo.lr_factor", {1}, std::span<const double>(&lr_factor_, 1));
+  storage_.save_carried(checkpoint, "ppo.carried");
+  if (choices_ > 0) {
+    nn::save_adam(checkpoint, "ppo.selector_adam", selector_adam_);
+    checkpoint.put("ppo.option_cost_ramp", {1}, std::span<const double>(&option_cost_ramp_, 1));
+  }
 }
 
 void Ppo::load_learner(const nn::Checkpoint& checkpoint) {
@@ -275,6 +378,13 @@ void Ppo::load_learner(const nn::Checkpoint& checkpoint) {
   nn::load_adam(checkpoint, "ppo.critic_adam", critic_adam_);
   lr_factor_ = 1.0;  // learners saved before the adaptive rate existed ran at factor 1
   if (checkpoint.contains("ppo.lr_factor")) checkpoint.get("ppo.lr_factor", {1}, std::span<double>(&lr_factor_, 1));
+  // decisions running across the rollout boundary (learners saved before these were kept had
+  // none: every decision of theirs lasted one step)
+  if (checkpoint.contains("ppo.carried.running")) storage_.load_carried(checkpoint, "ppo.carried");
+  if (choices_ > 0) {
+    nn::load_adam(checkpoint, "ppo.selector_adam", selector_adam_);
+    checkpoint.get("ppo.option_cost_ramp", {1}, std::span<double>(&option_cost_ramp_, 1));
+  }
 }
 
 void Ppo::save_policy(nn::Checkpoint& checkpoint) const {

@@ -30,6 +30,10 @@ struct PpoUpdateStats {
   ImitationTerms imitation;    // means over the minibatches (zero without imitation)
   double imitation_coef = 0.0; // its weight in this update
   double lr_factor = 1.0;      // the adaptive learning-rate factor after this update (desired_kl)
+  // With a selector: completed decisions per choice [choices], and the option cost per decision
+  // in effect for this rollout (config.option_cost times the ramp).
+  std::vector<int64_t> choice_counts;
+  double option_cost = 0.0;
 };
 
 // The policy (rl/gaussian_policy.hpp): actor MLP (SiLU) from the normalised observation to the
@@ -38,6 +42,11 @@ struct PpoUpdateStats {
 // Observations are normalised with running statistics updated from every decision's raw
 // observation before it is used, clipped to [-obs_clip, obs_clip]; the storage keeps the
 // normalised rows, so the first epoch's ratios are exactly 1.
+// With config.selector_choices = K (Mixture of Interfaces) the env's action rows are
+// [K blocks of the Gaussian part | choice]: a decision draws g from the selector, its residual
+// from the Gaussian, and its log-probability is log p(g) + log N(block g) (the other blocks held at
+// the mean, without effect); PPO's ratio, entropy (the selector's; the Gaussian's is constant)
+// and gradients follow from that joint likelihood.
 class Ppo {
  public:
   Ppo(int obs_dim, int action_dim, int num_envs, PpoConfig config);
@@ -52,8 +61,8 @@ class Ppo {
   }
 
   // Continue from an env restored from a checkpoint (instead of resetting it on the first
-  // rollout): `current` is the env's last output. Valid at rollout boundaries where no decision
-  // is carried over (every decision of length 1, as for the tracking teacher).
+  // rollout): `current` is the env's last output; decisions running across the boundary come
+  // from load_learner.
   void resume(const VecEnvStep& current) {
     current_ = current;
     started_ = true;
@@ -65,9 +74,9 @@ class Ppo {
   }
 
   // Learner state as named tensors: ppo.actor.*, ppo.critic.* (nn/state_io layout), their Adam
-  // moments, the observation statistics and ppo.iteration. The env, the rollout storage (with
-  // its carried decisions) and the env's current observation are not included, so a resumed
-  // run matches an uninterrupted one only if the env state is restored too (not done yet).
+  // moments, the observation statistics, ppo.iteration and the decisions running across the
+  // rollout boundary (ppo.carried.*, RolloutStorage::save_carried). The env is not included: a
+  // resumed run matches an uninterrupted one when the env is restored too (rl::PpoLearner does).
   void save_learner(nn::Checkpoint& checkpoint) const;
   // Throws nn::CheckpointError naming the tensor when one is missing or has another shape.
   void load_learner(const nn::Checkpoint& checkpoint);
@@ -85,6 +94,8 @@ class Ppo {
   nn::Mlp<float>& critic() { return critic_; }
   const nn::RunningNormalizer& normalizer() const { return policy_.normalizer(); }
   const RolloutStorage& storage() const { return storage_; }
+  // Budgeted MoI: the ramp in [0, 1] the option cost is applied with (in the learner checkpoint).
+  double option_cost_ramp() const { return option_cost_ramp_; }
 
  private:
   // Normalised observation rows of the listed envs from a [num_envs, obs_dim] batch, into
@@ -94,8 +105,10 @@ class Ppo {
   PpoConfig config_;
   int obs_dim_, action_dim_, num_envs_;
   GaussianPolicy policy_;
+  int gaussian_dim_, choices_;  // the policy's Gaussian width and selector choices (0: none)
   nn::Mlp<float> critic_;
-  nn::Adam<float> actor_adam_, critic_adam_;
+  nn::Adam<float> actor_adam_, critic_adam_, selector_adam_;
+  double option_cost_ramp_ = 0.0;
   RolloutStorage storage_;
 
   bool started_ = false;
@@ -107,13 +120,17 @@ class Ppo {
   // Rollout buffers: per env [num_envs, ...] and gathered over the envs that act at a step.
   std::vector<int> acting_envs_;
   nn::Tensor<float> gathered_raw_, gathered_obs_, noise_, sampled_, scored_;
-  std::vector<float> gathered_log_prob_;
+  std::vector<float> gathered_log_prob_, gathered_choice_log_prob_;
+  std::vector<int> gathered_choice_;
+  std::vector<uint8_t> columns_;  // [num_envs, action_dim] columns in effect, when any are not
+  std::vector<float> costed_rewards_;
   nn::Tensor<float> batch_obs_, batch_actions_, batch_guides_;
   std::vector<float> batch_log_prob_, batch_value_, truncation_value_, next_value_;
   // Update buffers, sized for the largest minibatch.
   std::vector<int32_t> order_;
   std::vector<float> flat_advantage_;
-  nn::Tensor<float> mb_obs_, mb_actions_, mb_guides_, d_mean_;
+  nn::Tensor<float> mb_obs_, mb_actions_, mb_gaussian_, mb_guides_, d_mean_, d_logits_;
+  std::vector<int> mb_choice_;
   std::vector<int> mb_slots_;  // the minibatch rows' storage slots
   std::vector<float> mb_old_log_prob_, mb_old_value_, mb_return_, mb_advantage_, mb_log_prob_, mb_entropy_,
       d_log_prob_, d_value_, d_entropy_;

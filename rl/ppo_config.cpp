@@ -36,6 +36,11 @@ const Setters<PpoConfig>& setters() {
          else if (v == "bf16") c.matmul_precision = nn::MatmulPrecision::BF16;
          else throw std::invalid_argument("expected f32 or bf16, got \"" + v + "\"");
        }},
+      {"selector_choices", [](PpoConfig& c, const std::string& v) { c.selector_choices = static_cast<int>(in_range(static_cast<double>(parse_integer(v)), 0, 64, "a number of choices")); }},
+      {"selector_hidden", [](PpoConfig& c, const std::string& v) { c.selector_hidden = parse_sizes(v); }},
+      {"option_cost", [](PpoConfig& c, const std::string& v) { c.option_cost = in_range(parse_double(v), 0, 1e9, "a cost"); }},
+      {"option_cost_gate", [](PpoConfig& c, const std::string& v) { c.option_cost_gate = parse_double(v); }},
+      {"option_cost_ramp", [](PpoConfig& c, const std::string& v) { c.option_cost_ramp = in_range(parse_double(v), 0, 1, "a ramp step"); }},
       {"normalize_advantage", [](PpoConfig& c, const std::string& v) { c.normalize_advantage = parse_bool(v); }},
       {"seed", [](PpoConfig& c, const std::string& v) {
          const int64_t seed = parse_integer(v);
@@ -72,6 +77,10 @@ std::string to_string(const PpoConfig& c) {
       << "\nimitation_coef = " << nn::to_string(c.imitation_coef)
       << "\nmatmul_precision = " << (c.matmul_precision == nn::MatmulPrecision::BF16 ? "bf16" : "f32")
       << "\nseed = " << c.seed << "\n";
+  if (c.selector_choices > 0)
+    out << "selector_choices = " << c.selector_choices << "\nselector_hidden = " << join(c.selector_hidden)
+        << "\noption_cost = " << num(c.option_cost) << "\noption_cost_gate = " << num(c.option_cost_gate)
+        << "\noption_cost_ramp = " << num(c.option_cost_ramp) << "\n";
   return out.str();
 }
 

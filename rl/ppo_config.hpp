@@ -41,6 +41,21 @@ struct PpoConfig {
   // per update; 0 (the default) turns it off. Not in the paper: our teacher's warm start.
   nn::Schedule imitation_coef = nn::Schedule::constant(0.0);
   bool uses_imitation() const { return imitation_coef.start != 0.0 || imitation_coef.end != 0.0; }
+  // Mixture of Interfaces (paper appendix): with selector_choices = K > 0 the policy also draws a
+  // choice g in {0 .. K-1} from a categorical selector MLP (SiLU, selector_hidden) on the same
+  // normalised observation; its action row is [K Gaussian blocks of equal width | g], only block g
+  // taking effect (rl/gaussian_policy.hpp). The interface sets K; the keys below are written only
+  // when it is set.
+  int selector_choices = 0;
+  std::vector<int> selector_hidden = {512, 256};  // the paper's MoI selector
+  // Budgeted MoI: every decision's discounted reward sum r-bar_n is lowered by
+  // option_cost * ramp (an option-boundary cost), ramp starting at 0 and growing by
+  // option_cost_ramp after each rollout whose mean per-step reward exceeded option_cost_gate (up
+  // to 1). The paper's settings are 0.02, 0.85, 0.1; off (0) by default. Logged rewards and
+  // evaluations stay unpenalised.
+  double option_cost = 0.0;
+  double option_cost_gate = 0.85;
+  double option_cost_ramp = 0.1;
   uint64_t seed = 0;
 };
 

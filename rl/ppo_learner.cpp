@@ -59,6 +59,13 @@ IterationResult PpoLearner::iterate(LogLine& log, bool last) {
       .add("imitation_loss", stats.imitation.loss)
       .add("imitation_rms", stats.imitation.rms_error, "%.5f")
       .add("lr_factor", stats.lr_factor, "%.4g");
+  if (!stats.choice_counts.empty()) {  // Mixture of Interfaces: the selected levels' shares
+    for (size_t k = 0; k < stats.choice_counts.size(); ++k)
+      log.add("selected_level" + std::to_string(k + 1),
+              stats.decisions ? static_cast<double>(stats.choice_counts[k]) / stats.decisions : 0.0, "%.4f");
+    log.add("decisions_per_step", static_cast<double>(stats.decisions) / stats.env_steps, "%.5f")
+        .add("option_cost", stats.option_cost, "%.4g");
+  }
   return {stats.env_steps, rollout_seconds + update_seconds};
 }
 

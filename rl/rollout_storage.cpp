@@ -145,4 +145,98 @@ void RolloutStorage::end_rollout(const uint8_t* next_decision_mask, const float*
   }
 }
 
+void RolloutStorage::save_carried(nn::Checkpoint& checkpoint, const std::string& prefix) const {
+  const int64_t n = num_envs_;
+  std::vector<double> running(static_cast<size_t>(n)), running_discount(running_discount_), log_prob(running.size()),
+      value(running.size()), reward_sum(running.size()), discount(running.size()), duration(running.size());
+  nn::Tensor<float> obs(n, obs_dim_), action(n, action_dim_), guide(with_guides_ ? n : 1, action_dim_);
+  std::vector<double> columns(columns_.empty() ? 0 : static_cast<size_t>(n) * action_dim_, 1.0);
+  obs.fill(0.0f);
+  action.fill(0.0f);
+  guide.fill(0.0f);
+  for (int env = 0; env < num_envs_; ++env) {
+    const size_t e = static_cast<size_t>(env);
+    if (!running_[e]) continue;
+    const int s = slot(env, closed_[e]);
+    const size_t si = static_cast<size_t>(s);
+    running[e] = 1.0;
+    std::memcpy(obs.row(env), observations_.row(s), sizeof(float) * obs_dim_);
+    std::memcpy(action.row(env), actions_.row(s), sizeof(float) * action_dim_);
+    if (with_guides_) std::memcpy(guide.row(env), guides_.row(s), sizeof(float) * action_dim_);
+    for (size_t j = 0; j < columns.size() / static_cast<size_t>(n); ++j)
+      columns[e * action_dim_ + j] = columns_[si * action_dim_ + j];
+    log_prob[e] = log_probs_[si];
+    value[e] = values_[si];
+    reward_sum[e] = reward_sums_[si];
+    discount[e] = discounts_[si];
+    duration[e] = durations_[si];
+  }
+  const auto put = [&](const char* name, const std::vector<double>& v) {
+    checkpoint.put(prefix + "." + name, {n}, std::span<const double>(v));
+  };
+  put("running", running);
+  put("running_discount", running_discount);
+  put("log_prob", log_prob);
+  put("value", value);
+  put("reward_sum", reward_sum);
+  put("discount", discount);
+  put("duration", duration);
+  checkpoint.put(prefix + ".obs", {n, obs_dim_}, std::span<const float>(obs.data(), static_cast<size_t>(obs.size())));
+  checkpoint.put(prefix + ".action", {n, action_dim_},
+                 std::span<const float>(action.data(), static_cast<size_t>(action.size())));
+  if (with_guides_)
+    checkpoint.put(prefix + ".guide", {n, action_dim_},
+                   std::span<const float>(guide.data(), static_cast<size_t>(guide.size())));
+  if (!columns.empty()) checkpoint.put(prefix + ".columns", {n, action_dim_}, std::span<const double>(columns));
+}
+
+void RolloutStorage::load_carried(const nn::Checkpoint& checkpoint, const std::string& prefix) {
+  const int64_t n = num_envs_;
+  std::vector<double> running(static_cast<size_t>(n)), running_discount(running.size()), log_prob(running.size()),
+      value(running.size()), reward_sum(running.size()), discount(running.size()), duration(running.size());
+  const auto get = [&](const char* name, std::vector<double>& v) {
+    checkpoint.get(prefix + "." + name, {n}, std::span<double>(v));
+  };
+  get("running", running);
+  get("running_discount", running_discount);
+  get("log_prob", log_prob);
+  get("value", value);
+  get("reward_sum", reward_sum);
+  get("discount", discount);
+  get("duration", duration);
+  nn::Tensor<float> obs(n, obs_dim_), action(n, action_dim_), guide(with_guides_ ? n : 1, action_dim_);
+  checkpoint.get(prefix + ".obs", {n, obs_dim_}, std::span<float>(obs.data(), static_cast<size_t>(obs.size())));
+  checkpoint.get(prefix + ".action", {n, action_dim_}, std::span<float>(action.data(), static_cast<size_t>(action.size())));
+  if (with_guides_)
+    checkpoint.get(prefix + ".guide", {n, action_dim_}, std::span<float>(guide.data(), static_cast<size_t>(guide.size())));
+  std::vector<double> columns;
+  if (checkpoint.contains(prefix + ".columns")) {
+    columns.resize(static_cast<size_t>(n) * action_dim_);
+    checkpoint.get(prefix + ".columns", {n, action_dim_}, std::span<double>(columns));
+    if (columns_.empty()) columns_.assign(static_cast<size_t>(num_envs_) * slots_per_env_ * action_dim_, 1);
+  }
+  for (int env = 0; env < num_envs_; ++env) {
+    const size_t e = static_cast<size_t>(env);
+    closed_[e] = 0;
+    running_[e] = running[e] != 0.0;
+    running_discount_[e] = running_discount[e];
+    if (!running_[e]) continue;
+    const int s = slot(env, 0);
+    const size_t si = static_cast<size_t>(s);
+    std::memcpy(observations_.row(s), obs.row(env), sizeof(float) * obs_dim_);
+    std::memcpy(actions_.row(s), action.row(env), sizeof(float) * action_dim_);
+    if (with_guides_) std::memcpy(guides_.row(s), guide.row(env), sizeof(float) * action_dim_);
+    for (size_t j = 0; j < columns.size() / static_cast<size_t>(n); ++j)
+      columns_[si * action_dim_ + j] = static_cast<uint8_t>(columns[e * action_dim_ + j]);
+    log_probs_[si] = static_cast<float>(log_prob[e]);
+    values_[si] = static_cast<float>(value[e]);
+    reward_sums_[si] = static_cast<float>(reward_sum[e]);
+    discounts_[si] = static_cast<float>(discount[e]);
+    durations_[si] = static_cast<int32_t>(duration[e]);
+    episode_ends_[si] = 0;
+  }
+  num_completed_ = 0;
+  step_ = 0;
+}
+
 }  // namespace mpyr::rl

@@ -5,8 +5,10 @@
 
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
+#include "nn/checkpoint.hpp"
 #include "nn/tensor.hpp"
 
 namespace mpyr::rl {
@@ -47,6 +49,14 @@ class RolloutStorage {
   // the rollout boundary and bootstrap from next_values[e] = V(o_T); the others keep theirs
   // running (carried over). Then builds the list of completed decisions.
   void end_rollout(const uint8_t* next_decision_mask, const float* next_values);
+
+  // The decisions still running after end_rollout (carried into the next rollout) as named
+  // tensors under prefix, so a resumed run continues them exactly: each running env's
+  // observation, action, columns, guide, log-probability, value, reward sum, discounts and
+  // duration so far. load_carried() makes them slot 0 of the next rollout; it throws
+  // nn::CheckpointError naming the tensor on another shape.
+  void save_carried(nn::Checkpoint& checkpoint, const std::string& prefix) const;
+  void load_carried(const nn::Checkpoint& checkpoint, const std::string& prefix);
 
   int num_envs() const { return num_envs_; }
   int horizon() const { return horizon_; }

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "rl/gaussian_policy.hpp"
 #include "rl/humanoid_env.hpp"
@@ -20,6 +21,12 @@ struct TaskEvaluation {
   double mean_length = 0.0;       // control steps
   int terminated = 0;             // episodes that ended by a fall (or the task's own end)
   int64_t decisions = 0;          // policy decisions taken over all episodes
+  // Decision bandwidth (paper appendix "Decision Bandwidth"), means over episodes: f_dec =
+  // f_control N / length in Hz and B = (sum of the decisions' dimensions in effect) / length
+  // per control step (the columns in effect: a selector's block, a cascade's refreshed levels).
+  double mean_decision_hz = 0.0;
+  double mean_latent_bandwidth = 0.0;
+  std::vector<int64_t> choice_counts;  // decisions per selector choice (policies with a selector)
 };
 
 // Runs at most max_steps control steps (the env's episode cap by default).

@@ -8,10 +8,12 @@
 #
 # usage: scripts/downstream_matrix.sh [--tasks speed,reach] [--interfaces raw,z1,z2,z3]
 #          [--seeds 1,2,3] [--iterations N] [--eval-every K] [--threads T] [--pyramid DIR] [--config FILE]
+# Without --config a cell takes configs/downstream_<interface>.cfg where there is one, else
+# configs/downstream.cfg.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tasks=speed,reach,strike interfaces=raw,z1,z2,z3 seeds=1,2,3 iterations=400 eval_every=20 threads=$(nproc)
-pyramid=assets/models/pyramid config=configs/downstream.cfg
+pyramid=assets/models/pyramid config=
 while [ $# -gt 0 ]; do
   case "$1" in
     --tasks) tasks=$2 ;; --interfaces) interfaces=$2 ;; --seeds) seeds=$2 ;;
@@ -32,11 +34,16 @@ for task in ${tasks//,/ }; do
       result=results/downstream/$cell run=runs/downstream/$cell
       if [ -f "$result/eval.jsonl" ]; then echo "== $cell: exported, skipped"; continue; fi
       echo "== $cell"
+      cell_config=$config
+      if [ -z "$cell_config" ]; then
+        cell_config=configs/downstream.cfg
+        [ -f "configs/downstream_$interface.cfg" ] && cell_config=configs/downstream_$interface.cfg
+      fi
       if [ -f "$run/checkpoint.ckpt" ]; then
         "$mpyr" train task --resume "$run" --iterations "$iterations" --eval-every "$eval_every" --threads "$threads"
       else
         rm -rf "$run"
-        "$mpyr" train task --task "$task" --interface "$interface" --pyramid "$pyramid" --config "$config" \
+        "$mpyr" train task --task "$task" --interface "$interface" --pyramid "$pyramid" --config "$cell_config" \
           --seed "$seed" --out "$run" --iterations "$iterations" --eval-every "$eval_every" --threads "$threads"
       fi
       done_iterations=$(tail -n 1 "$run/log.jsonl" | sed -n 's/.*"iteration": \([0-9]*\).*/\1/p')

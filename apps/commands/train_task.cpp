@@ -32,6 +32,9 @@ rl::PpoConfig downstream_defaults(const TaskChoice& choice) {
   config.log_std = choice.interface == "raw" ? -2.9 : -1.0;
   config.actor_lr = nn::Schedule::constant(choice.interface == "raw" ? 1e-5 : 2e-5);
   config.critic_lr = nn::Schedule::constant(2e-5);
+  // Mixture of Interfaces: a selector over the pyramid's three levels (the paper's MoI settings;
+  // the budget cost stays off unless a config sets option_cost).
+  if (choice.interface == "moi") config.selector_choices = choice.level();
   return config;
 }
 
@@ -73,6 +76,10 @@ int train_task(cli::Args& args) {
     throw std::runtime_error(run.directory + ": not a task run to resume (no task.txt)");
   config = prepare_run_directory(run, config);
   const TaskChoice choice = run_task_choice(run, requested, choice_given);
+  if ((config.selector_choices > 0) != (choice.interface == "moi"))
+    throw cli::UsageError("train task: selector_choices = " + std::to_string(config.selector_choices) +
+                          " with interface " + choice.interface +
+                          "; only the moi interface has a selector (over its pyramid's levels)");
 
   const engine::Model model = load_task_model(options.engine, choice);
   auto motions = load_motions(options.motions, load_model(options.engine));
@@ -109,7 +116,8 @@ int train_task(cli::Args& args) {
 
 const cli::Registrar registrar(
     {"train task",
-     "--out DIR | --resume DIR [--task speed|reach|strike] [--interface raw] "
+     "--out DIR | --resume DIR [--task speed|reach|strike] "
+     "[--interface raw|z1|z2|z3|residual|moi] [--pyramid DIR] "
      "[--config FILE] [--iterations N] [--envs N (512)] "
      "[--checkpoint-every K] [--eval-every K (25; 0: off)] [--eval-envs "
      "N (64)] [--record FILE [--record-envs E]] "

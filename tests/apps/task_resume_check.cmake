@@ -5,7 +5,9 @@
 # resume check for strike (the target's state resumes with the env). With
 # PYRAMID given, the same for speed through the z1 interface of that pyramid (decisions, held
 # latents and the runtime's blocks in the checkpoint).
-# With PYRAMID3 (a pyramid of three levels), the same for reach through the Residual Interfaces.
+# With PYRAMID3 (a pyramid of three levels), the same for reach through the Residual Interfaces,
+# speed through z2 (decisions carried across rollouts) and strike through Mixture of Interfaces
+# (whose log and evaluations report the selected levels).
 # cmake -DMPYR=<mpyr> -DCONFIG=<small_task.cfg> -DWORK=<scratch dir> [-DPYRAMID=<dir>] [-DPYRAMID3=<dir>] -P task_resume_check.cmake
 include(${CMAKE_CURRENT_LIST_DIR}/resume_check_common.cmake)
 file(REMOVE_RECURSE ${WORK})
@@ -64,5 +66,42 @@ if(PYRAMID3)  # the Residual Interfaces cascade: held residuals and blocks resum
   run(${common} ${cascade} --out ${WORK}/residual_halves --iterations 2 --threads 1 --eval-every 0)
   run(${common} --resume ${WORK}/residual_halves --iterations 4 --threads 1 --eval-every 0)
   check_resumed_equals_whole(${WORK}/residual_whole ${WORK}/residual_halves 4)
+  # decisions of 5 steps run across the 32-step rollout boundary: carried in the learner
+  # checkpoint (ppo.carried.*)
+  set(z2 --task speed --interface z2 --pyramid ${PYRAMID3} --config ${CONFIG} --envs 32)
+  run(${common} ${z2} --out ${WORK}/z2_whole --iterations 4 --threads 2 --eval-every 0)
+  run(${common} ${z2} --out ${WORK}/z2_halves --iterations 2 --threads 1 --eval-every 0)
+  run(${common} --resume ${WORK}/z2_halves --iterations 4 --threads 1 --eval-every 0)
+  check_resumed_equals_whole(${WORK}/z2_whole ${WORK}/z2_halves 4)
+  # Mixture of Interfaces on strike: options of 1, 5 or 10 steps, the selector's state, the
+  # options' levels; the log has the selected levels' shares and eval.jsonl the choices
+  set(moi --task strike --interface moi --pyramid ${PYRAMID3} --config ${CONFIG} --envs 32 --eval-envs 8)
+  run(${common} ${moi} --out ${WORK}/moi_whole --iterations 4 --threads 2 --eval-every 2)
+  run(${common} ${moi} --out ${WORK}/moi_halves --iterations 2 --threads 1 --eval-every 0)
+  run(${common} --resume ${WORK}/moi_halves --iterations 4 --threads 1 --eval-every 0)
+  check_resumed_equals_whole(${WORK}/moi_whole ${WORK}/moi_halves 4)
+  file(STRINGS ${WORK}/moi_whole/log.jsonl moi_log)
+  list(GET moi_log -1 moi_last)
+  foreach(level 1 2 3)  # a missing key stops the test
+    string(JSON share GET "${moi_last}" selected_level${level})
+  endforeach()
+  file(STRINGS ${WORK}/moi_whole/eval.jsonl moi_evals)
+  list(GET moi_evals -1 moi_eval)
+  string(JSON choices GET "${moi_eval}" task choices)
+  string(JSON decisions GET "${moi_eval}" task decisions)
+  string(JSON c0 GET "${choices}" 0)
+  string(JSON c1 GET "${choices}" 1)
+  string(JSON c2 GET "${choices}" 2)
+  math(EXPR chosen "${c0} + ${c1} + ${c2}")
+  if(NOT chosen EQUAL decisions)
+    message(FATAL_ERROR "eval.jsonl: choices ${choices} do not add up to the ${decisions} decisions: ${moi_eval}")
+  endif()
+  run(eval task --run ${WORK}/moi_whole --envs 8 --json --threads 1)
+  file(READ ${WORK}/moi_whole/best.json moi_best)
+  string(JSON best_return GET "${moi_best}" task mean_return)
+  string(JSON eval_return GET "${last_output}" mean_return)
+  if(NOT eval_return STREQUAL best_return)
+    message(FATAL_ERROR "eval task (moi) gave mean return ${eval_return}, the run's best evaluation ${best_return}")
+  endif()
 endif()
 message(STATUS "4 iterations whole == 2 + resumed 2; evaluations: ${evals}")

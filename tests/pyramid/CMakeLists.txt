@@ -7,3 +7,4 @@ mpyr_add_test(pyramid_runtime_test SOURCES pyramid_runtime_test.cpp LIBS mpyr_py
 mpyr_add_test(pyramid_level_distillation_test SOURCES level_distillation_test.cpp LIBS mpyr_pyramid)
 mpyr_add_test(pyramid_vae_trainer_test SOURCES vae_trainer_test.cpp LIBS mpyr_pyramid)
 mpyr_add_test(pyramid_latent_interface_test SOURCES latent_interface_test.cpp LIBS mpyr_pyramid)
+mpyr_add_test(pyramid_mixture_interface_test SOURCES mixture_interface_test.cpp LIBS mpyr_pyramid)

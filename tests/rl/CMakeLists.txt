@@ -11,3 +11,4 @@ mpyr_add_test(rl_training_determinism_test SOURCES training_determinism_test.cpp
 mpyr_add_test(rl_downstream_tasks_test SOURCES downstream_tasks_test.cpp LIBS mpyr_rl)
 mpyr_add_test(rl_strike_task_test SOURCES strike_task_test.cpp LIBS mpyr_rl)
 mpyr_add_test(rl_ppo_columns_test SOURCES ppo_columns_test.cpp LIBS mpyr_rl)
+mpyr_add_test(rl_ppo_selector_test SOURCES ppo_selector_test.cpp LIBS mpyr_rl)

@@ -107,3 +107,57 @@ TEST(RolloutStorage, SteppingWithoutADecisionIsAnError) {
 
 }  // namespace
 }  // namespace mpyr::rl
+
+namespace mpyr::rl {
+namespace {
+
+// A decision running across the rollout boundary survives save_carried / load_carried into a
+// fresh storage: the next rollout closes it with the same reward sum, discount and duration as
+// the storage that never stopped (what a resumed SMDP run needs).
+TEST(RolloutStorage, CarriedDecisionsSurviveACheckpoint) {
+  const double gamma = 0.9;
+  RolloutStorage a(2, 4, 1, 1, gamma), b(2, 4, 1, 1, gamma);
+  Driver da{a, 2};
+  const std::vector<uint8_t> none(2, 0);
+  const std::vector<float> zero(2, 0.0f);
+  // env 0 decides every 3 steps (0, 3, 6), env 1 every 5 (0, 5): both run across step 4
+  const auto mask_at = [](int t) { return std::vector<uint8_t>{t % 3 == 0, t % 5 == 0}; };
+  const auto rewards_at = [](int t) { return std::vector<float>{0.1f * (t + 1), -0.2f * (t + 1)}; };
+  a.begin_rollout();
+  for (int t = 0; t < 4; ++t) {
+    da.decide(mask_at(t), {1.0f + t, 2.0f + t}, 10.0f * t);
+    da.step(rewards_at(t), none, none, zero);
+  }
+  a.end_rollout(mask_at(4).data(), std::vector<float>{7.0f, 8.0f}.data());
+  nn::Checkpoint checkpoint;
+  a.save_carried(checkpoint, "carried");
+  b.load_carried(checkpoint, "carried");
+  for (RolloutStorage* s : {&a, &b}) {
+    Driver d{*s, 2};
+    s->begin_rollout();
+    for (int t = 4; t < 8; ++t) {
+      d.decide(mask_at(t), {1.0f + t, 2.0f + t}, 10.0f * t);
+      d.step(rewards_at(t), none, none, zero);
+    }
+    s->end_rollout(std::vector<uint8_t>{1, 1}.data(), std::vector<float>{7.0f, 8.0f}.data());
+  }
+  ASSERT_EQ(a.completed().size(), b.completed().size());
+  ASSERT_GE(a.completed().size(), 3u);
+  for (size_t i = 0; i < a.completed().size(); ++i) {
+    const int sa = a.completed()[i], sb = b.completed()[i];
+    EXPECT_EQ(sa, sb);
+    EXPECT_EQ(a.observation(sa)[0], b.observation(sb)[0]) << "decision " << i;
+    EXPECT_EQ(a.action(sa)[0], b.action(sb)[0]);
+    EXPECT_EQ(a.log_probs()[sa], b.log_probs()[sb]);
+    EXPECT_EQ(a.values()[sa], b.values()[sb]);
+    EXPECT_EQ(a.reward_sums()[sa], b.reward_sums()[sb]) << "decision " << i;
+    EXPECT_EQ(a.discounts()[sa], b.discounts()[sb]);
+    EXPECT_EQ(a.durations()[sa], b.durations()[sb]);
+    EXPECT_EQ(a.next_values()[sa], b.next_values()[sb]);
+  }
+  // the carried decision of env 1 began at step 0: 5 steps, two of them in the first rollout
+  EXPECT_EQ(a.durations()[a.slot(1, 0)], 5);
+}
+
+}  // namespace
+}  // namespace mpyr::rl
