@@ -12,7 +12,7 @@
 # configs/downstream.cfg.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-tasks=speed,reach,strike interfaces=raw,z1,z2,z3 seeds=1,2,3 iterations=400 eval_every=20 threads=$(nproc)
+tasks=speed,reach,strike interfaces=raw,z1,z2,z3,moi,residual seeds=1,2,3 iterations=400 eval_every=20 threads=$(nproc)
 pyramid=assets/models/pyramid config=
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -57,7 +57,8 @@ for task in ${tasks//,/ }; do
       python3 -c '
 import json, sys
 keep = ("iteration", "total_env_steps", "wall_s", "samples_per_s", "mean_reward", "episodes",
-        "mean_episode_length", "mean_episode_return", "terminated", "truncated", "flagged")
+        "mean_episode_length", "mean_episode_return", "terminated", "truncated", "flagged",
+        "selected_level1", "selected_level2", "selected_level3", "decisions_per_step", "option_cost")
 for line in open(sys.argv[1]):
     row = json.loads(line)
     print(json.dumps({k: row[k] for k in keep if k in row}))' "$run/log.jsonl" > "$result/log.jsonl"

@@ -5,7 +5,11 @@ return of each interface over environment steps, the mean over seeds with a 95 %
 table of early return (mean of the evaluations in the first fifth of the budget) and final return
 (the last evaluation), mean +- std over seeds, as Markdown (and --json).
 
-usage: scripts/plot_downstream.py RESULTS_DIR [--out FILE.png] [--json FILE.json]
+With --selection FILE.png, also the Mixture of Interfaces cells' horizon choices over training
+(the shares of H = 1, 5, 10 among each rollout's decisions and their mean, averaged over seeds:
+the paper's Figure "selection"), from the cells' log.jsonl.
+
+usage: scripts/plot_downstream.py RESULTS_DIR [--out FILE.png] [--json FILE.json] [--selection FILE.png]
 RESULTS_DIR holds one directory per cell (<task>_<interface>_s<seed>) with task.txt and eval.jsonl.
 Needs Debian's python3-matplotlib (installed by scripts/setup.sh).
 """
@@ -23,7 +27,8 @@ from jsonl import read_jsonl
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-INTERFACES = ["raw", "z1", "z2", "z3"]
+INTERFACES = ["raw", "z1", "z2", "z3", "moi", "residual"]
+HORIZONS = {1: 1, 2: 5, 3: 10}  # the pyramid levels' H_l
 # two-sided 95 % Student t quantiles by degrees of freedom
 T95 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306, 9: 2.262}
 
@@ -69,12 +74,51 @@ def summary(curves):
     return budget, early, final
 
 
+def plot_selection(results, path):
+    """Shares of each horizon and the mean horizon of MoI cells, per task, over env steps."""
+    series = {}
+    for cell in sorted(results.iterdir()):
+        if not (cell / "log.jsonl").exists():
+            continue
+        choice = read_choice(cell / "task.txt")
+        if choice["interface"] != "moi":
+            continue
+        rows = [r for r in read_jsonl(cell / "log.jsonl") if "selected_level1" in r]
+        series.setdefault(choice["task"], []).append(rows)
+    if not series:
+        print(f"{results}: no Mixture of Interfaces cells with selection logs; {path} not written")
+        return
+    figure, axes = plt.subplots(1, len(series), figsize=(5 * len(series), 3.4), squeeze=False)
+    for axis, task in zip(axes[0], sorted(series)):
+        runs = series[task]
+        length = min(len(rows) for rows in runs)
+        x = [runs[0][i]["total_env_steps"] / 1e6 for i in range(length)]
+        for level, horizon in HORIZONS.items():
+            share = [statistics.fmean(rows[i][f"selected_level{level}"] for rows in runs) for i in range(length)]
+            axis.plot(x, share, linewidth=1.0, label=f"H = {horizon}")
+        mean_h = [statistics.fmean(sum(rows[i][f"selected_level{l}"] * h for l, h in HORIZONS.items())
+                                   for rows in runs) / 10.0 for i in range(length)]
+        axis.plot(x, mean_h, "k--", linewidth=1.0, label="mean H / 10")
+        axis.set_title(f"{task} ({len(runs)} seeds)", fontsize=10)
+        axis.set_xlabel("environment steps (millions)")
+        axis.set_ylabel("share of decisions")
+        axis.set_ylim(0, 1)
+        axis.grid(alpha=0.3)
+        axis.legend(fontsize=7)
+    figure.tight_layout()
+    figure.savefig(path, dpi=110)
+    print(path)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("results", type=pathlib.Path)
     parser.add_argument("--out", type=pathlib.Path, default=pathlib.Path("downstream.png"))
     parser.add_argument("--json", type=pathlib.Path)
+    parser.add_argument("--selection", type=pathlib.Path)
     args = parser.parse_args()
+    if args.selection:
+        plot_selection(args.results, args.selection)
     groups = cells(args.results)
     tasks = sorted({task for task, _ in groups})
     figure, axes = plt.subplots(1, len(tasks), figsize=(5 * len(tasks), 3.6), squeeze=False)
