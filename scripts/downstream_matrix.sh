@@ -62,6 +62,16 @@ keep = ("iteration", "total_env_steps", "wall_s", "samples_per_s", "mean_reward"
 for line in open(sys.argv[1]):
     row = json.loads(line)
     print(json.dumps({k: row[k] for k in keep if k in row}))' "$run/log.jsonl" > "$result/log.jsonl"
+      # provenance: the machine the cell ran on (runs do not outlive the machine's session)
+      python3 -c '
+import json, sys
+cell, task, interface, seed, log, machine, cores = sys.argv[1:8]
+last = [json.loads(line) for line in open(log)][-1]
+print(json.dumps({"cell": cell, "task": task, "interface": interface, "seed": int(seed),
+                  "iterations": last["iteration"], "env_steps": last["total_env_steps"],
+                  "wall_s": last["wall_s"], "machine": machine, "cores": int(cores),
+                  "invocations": "invocations.tsv"}, indent=2))' "$cell" "$task" "$interface" "$seed" "$run/log.jsonl" \
+        "$(lscpu | sed -n 's/^Model name: *//p' | head -n 1)" "$(nproc)" > "$result/manifest.json"
     done
   done
 done
