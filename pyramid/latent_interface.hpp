@@ -11,13 +11,11 @@
 #include <string>
 #include <vector>
 
-#include "nn/tensor.hpp"
-#include "pyramid/pyramid_runtime.hpp"
-#include "rl/action_interface.hpp"
+#include "pyramid/pyramid_interface.hpp"
 
 namespace mpyr::pyramid {
 
-class LatentInterface final : public rl::ActionInterface {
+class LatentInterface final : public PyramidInterface {
  public:
   // model: the frozen pyramid (outlives the interface); obs_dim: the env's observation width.
   LatentInterface(PyramidModel& model, int level, int num_envs, int obs_dim, rl::PdActionMap map);
@@ -26,9 +24,6 @@ class LatentInterface final : public rl::ActionInterface {
   int horizon() const { return runtime_.top_horizon(); }
   void targets(const float* decisions, const uint8_t* deciding, const float* observations,
                int num_envs, engine::BatchState<float>& state) override;
-  void next_decisions(const uint8_t* ended, int num_envs, uint8_t* decision_mask) override;
-  void save(nn::Checkpoint& checkpoint, const std::string& prefix) const override;
-  void load(const nn::Checkpoint& checkpoint, const std::string& prefix) override;
 
   // z_l of the envs' running decisions (prior mean + residual) [num_envs, latent_dim].
   const float* latents() const { return runtime_.latents(level_); }
@@ -36,12 +31,8 @@ class LatentInterface final : public rl::ActionInterface {
   const float* decoded_latents(int level) const { return runtime_.latents(level); }
 
  private:
-  PyramidModel& model_;
-  int level_, latent_dim_, obs_dim_, proprio_dim_;
-  rl::PdActionMap map_;
-  PyramidRuntime runtime_;
+  int level_, latent_dim_;
   std::vector<int> deciding_envs_;
-  nn::Tensor<float> proprio_, inputs_, actions_;
 };
 
 }  // namespace mpyr::pyramid

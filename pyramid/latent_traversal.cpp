@@ -26,13 +26,11 @@ struct Cells {
 };
 
 // Body positions [steps][3 * kBodies x envs] of a rollout of the cells from the clip's start.
-std::vector<std::vector<double>> roll_out(const engine::Model& model,
-                                          std::shared_ptr<const humanoid::MotionLibrary> motions,
-                                          rl::HumanoidEnvConfig env_config, PyramidModel& pyramid,
-                                          const TraversalConfig& config, const Cells& cells,
-                                          int steps, std::vector<double>* prior_mean,
-                                          std::vector<double>* prior_std, std::vector<double>* min_root,
-                                          const std::optional<std::string>& recording) {
+std::vector<std::vector<double>> roll_out(
+    const engine::Model& model, std::shared_ptr<const humanoid::MotionLibrary> motions,
+    rl::HumanoidEnvConfig env_config, PyramidModel& pyramid, const TraversalConfig& config,
+    const Cells& cells, int steps, std::vector<double>* prior_mean, std::vector<double>* prior_std,
+    std::vector<double>* min_root, const std::optional<std::string>& recording) {
   const int envs = static_cast<int>(cells.coordinate.size());
   rl::TrackingTaskConfig task_config;
   task_config.seed = config.seed;
@@ -57,14 +55,15 @@ std::vector<std::vector<double>> roll_out(const engine::Model& model,
   if (prior_mean) prior_mean->assign(mean.begin(), mean.end());
   if (prior_std) {
     prior_std->resize(static_cast<size_t>(latent));
-    for (int k = 0; k < latent; ++k) (*prior_std)[static_cast<size_t>(k)] = std::exp(log_std[static_cast<size_t>(k)]);
+    for (int k = 0; k < latent; ++k)
+      (*prior_std)[static_cast<size_t>(k)] = std::exp(log_std[static_cast<size_t>(k)]);
   }
   // dz: v sigma_k on coordinate k (the interface adds the prior mean at each boundary)
   std::vector<float> dz(static_cast<size_t>(envs) * latent, 0.0f);
   for (int e = 0; e < envs; ++e) {
     const int k = cells.coordinate[static_cast<size_t>(e)];
-    dz[static_cast<size_t>(e) * latent + k] =
-        static_cast<float>(cells.offset[static_cast<size_t>(e)] * std::exp(log_std[static_cast<size_t>(k)]));
+    dz[static_cast<size_t>(e) * latent + k] = static_cast<float>(
+        cells.offset[static_cast<size_t>(e)] * std::exp(log_std[static_cast<size_t>(k)]));
   }
   const humanoid::HingeLayout layout = humanoid::HingeLayout::build(model);
   humanoid::MotionFrameBatch frames;
@@ -87,7 +86,8 @@ std::vector<std::vector<double>> roll_out(const engine::Model& model,
         now[static_cast<size_t>(c) * envs + e] = frames.at(frames.body_position, c, e);
     if (min_root)
       for (int e = 0; e < envs; ++e)
-        (*min_root)[static_cast<size_t>(e)] = std::min((*min_root)[static_cast<size_t>(e)], now[static_cast<size_t>(2) * envs + e]);
+        (*min_root)[static_cast<size_t>(e)] =
+            std::min((*min_root)[static_cast<size_t>(e)], now[static_cast<size_t>(2) * envs + e]);
     positions.push_back(std::move(now));
     if (recording) recorder.capture(env.state());
   }
@@ -107,7 +107,8 @@ TraversalResult traverse_latents(const engine::Model& model,
                                  const std::optional<std::string>& recording, int top) {
   if (config.level < 1 || config.level > pyramid.num_levels())
     throw std::invalid_argument("traverse_latents: level " + std::to_string(config.level) +
-                                " of a pyramid with " + std::to_string(pyramid.num_levels()) + " level(s)");
+                                " of a pyramid with " + std::to_string(pyramid.num_levels()) +
+                                " level(s)");
   if (config.clip < 0 || config.clip >= motions->clip_count())
     throw std::invalid_argument("traverse_latents: clip " + std::to_string(config.clip) + " of " +
                                 std::to_string(motions->clip_count()));
@@ -152,7 +153,8 @@ TraversalResult traverse_latents(const engine::Model& model,
         for (int b = 0; b < kBodies; ++b) {
           double squared = 0.0;
           for (int a = 0; a < 3; ++a) {
-            const double d = now[static_cast<size_t>(3 * b + a) * envs + e] - now[static_cast<size_t>(3 * b + a) * envs + zero];
+            const double d = now[static_cast<size_t>(3 * b + a) * envs + e] -
+                             now[static_cast<size_t>(3 * b + a) * envs + zero];
             squared += d * d;
           }
           cell += std::sqrt(squared);
@@ -181,7 +183,8 @@ TraversalResult traverse_latents(const engine::Model& model,
         shown.coordinate.push_back(result.ranking[static_cast<size_t>(i)]);
         shown.offset.push_back(v);
       }
-    roll_out(model, motions, env, pyramid, config, shown, result.steps, nullptr, nullptr, nullptr, recording);
+    roll_out(model, motions, env, pyramid, config, shown, result.steps, nullptr, nullptr, nullptr,
+             recording);
   }
   return result;
 }
@@ -198,10 +201,11 @@ std::string traversal_json(const TraversalResult& r) {
     return text + "]";
   };
   char head[160];
-  std::snprintf(head, sizeof(head),
-                "{\"level\": %d, \"steps\": %d, \"range_sigma\": %.3f, \"participation_ratio\": %.3f, "
-                "\"falls\": %d, ",
-                r.level, r.steps, r.range, r.participation_ratio, r.falls);
+  std::snprintf(
+      head, sizeof(head),
+      "{\"level\": %d, \"steps\": %d, \"range_sigma\": %.3f, \"participation_ratio\": %.3f, "
+      "\"falls\": %d, ",
+      r.level, r.steps, r.range, r.participation_ratio, r.falls);
   std::string json = head;
   json += "\"offsets\": " + list(r.offsets, "%.3f");
   json += ", \"effect_m\": " + list(r.effect_m, "%.5f");

@@ -36,10 +36,10 @@ struct TraversalResult {
   std::vector<double> offsets;     // [values], in prior standard deviations
   std::vector<double> prior_mean;  // [latent_dim] at the start state
   std::vector<double> prior_std;
-  std::vector<double> effect_m;    // [latent_dim] mean body-position change (m)
-  std::vector<int> ranking;        // coordinates by decreasing effect
+  std::vector<double> effect_m;  // [latent_dim] mean body-position change (m)
+  std::vector<int> ranking;      // coordinates by decreasing effect
   double participation_ratio = 0.0;
-  int falls = 0;                   // cells whose root went below 0.15 m
+  int falls = 0;  // cells whose root went below 0.15 m
 };
 
 // Rolls out latent_dim x values envs at once (env k * values + j: coordinate k, offset j).

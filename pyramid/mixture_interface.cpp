@@ -3,53 +3,34 @@
 #include "pyramid/mixture_interface.hpp"
 
 #include <cmath>
-#include <cstring>
 #include <stdexcept>
 
 namespace mpyr::pyramid {
 
 MixtureInterface::MixtureInterface(PyramidModel& model, int num_envs, int obs_dim,
                                    rl::PdActionMap map)
-    : model_(model),
+    : PyramidInterface("MixtureInterface", model, model.num_levels(), num_envs, obs_dim,
+                       std::move(map)),
       top_(model.num_levels()),
-      latent_dim_(model.level(1).spec().latent_dim),
-      obs_dim_(obs_dim),
-      proprio_dim_(model.level(1).spec().proprio_dim),
-      map_(std::move(map)),
-      runtime_(model, model.num_levels(), num_envs) {
+      latent_dim_(model.level(1).spec().latent_dim) {
   if (top_ < 2)
-    throw std::invalid_argument("MixtureInterface: a choice of interfaces needs a pyramid of 2 or "
-                                "more levels, this one has " + std::to_string(top_));
+    throw std::invalid_argument(
+        "MixtureInterface: a choice of interfaces needs a pyramid of 2 or "
+        "more levels, this one has " +
+        std::to_string(top_));
   for (int l = 2; l <= top_; ++l)
     if (model.level(l).spec().latent_dim != latent_dim_)
       throw std::invalid_argument("MixtureInterface: the levels' latents differ in width (z1 " +
                                   std::to_string(latent_dim_) + ", z" + std::to_string(l) + " " +
                                   std::to_string(model.level(l).spec().latent_dim) + ")");
-  if (obs_dim_ < proprio_dim_)
-    throw std::invalid_argument("MixtureInterface: observations of " + std::to_string(obs_dim_) +
-                                " columns cannot hold the " + std::to_string(proprio_dim_) +
-                                "-d proprioception the decoders read");
-  if (map_.size() != model.level(1).spec().output_dim)
-    throw std::invalid_argument("MixtureInterface: D1 emits " +
-                                std::to_string(model.level(1).spec().output_dim) +
-                                " actions, the PD map has " + std::to_string(map_.size()));
   deciding_.resize(static_cast<size_t>(top_ + 1));
   options_started_.assign(static_cast<size_t>(top_ + 1), 0);
-  proprio_ = nn::Tensor<float>(num_envs, proprio_dim_);
-  inputs_ = nn::Tensor<float>(num_envs, proprio_dim_);
-  actions_ = nn::Tensor<float>(num_envs, map_.size());
 }
 
 void MixtureInterface::targets(const float* decisions, const uint8_t* deciding,
                                const float* observations, int num_envs,
                                engine::BatchState<float>& state) {
-  if (num_envs != runtime_.num_envs())
-    throw std::invalid_argument("MixtureInterface: built for " +
-                                std::to_string(runtime_.num_envs()) + " envs, stepped with " +
-                                std::to_string(num_envs));
-  for (int e = 0; e < num_envs; ++e)
-    std::memcpy(proprio_.row(e), observations + static_cast<size_t>(e) * obs_dim_,
-                sizeof(float) * proprio_dim_);
+  gather_proprio(observations, num_envs);
   // new options where an env's block ended: the chosen level, then its prior mean + residual
   for (auto& envs : deciding_) envs.clear();
   const int width = action_dim();
@@ -74,22 +55,7 @@ void MixtureInterface::targets(const float* decisions, const uint8_t* deciding,
     prior_mean_plus_residual(model_.level(l), deciding_[static_cast<size_t>(l)], proprio_,
                              decisions + column_of(l), width, inputs_,
                              runtime_.latents_to_write(l));
-  runtime_.step(proprio_.data(), actions_.data());
-  rl::write_pd_targets(map_, actions_.data(), num_envs, state);
-}
-
-void MixtureInterface::next_decisions(const uint8_t* ended, int num_envs, uint8_t* decision_mask) {
-  runtime_.begin_episodes(ended);
-  const auto boundary = runtime_.top_boundary();
-  std::copy(boundary.begin(), boundary.begin() + num_envs, decision_mask);
-}
-
-void MixtureInterface::save(nn::Checkpoint& checkpoint, const std::string& prefix) const {
-  runtime_.save(checkpoint, prefix + ".runtime");
-}
-
-void MixtureInterface::load(const nn::Checkpoint& checkpoint, const std::string& prefix) {
-  runtime_.load(checkpoint, prefix + ".runtime");
+  decode_into(state);
 }
 
 }  // namespace mpyr::pyramid

@@ -1,25 +1,23 @@
 // Mixture of Interfaces (paper, "Adaptive Downstream Interfaces" and its appendix): at each of its
 // decision boundaries an env's policy picks a level g in {1 .. T} of the frozen pyramid and a
-// residual for it; z_g = mu_g(s^p) + dz_g is unfolded by D_g .. D_1 for H_g control steps (1, 5, 10),
-// then the env decides again (and at every episode start). The decision row is
-// [dz_1 | dz_2 | .. | dz_T | g - 1]: one block of latent_dim per level, of which only the chosen
-// one takes effect, and the choice as a number (rl::GaussianPolicy with a selector writes rows of
-// this shape; PPO scores log p(g) + log N(dz_g)). All envs decode in one fused pass per step
-// whatever their levels (PyramidRuntime's option levels). Block state, option levels and held
-// latents go into the env checkpoint.
+// residual for it; z_g = mu_g(s^p) + dz_g is unfolded by D_g .. D_1 for H_g control steps (1, 5,
+// 10), then the env decides again (and at every episode start). The decision row is [dz_1 | dz_2 |
+// .. | dz_T | g - 1]: one block of latent_dim per level, of which only the chosen one takes effect,
+// and the choice as a number (rl::GaussianPolicy with a selector writes rows of this shape; PPO
+// scores log p(g) + log N(dz_g)). All envs decode in one fused pass per step whatever their levels
+// (PyramidRuntime's option levels). Block state, option levels and held latents go into the env
+// checkpoint.
 #pragma once
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "nn/tensor.hpp"
-#include "pyramid/pyramid_runtime.hpp"
-#include "rl/action_interface.hpp"
+#include "pyramid/pyramid_interface.hpp"
 
 namespace mpyr::pyramid {
 
-class MixtureInterface final : public rl::ActionInterface {
+class MixtureInterface final : public PyramidInterface {
  public:
   // model: the frozen pyramid (outlives the interface), every level of it selectable; obs_dim:
   // the env's observation width (s^p in its first columns).
@@ -32,9 +30,6 @@ class MixtureInterface final : public rl::ActionInterface {
   int column_of(int level) const { return (level - 1) * latent_dim_; }
   void targets(const float* decisions, const uint8_t* deciding, const float* observations,
                int num_envs, engine::BatchState<float>& state) override;
-  void next_decisions(const uint8_t* ended, int num_envs, uint8_t* decision_mask) override;
-  void save(nn::Checkpoint& checkpoint, const std::string& prefix) const override;
-  void load(const nn::Checkpoint& checkpoint, const std::string& prefix) override;
 
   // The level env e's running option decodes from.
   int option_level(int env) const { return runtime_.option_level(env); }
@@ -44,13 +39,9 @@ class MixtureInterface final : public rl::ActionInterface {
   const std::vector<int64_t>& options_started() const { return options_started_; }
 
  private:
-  PyramidModel& model_;
-  int top_, latent_dim_, obs_dim_, proprio_dim_;
-  rl::PdActionMap map_;
-  PyramidRuntime runtime_;
+  int top_, latent_dim_;
   std::vector<std::vector<int>> deciding_;  // [level] envs starting an option at it this step
   std::vector<int64_t> options_started_;
-  nn::Tensor<float> proprio_, inputs_, actions_;
 };
 
 }  // namespace mpyr::pyramid

@@ -10,32 +10,21 @@ namespace mpyr::pyramid {
 
 ResidualInterface::ResidualInterface(PyramidModel& model, int top, int num_envs, int obs_dim,
                                      rl::PdActionMap map)
-    : model_(model),
+    : PyramidInterface("ResidualInterface", model, top, num_envs, obs_dim, std::move(map)),
       top_(top),
-      latent_dim_(model.level(1).spec().latent_dim),
-      obs_dim_(obs_dim),
-      proprio_dim_(model.level(1).spec().proprio_dim),
-      map_(std::move(map)),
-      runtime_(model, top, num_envs) {
+      latent_dim_(model.level(1).spec().latent_dim) {
   if (top < 2)
     throw std::invalid_argument("ResidualInterface: a cascade needs a top level of 2 or 3, got " +
                                 std::to_string(top));
   for (int l = 2; l <= top; ++l)
     if (model.level(l).spec().latent_dim != latent_dim_)
       throw std::invalid_argument("ResidualInterface: the levels' latents differ in width");
-  if (obs_dim_ < proprio_dim_)
-    throw std::invalid_argument("ResidualInterface: observations of " + std::to_string(obs_dim_) +
-                                " columns cannot hold the " + std::to_string(proprio_dim_) +
-                                "-d proprioception");
   held_.resize(static_cast<size_t>(top_ + 1));
   for (int l = 1; l < top_; ++l) {
     held_[static_cast<size_t>(l)] = nn::Tensor<float>(num_envs, latent_dim_);
     held_[static_cast<size_t>(l)].fill(0.0f);
     runtime_.set_residual(l, held_[static_cast<size_t>(l)].data());
   }
-  proprio_ = nn::Tensor<float>(num_envs, proprio_dim_);
-  inputs_ = nn::Tensor<float>(num_envs, proprio_dim_);
-  actions_ = nn::Tensor<float>(num_envs, map_.size());
 }
 
 bool ResidualInterface::refreshes(int level, int env) const {
@@ -46,18 +35,12 @@ bool ResidualInterface::refreshes(int level, int env) const {
 void ResidualInterface::targets(const float* decisions, const uint8_t* deciding,
                                 const float* observations, int num_envs,
                                 engine::BatchState<float>& state) {
-  if (num_envs != runtime_.num_envs())
-    throw std::invalid_argument("ResidualInterface: built for " +
-                                std::to_string(runtime_.num_envs()) + " envs, stepped with " +
-                                std::to_string(num_envs));
+  gather_proprio(observations, num_envs);
   const int width = action_dim();
-  for (int e = 0; e < num_envs; ++e) {
+  for (int e = 0; e < num_envs; ++e)
     if (!deciding[e])
       throw std::logic_error("ResidualInterface: env " + std::to_string(e) +
                              " takes no decision (the cascade decides every step)");
-    std::memcpy(proprio_.row(e), observations + static_cast<size_t>(e) * obs_dim_,
-                sizeof(float) * proprio_dim_);
-  }
   // the lower residuals: dz_l refreshed at level l's boundaries, held otherwise
   for (int l = 1; l < top_; ++l)
     for (int e = 0; e < num_envs; ++e)
@@ -72,8 +55,7 @@ void ResidualInterface::targets(const float* decisions, const uint8_t* deciding,
     if (boundary[static_cast<size_t>(e)]) deciding_envs_.push_back(e);
   prior_mean_plus_residual(model_.level(top_), deciding_envs_, proprio_,
                            decisions + column_of(top_), width, inputs_, runtime_.top_latents());
-  runtime_.step(proprio_.data(), actions_.data());
-  rl::write_pd_targets(map_, actions_.data(), num_envs, state);
+  decode_into(state);
 }
 
 void ResidualInterface::next_decisions(const uint8_t* ended, int num_envs, uint8_t* decision_mask) {
@@ -91,7 +73,7 @@ bool ResidualInterface::decision_columns(const uint8_t*, int num_envs, uint8_t* 
 }
 
 void ResidualInterface::save(nn::Checkpoint& checkpoint, const std::string& prefix) const {
-  runtime_.save(checkpoint, prefix + ".runtime");
+  PyramidInterface::save(checkpoint, prefix);
   for (int l = 1; l < top_; ++l) {
     const nn::Tensor<float>& held = held_[static_cast<size_t>(l)];
     checkpoint.put(prefix + ".dz" + std::to_string(l), {held.rows(), held.cols()},
@@ -100,7 +82,7 @@ void ResidualInterface::save(nn::Checkpoint& checkpoint, const std::string& pref
 }
 
 void ResidualInterface::load(const nn::Checkpoint& checkpoint, const std::string& prefix) {
-  runtime_.load(checkpoint, prefix + ".runtime");
+  PyramidInterface::load(checkpoint, prefix);
   for (int l = 1; l < top_; ++l) {
     nn::Tensor<float>& held = held_[static_cast<size_t>(l)];
     checkpoint.get(prefix + ".dz" + std::to_string(l), {held.rows(), held.cols()},

@@ -11,13 +11,11 @@
 #include <string>
 #include <vector>
 
-#include "nn/tensor.hpp"
-#include "pyramid/pyramid_runtime.hpp"
-#include "rl/action_interface.hpp"
+#include "pyramid/pyramid_interface.hpp"
 
 namespace mpyr::pyramid {
 
-class ResidualInterface final : public rl::ActionInterface {
+class ResidualInterface final : public PyramidInterface {
  public:
   // model: the frozen pyramid (outlives the interface); top: its level the cascade starts at
   // (2 or 3); obs_dim: the env's observation width (s^p in its first columns).
@@ -40,13 +38,9 @@ class ResidualInterface final : public rl::ActionInterface {
   // Whether env e's level-l residual refreshes before the next step.
   bool refreshes(int level, int env) const;
 
-  PyramidModel& model_;
-  int top_, latent_dim_, obs_dim_, proprio_dim_;
-  rl::PdActionMap map_;
-  PyramidRuntime runtime_;
+  int top_, latent_dim_;
   std::vector<nn::Tensor<float>> held_;  // [level] dz_level held between its boundaries
   std::vector<int> deciding_envs_;
-  nn::Tensor<float> proprio_, inputs_, actions_;
 };
 
 }  // namespace mpyr::pyramid

@@ -29,11 +29,12 @@ void option_log_prob_backward(const nn::DiagGaussian<T>& gaussian, const T* acti
                               const T* d_entropy, T* d_mean, T* d_logits) {
   nn::gaussian_log_prob_backward(gaussian, actions, d_log_prob, {d_mean, nullptr});
   nn::categorical_log_prob_backward(logits, gaussian.batch, choices, chosen, d_log_prob, d_logits);
-  if (d_entropy) nn::categorical_entropy_backward(logits, gaussian.batch, choices, d_entropy, d_logits);
+  if (d_entropy)
+    nn::categorical_entropy_backward(logits, gaussian.batch, choices, d_entropy, d_logits);
 }
 
-template void option_log_prob<float>(const nn::DiagGaussian<float>&, const float*, const float*, int,
-                                     const int*, float*, float*);
+template void option_log_prob<float>(const nn::DiagGaussian<float>&, const float*, const float*,
+                                     int, const int*, float*, float*);
 template void option_log_prob<double>(const nn::DiagGaussian<double>&, const double*, const double*,
                                       int, const int*, double*, double*);
 template void option_log_prob_backward<float>(const nn::DiagGaussian<float>&, const float*,

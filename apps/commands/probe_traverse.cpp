@@ -21,7 +21,8 @@ int clip_index(const humanoid::MotionLibrary& motions, const std::string& clip) 
     if (motions.clip(c).name == clip || std::to_string(c) == clip) return c;
     names += (c ? ", " : "") + motions.clip(c).name;
   }
-  throw cli::UsageError("probe traverse: --clip " + clip + ": no such clip (index or one of " + names + ")");
+  throw cli::UsageError("probe traverse: --clip " + clip + ": no such clip (index or one of " +
+                        names + ")");
 }
 
 int probe_traverse(cli::Args& args) {
@@ -51,15 +52,17 @@ int probe_traverse(cli::Args& args) {
     std::printf("%s\n", pyramid::traversal_json(result).c_str());
     return 0;
   }
-  std::printf("z%d traversal from %s (t = 0): %d offsets in [-%.1f, %.1f] prior sigma, %d steps per cell\n",
-              result.level, motions->clip(config.clip).name.c_str(), result.values, result.range,
-              result.range, result.steps);
+  std::printf(
+      "z%d traversal from %s (t = 0): %d offsets in [-%.1f, %.1f] prior sigma, %d steps per cell\n",
+      result.level, motions->clip(config.clip).name.c_str(), result.values, result.range,
+      result.range, result.steps);
   std::printf("  participation ratio %.2f of %zu coordinates; %d cells fell (root < 0.15 m)\n",
               result.participation_ratio, result.effect_m.size(), result.falls);
   std::printf("  rank  coordinate  effect (mean body displacement, mm)  prior sigma\n");
   for (size_t i = 0; i < result.ranking.size(); ++i) {
     const int k = result.ranking[i];
-    std::printf("  %4zu  %10d  %8.2f  %8.4f\n", i + 1, k, 1e3 * result.effect_m[static_cast<size_t>(k)],
+    std::printf("  %4zu  %10d  %8.2f  %8.4f\n", i + 1, k,
+                1e3 * result.effect_m[static_cast<size_t>(k)],
                 result.prior_std[static_cast<size_t>(k)]);
   }
   return 0;
@@ -67,10 +70,12 @@ int probe_traverse(cli::Args& args) {
 
 const cli::Registrar registrar(
     {"probe traverse",
-     "[--pyramid DIR (assets/models/pyramid)] [--level L (3)] [--clip NAME|INDEX (0)] [--values N (5)] "
+     "[--pyramid DIR (assets/models/pyramid)] [--level L (3)] [--clip NAME|INDEX (0)] [--values N "
+     "(5)] "
      "[--range SIGMA (2)] [--steps S (H_l)] [--json] [--record FILE.traj [--top K (3)]] "
      "[--motions SET] [--seed K] [--threads T]",
-     "latent traversal of a pyramid level: each coordinate over +-R prior sigma, ranked by its effect",
+     "latent traversal of a pyramid level: each coordinate over +-R prior sigma, ranked by its "
+     "effect",
      probe_traverse});
 
 }  // namespace

@@ -33,7 +33,8 @@ TEST(LatentTraversal, ACoordinateTheDecoderIgnoresHasNoEffectAndRanksLast) {
   const int out = decoder.layer_out(0);
   std::fill_n(decoder.weight(0) + kIgnored * out, out, 0.0f);
   const auto motions = rl::testing_assets::bundled_motions(s.model);
-  const TraversalResult r = traverse_latents(s.model, motions, rl::HumanoidEnvConfig{}, s.pyramid, config_of(2));
+  const TraversalResult r =
+      traverse_latents(s.model, motions, rl::HumanoidEnvConfig{}, s.pyramid, config_of(2));
   EXPECT_EQ(r.steps, 5);  // H_2
   ASSERT_EQ(r.offsets.size(), 5u);
   EXPECT_DOUBLE_EQ(r.offsets.front(), -2.0);
@@ -47,7 +48,8 @@ TEST(LatentTraversal, ACoordinateTheDecoderIgnoresHasNoEffectAndRanksLast) {
       EXPECT_GT(r.effect_m[static_cast<size_t>(k)], 0.0) << "coordinate " << k;
     }
   for (size_t i = 1; i < r.ranking.size(); ++i)
-    EXPECT_GE(r.effect_m[static_cast<size_t>(r.ranking[i - 1])], r.effect_m[static_cast<size_t>(r.ranking[i])]);
+    EXPECT_GE(r.effect_m[static_cast<size_t>(r.ranking[i - 1])],
+              r.effect_m[static_cast<size_t>(r.ranking[i])]);
   std::vector<int> sorted = r.ranking;
   std::sort(sorted.begin(), sorted.end());
   for (int k = 0; k < 32; ++k) EXPECT_EQ(sorted[static_cast<size_t>(k)], k);
@@ -60,8 +62,10 @@ TEST(LatentTraversal, IsDeterministicAndRecordsTheTopCells) {
   Scene s;
   const auto motions = rl::testing_assets::bundled_motions(s.model);
   const std::string path = mpyr::testing::temp_path("latent_traversal", "top.traj");
-  const TraversalResult a = traverse_latents(s.model, motions, rl::HumanoidEnvConfig{}, s.pyramid, config_of(3), path, 2);
-  const TraversalResult b = traverse_latents(s.model, motions, rl::HumanoidEnvConfig{}, s.pyramid, config_of(3));
+  const TraversalResult a =
+      traverse_latents(s.model, motions, rl::HumanoidEnvConfig{}, s.pyramid, config_of(3), path, 2);
+  const TraversalResult b =
+      traverse_latents(s.model, motions, rl::HumanoidEnvConfig{}, s.pyramid, config_of(3));
   EXPECT_EQ(a.effect_m, b.effect_m);
   EXPECT_EQ(a.ranking, b.ranking);
   EXPECT_EQ(a.steps, 10);

@@ -39,7 +39,8 @@ std::vector<float> mixture_rows(int t, LevelOf level_of, float other = 1e3f) {
   for (int e = 0; e < kEnvs; ++e) {
     const int level = level_of(e);
     for (int j = 0; j < 32; ++j)
-      rows[static_cast<size_t>(e) * kWidth + (level - 1) * 32 + j] = dz[static_cast<size_t>(e) * 32 + j];
+      rows[static_cast<size_t>(e) * kWidth + (level - 1) * 32 + j] =
+          dz[static_cast<size_t>(e) * 32 + j];
     rows[static_cast<size_t>(e) * kWidth + 96] = static_cast<float>(level - 1);
   }
   return rows;
@@ -56,7 +57,8 @@ TEST(MixtureInterface, AChoiceHeldAtOneLevelIsThatFixedInterfaceBitForBit) {
       const std::vector<float> dz = residuals(t);
       fixed->step(dz.data());
       mixture->step(mixture_rows(t, [&](int) { return level; }).data());
-      ASSERT_EQ(engine::batch_state_hash(fixed->state()), engine::batch_state_hash(mixture->state()))
+      ASSERT_EQ(engine::batch_state_hash(fixed->state()),
+                engine::batch_state_hash(mixture->state()))
           << "level " << level << " step " << t;
     }
   }
@@ -90,11 +92,15 @@ TEST(MixtureInterface, EnvsOfDifferentLevelsInOneBatchEachFollowTheirOwnLevel) {
       // a fixed level-l interface's z1: its own latents at level 1, else the runtime's decoded z1
       const float* theirs = own.decoded_latents(1) + e * 32;
       for (int j = 0; j < 32; ++j) {
-        const double error = std::fabs(static_cast<double>(mine[j]) - theirs[j]) / (1.0 + std::fabs(theirs[j]));
+        const double error =
+            std::fabs(static_cast<double>(mine[j]) - theirs[j]) / (1.0 + std::fabs(theirs[j]));
         worst = std::max(worst, error);
-        ASSERT_LT(error, 1e-2) << "env " << e << " (level " << level_of(e) << ") step " << t << " z1[" << j << "]";
-        const float* another = fixed_interfaces[static_cast<size_t>(level_of(e) % 3)]->decoded_latents(1) + e * 32;
-        other_level = std::max(other_level, std::fabs(static_cast<double>(mine[j]) - another[j]) / (1.0 + std::fabs(another[j])));
+        ASSERT_LT(error, 1e-2) << "env " << e << " (level " << level_of(e) << ") step " << t
+                               << " z1[" << j << "]";
+        const float* another =
+            fixed_interfaces[static_cast<size_t>(level_of(e) % 3)]->decoded_latents(1) + e * 32;
+        other_level = std::max(other_level, std::fabs(static_cast<double>(mine[j]) - another[j]) /
+                                                (1.0 + std::fabs(another[j])));
       }
     }
   }
@@ -129,7 +135,8 @@ TEST(MixtureInterface, EachOptionLastsItsLevelsHorizonUnlessTheEpisodeEnds) {
     }
   }
   EXPECT_GT(ends, 0) << "no episode ended: the restart inside an option went untested";
-  for (int l = 1; l <= 3; ++l) EXPECT_EQ(interface->options_started()[l], started[l]) << "level " << l;
+  for (int l = 1; l <= 3; ++l)
+    EXPECT_EQ(interface->options_started()[l], started[l]) << "level " << l;
 }
 
 TEST(MixtureInterface, ACheckpointInsideAnOptionContinuesBitForBit) {
@@ -147,7 +154,8 @@ TEST(MixtureInterface, ACheckpointInsideAnOptionContinuesBitForBit) {
     const std::vector<float> rows = mixture_rows(t, [&](int e) { return (e + t) % 3 + 1; });
     const rl::VecEnvStep sa = a->step(rows.data());
     const rl::VecEnvStep sb = b->step(rows.data());
-    ASSERT_EQ(engine::batch_state_hash(a->state()), engine::batch_state_hash(b->state())) << "step " << t;
+    ASSERT_EQ(engine::batch_state_hash(a->state()), engine::batch_state_hash(b->state()))
+        << "step " << t;
     for (int e = 0; e < kEnvs; ++e) ASSERT_EQ(sa.decision_mask[e], sb.decision_mask[e]);
   }
 }

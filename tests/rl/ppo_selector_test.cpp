@@ -8,8 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <cstring>
+#include <functional>
 #include <vector>
 
 #include "../nn/gradcheck.hpp"
@@ -26,7 +26,8 @@ constexpr int kDuration[kChoices] = {1, 3, 5};
 
 TEST(OptionLikelihood, JointLogProbAndGradientMatchFiniteDifferences) {
   constexpr int kBatch = 4;
-  std::vector<double> mean(kBatch * kGaussian), actions(kBatch * kGaussian), logits(kBatch * kChoices);
+  std::vector<double> mean(kBatch * kGaussian), actions(kBatch * kGaussian),
+      logits(kBatch * kChoices);
   const std::vector<double> log_std = {-0.3, 0.2, -1.0, 0.1, -0.5, 0.4};
   const int chosen[kBatch] = {0, 2, 1, 2};
   for (int i = 0; i < kBatch * kGaussian; ++i) {
@@ -56,7 +57,8 @@ TEST(OptionLikelihood, JointLogProbAndGradientMatchFiniteDifferences) {
       for (int k = 0; k < kChoices; ++k) normaliser += std::exp(logits[b * kChoices + k]);
       double expected = logits[b * kChoices + chosen[b]] - std::log(normaliser);
       for (int j = 0; j < kGaussian; ++j) {
-        const double sigma = std::exp(log_std[j]), x = actions[b * kGaussian + j] - mean[b * kGaussian + j];
+        const double sigma = std::exp(log_std[j]),
+                     x = actions[b * kGaussian + j] - mean[b * kGaussian + j];
         expected += -0.5 * x * x / (sigma * sigma) - log_std[j] - 0.5 * std::log(2.0 * M_PI);
       }
       EXPECT_NEAR(lp[b], expected, 1e-12) << "row " << b;
@@ -64,18 +66,22 @@ TEST(OptionLikelihood, JointLogProbAndGradientMatchFiniteDifferences) {
   }
   std::vector<double> d_mean(mean.size(), 0.0), d_logits(logits.size(), 0.0);
   const nn::DiagGaussian<double> g{mean.data(), log_std.data(), true, kBatch, kGaussian};
-  option_log_prob_backward(g, actions.data(), logits.data(), kChoices, chosen, w, u, d_mean.data(), d_logits.data());
-  nn::test::expect_gradient(logits.data(), d_logits.data(), static_cast<int>(logits.size()), loss, "d_logits");
+  option_log_prob_backward(g, actions.data(), logits.data(), kChoices, chosen, w, u, d_mean.data(),
+                           d_logits.data());
+  nn::test::expect_gradient(logits.data(), d_logits.data(), static_cast<int>(logits.size()), loss,
+                            "d_logits");
   // the means of the chosen blocks move the likelihood; the actions are the fixed samples
   for (int b = 0; b < kBatch; ++b)
     for (int j = 0; j < kGaussian; ++j) {
       const int i = b * kGaussian + j;
       if (j / kBlock != chosen[b]) {
-        EXPECT_EQ(d_mean[i], 0.0) << "a held column has a gradient (row " << b << ", column " << j << ")";
+        EXPECT_EQ(d_mean[i], 0.0) << "a held column has a gradient (row " << b << ", column " << j
+                                  << ")";
         continue;
       }
       const double numeric = nn::test::numeric_derivative(mean[i], loss);
-      EXPECT_LT(nn::test::relative_error(d_mean[i], numeric), 1e-6) << "d_mean row " << b << " column " << j;
+      EXPECT_LT(nn::test::relative_error(d_mean[i], numeric), 1e-6)
+          << "d_mean row " << b << " column " << j;
     }
 }
 
@@ -87,8 +93,15 @@ class OptionEnv final : public VecEnv {
     int env, step, choice;
   };
   OptionEnv(int envs, std::function<float(int, int, int)> reward_of)
-      : envs_(envs), reward_of_(std::move(reward_of)), obs_(envs * 2), rewards_(envs), flags_(envs, 0),
-        decide_(envs, 1), remaining_(envs, 0), choice_(envs, 0), steps_(envs, 0) {}
+      : envs_(envs),
+        reward_of_(std::move(reward_of)),
+        obs_(envs * 2),
+        rewards_(envs),
+        flags_(envs, 0),
+        decide_(envs, 1),
+        remaining_(envs, 0),
+        choice_(envs, 0),
+        steps_(envs, 0) {}
   int num_envs() const override { return envs_; }
   int obs_dim() const override { return 2; }
   int action_dim() const override { return kGaussian + 1; }
@@ -167,13 +180,17 @@ TEST(PpoSelector, TheRolloutStoresTheJointLikelihoodOfTheChoiceAndItsBlock) {
     EXPECT_NEAR(storage.log_probs()[static_cast<size_t>(slot)], expected, 1e-4) << "slot " << slot;
     const uint8_t* columns = storage.columns(slot);
     ASSERT_NE(columns, nullptr);
-    for (int j = 0; j < kGaussian; ++j) EXPECT_EQ(columns[j], j / kBlock == g) << "slot " << slot << " column " << j;
+    for (int j = 0; j < kGaussian; ++j)
+      EXPECT_EQ(columns[j], j / kBlock == g) << "slot " << slot << " column " << j;
   }
-  for (int k = 0; k < kChoices; ++k) EXPECT_GT(seen[static_cast<size_t>(k)], 0) << "choice " << k << " never drawn";
+  for (int k = 0; k < kChoices; ++k)
+    EXPECT_GT(seen[static_cast<size_t>(k)], 0) << "choice " << k << " never drawn";
 }
 
 TEST(PpoSelector, DecisionsLastTheChosenDurationWithHandComputedSmdpSums) {
-  const auto reward = [](int e, int t, int g) { return 0.1f * static_cast<float>(t + 1) + 0.01f * e + 0.001f * g; };
+  const auto reward = [](int e, int t, int g) {
+    return 0.1f * static_cast<float>(t + 1) + 0.01f * e + 0.001f * g;
+  };
   OptionEnv env(6, reward);
   PpoConfig config = selector_config();
   Ppo ppo(2, kGaussian + 1, 6, config);
@@ -185,17 +202,22 @@ TEST(PpoSelector, DecisionsLastTheChosenDurationWithHandComputedSmdpSums) {
     std::vector<OptionEnv::Decision> mine;
     for (const auto& d : env.log)
       if (d.env == e) mine.push_back(d);
-    ASSERT_EQ(storage.count(e), static_cast<int>(mine.size()) - (mine.back().step + kDuration[mine.back().choice] > config.horizon ? 1 : 0))
+    ASSERT_EQ(storage.count(e),
+              static_cast<int>(mine.size()) -
+                  (mine.back().step + kDuration[mine.back().choice] > config.horizon ? 1 : 0))
         << "env " << e;
     for (int n = 0; n < storage.count(e); ++n) {
       const int slot = storage.slot(e, n);
       const auto& d = mine[static_cast<size_t>(n)];
       const int m = kDuration[d.choice];
       double sum = 0.0;
-      for (int k = 0; k < m; ++k) sum += std::pow(config.gamma, k) * reward(e, d.step + k, d.choice);
+      for (int k = 0; k < m; ++k)
+        sum += std::pow(config.gamma, k) * reward(e, d.step + k, d.choice);
       EXPECT_EQ(static_cast<int>(storage.action(slot)[kGaussian]), d.choice);
-      EXPECT_EQ(storage.durations()[static_cast<size_t>(slot)], m) << "env " << e << " decision " << n;
-      EXPECT_NEAR(storage.reward_sums()[static_cast<size_t>(slot)], sum, 1e-5) << "env " << e << " decision " << n;
+      EXPECT_EQ(storage.durations()[static_cast<size_t>(slot)], m)
+          << "env " << e << " decision " << n;
+      EXPECT_NEAR(storage.reward_sums()[static_cast<size_t>(slot)], sum, 1e-5)
+          << "env " << e << " decision " << n;
       EXPECT_NEAR(storage.discounts()[static_cast<size_t>(slot)], std::pow(config.gamma, m), 1e-6);
       ++checked;
     }
@@ -245,7 +267,8 @@ TEST(PpoSelector, TheBudgetCostLowersTheStoredRewardSumsOnceTheRampOpens) {
         const double paid = carried ? 0.02 * 0.1 * std::max(i - 1, 0) : cost;
         EXPECT_NEAR(storage.reward_sums()[static_cast<size_t>(slot)],
                     plain.storage().reward_sums()[static_cast<size_t>(slot)] - paid, 1e-6)
-            << "rollout " << i << " env " << e << " decision " << n << (carried ? " (carried)" : "");
+            << "rollout " << i << " env " << e << " decision " << n
+            << (carried ? " (carried)" : "");
       }
     const PpoUpdateStats a = plain.update(), b = costed.update();
     EXPECT_EQ(a.mean_reward, b.mean_reward) << "the logged reward is the unpenalised one";
