@@ -53,6 +53,7 @@ struct HumanoidEnvConfig {
   int max_episode_steps = 300;  // control steps, then truncation
   double action_scale = 1.0;    // multiplies the PHC action scales
   engine::StepConfig physics;
+  double control_dt() const { return substeps * physics.timestep; }  // s per control step
 };
 
 class HumanoidEnv final : public VecEnv {

@@ -81,7 +81,6 @@ Ppo::Ppo(int obs_dim, int action_dim, int num_envs, PpoConfig config)
   sampled_ = nn::Tensor<float>(num_envs, gaussian_dim_);
   scored_ = nn::Tensor<float>(num_envs, gaussian_dim_);
   gathered_log_prob_.resize(static_cast<size_t>(num_envs));
-  gathered_choice_log_prob_.resize(static_cast<size_t>(num_envs));
   gathered_choice_.resize(static_cast<size_t>(num_envs));
   costed_rewards_.resize(static_cast<size_t>(num_envs));
   batch_obs_ = nn::Tensor<float>(num_envs, obs_dim);
@@ -132,6 +131,8 @@ void Ppo::collect_rollout(VecEnv& env) {
     for (int e = 0; e < num_envs_; ++e)
       if (current_.decision_mask[static_cast<size_t>(e)]) acting_envs_[static_cast<size_t>(acting++)] = e;
     gather_normalized(current_.observations.data(), acting_envs_, acting, true);
+    // the selector's choice or the env's held columns leave some columns without effect
+    const bool some_columns = choices_ > 0 || !current_.decision_columns.empty();
     if (acting > 0) {
       const float* mean = policy_.actor().forward(gathered_obs_.data(), acting);
       nn::Random noise_stream(config_.seed,
@@ -139,14 +140,13 @@ void Ppo::collect_rollout(VecEnv& env) {
       nn::fill_standard_normal(noise_.data(), static_cast<int64_t>(acting) * gaussian_dim_, noise_stream);
       const nn::DiagGaussian<float> policy{mean, policy_.log_std().data(), true, acting, gaussian_dim_};
       nn::gaussian_sample(policy, noise_.data(), sampled_.data());
+      const float* logits = nullptr;
       if (choices_ > 0) {  // the interface choice, from its own stream
-        const float* logits = policy_.selector().forward(gathered_obs_.data(), acting);
+        logits = policy_.selector().forward(gathered_obs_.data(), acting);
         nn::Random choice_stream(config_.seed,
                                  nn::stream_key(kChoiceNoise, static_cast<uint64_t>(iteration_), static_cast<uint64_t>(t)));
         nn::categorical_sample(logits, acting, choices_, choice_stream, gathered_choice_.data());
-        nn::categorical_log_prob(logits, acting, choices_, gathered_choice_.data(), gathered_choice_log_prob_.data());
       }
-      const bool some_columns = choices_ > 0 || !current_.decision_columns.empty();
       const float* scored = sampled_.data();
       if (some_columns) {  // the likelihood of the columns in effect
         std::memcpy(scored_.data(), sampled_.data(), sizeof(float) * static_cast<size_t>(acting) * gaussian_dim_);
@@ -164,16 +164,17 @@ void Ppo::collect_rollout(VecEnv& env) {
         }
         scored = scored_.data();
       }
-      nn::gaussian_log_prob(policy, scored, gathered_log_prob_.data());
+      if (choices_ > 0)  // the joint likelihood log p(g) + log N(block g), as the update scores it
+        option_log_prob(policy, scored, logits, choices_, gathered_choice_.data(), gathered_log_prob_.data(),
+                        static_cast<float*>(nullptr));
+      else
+        nn::gaussian_log_prob(policy, scored, gathered_log_prob_.data());
       const float* value = critic_.forward(gathered_obs_.data(), acting);
       for (int i = 0; i < acting; ++i) {
         const int e = acting_envs_[static_cast<size_t>(i)];
         std::memcpy(batch_obs_.row(e), gathered_obs_.row(i), sizeof(float) * obs_dim_);
         std::memcpy(batch_actions_.row(e), sampled_.row(i), sizeof(float) * gaussian_dim_);
-        if (choices_ > 0) {
-          batch_actions_.row(e)[gaussian_dim_] = static_cast<float>(gathered_choice_[static_cast<size_t>(i)]);
-          gathered_log_prob_[static_cast<size_t>(i)] += gathered_choice_log_prob_[static_cast<size_t>(i)];
-        }
+        if (choices_ > 0) batch_actions_.row(e)[gaussian_dim_] = static_cast<float>(gathered_choice_[static_cast<size_t>(i)]);
         batch_log_prob_[static_cast<size_t>(e)] = gathered_log_prob_[static_cast<size_t>(i)];
         batch_value_[static_cast<size_t>(e)] = value[i];
         if (imitate)
@@ -181,7 +182,6 @@ void Ppo::collect_rollout(VecEnv& env) {
                       sizeof(float) * action_dim_);
       }
     }
-    const bool some_columns = choices_ > 0 || !current_.decision_columns.empty();
     storage_.begin_decisions(current_.decision_mask.data(), batch_obs_.data(), batch_actions_.data(),
                              batch_log_prob_.data(), batch_value_.data(), imitate ? batch_guides_.data() : nullptr,
                              some_columns ? columns_.data() : nullptr);

@@ -120,7 +120,7 @@ class Ppo {
   // Rollout buffers: per env [num_envs, ...] and gathered over the envs that act at a step.
   std::vector<int> acting_envs_;
   nn::Tensor<float> gathered_raw_, gathered_obs_, noise_, sampled_, scored_;
-  std::vector<float> gathered_log_prob_, gathered_choice_log_prob_;
+  std::vector<float> gathered_log_prob_;
   std::vector<int> gathered_choice_;
   std::vector<uint8_t> columns_;  // [num_envs, action_dim] columns in effect, when any are not
   std::vector<float> costed_rewards_;

@@ -16,7 +16,7 @@ IterationResult PpoLearner::iterate(LogLine& log, bool last) {
   if (last && !record_path_.empty()) {
     recorder = std::make_unique<engine::TrajectoryRecorder>(
         env_.simulator().model(), std::min(record_envs_, env_.num_envs()),
-        env_.config().substeps * env_.config().physics.timestep);
+        env_.config().control_dt());
     env_.set_recorder(recorder.get());
   }
   const double physics_before = env_.physics_seconds(), task_before = env_.task_seconds();

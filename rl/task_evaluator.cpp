@@ -18,7 +18,7 @@ TaskEvaluation evaluate_task(HumanoidEnv& env, GaussianPolicy& policy, uint64_t 
   std::vector<int64_t> decisions(static_cast<size_t>(n), 0), dimensions(static_cast<size_t>(n), 0);
   std::vector<uint8_t> done(static_cast<size_t>(n), 0), fell(static_cast<size_t>(n), 0);
   TaskEvaluation result;
-  const double control_hz = 1.0 / (env.config().substeps * env.config().physics.timestep);
+  const double control_hz = 1.0 / env.config().control_dt();
   if (policy.has_selector()) result.choice_counts.assign(static_cast<size_t>(policy.choices()), 0);
   VecEnvStep step = env.reset(seed);
   int remaining = n;
