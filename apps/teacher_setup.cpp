@@ -3,6 +3,7 @@
 
 #include <filesystem>
 
+#include "humanoid/clip_selection.hpp"
 #include "humanoid/motion_set_file.hpp"
 
 namespace mpyr::apps {
@@ -16,6 +17,16 @@ std::string default_motion_set_path() {
 TeacherOptions parse_teacher_options(cli::Args& args, int default_envs) {
   TeacherOptions o;
   o.motions = args.get_string("motions", default_motion_set_path());
+  const std::string held_out = args.get_string("held-out", "");
+  if (held_out == "none") {
+    o.held_out.clear();
+  } else if (!held_out.empty()) {
+    o.held_out = held_out;
+  } else {
+    std::filesystem::path split(o.motions);
+    if (split.extension() == ".motionset") split.replace_extension(".heldout");
+    if (split != std::filesystem::path(o.motions) && std::filesystem::exists(split)) o.held_out = split.string();
+  }
   o.envs = static_cast<int>(args.get_int("envs", default_envs, 1, 1 << 20));
   o.max_episode_steps = static_cast<int>(args.get_int("episode-steps", 300, 1, 1 << 24));
   const bool gain_given = args.get_optional("gain-scale").has_value();
@@ -26,6 +37,11 @@ TeacherOptions parse_teacher_options(cli::Args& args, int default_envs) {
 
 std::shared_ptr<const humanoid::MotionLibrary> load_motions(const std::string& path, const engine::Model& model) {
   return std::make_shared<const humanoid::MotionLibrary>(humanoid::load_motion_set(path), model);
+}
+
+std::vector<int> held_out_clips(const TeacherOptions& options, const humanoid::MotionLibrary& library) {
+  if (options.held_out.empty()) return {};
+  return humanoid::read_clip_list(options.held_out, library);
 }
 
 rl::HumanoidEnvConfig tracking_env_config(const TeacherOptions& options, int envs) {

@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "apps/cli.hpp"
 #include "apps/engine_setup.hpp"
@@ -23,15 +24,20 @@ inline constexpr double kTrackingGainScale = humanoid::kTrackingGainScale;
 struct TeacherOptions {
   EngineOptions engine;
   std::string motions;
+  // Held-out split: a clip list file (humanoid/clip_selection.hpp); empty: none. By default the
+  // motion set's sibling <set without .motionset>.heldout when there is one (data/motions/cmu.heldout).
+  std::string held_out;
   int envs = 1024;
   int max_episode_steps = 300;
 };
 
-// Reads --motions, --envs, --episode-steps and the engine options (gain scale defaulting to
-// kTrackingGainScale).
+// Reads --motions, --held-out FILE|none, --envs, --episode-steps and the engine options (gain scale
+// defaulting to kTrackingGainScale).
 TeacherOptions parse_teacher_options(cli::Args& args, int default_envs);
 
 std::shared_ptr<const humanoid::MotionLibrary> load_motions(const std::string& path, const engine::Model& model);
+// The held-out clips of options.held_out in `library` (none without a split).
+std::vector<int> held_out_clips(const TeacherOptions& options, const humanoid::MotionLibrary& library);
 rl::HumanoidEnvConfig tracking_env_config(const TeacherOptions& options, int envs);
 
 }  // namespace mpyr::apps

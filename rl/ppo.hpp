@@ -84,6 +84,10 @@ class Ppo {
   // ppo.iteration. load_policy() reads those from a policy file or a full learner checkpoint.
   void save_policy(nn::Checkpoint& checkpoint) const;
   void load_policy(const nn::Checkpoint& checkpoint);
+  // A new run that starts from a trained policy (fine-tuning): the actor and its observation
+  // statistics from `checkpoint` (a policy file or learner checkpoint of the same shapes); the
+  // critic, the optimisers and the iteration count stay those of a fresh learner.
+  void start_from_policy(const nn::Checkpoint& checkpoint) { policy_.load_into(checkpoint); }
 
   const PpoConfig& config() const { return config_; }
   double lr_factor() const { return lr_factor_; }

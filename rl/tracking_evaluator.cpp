@@ -136,16 +136,29 @@ TrackingEvaluation TrackingEvaluator::evaluate(
     std::fprintf(stderr, "eval tracking: trajectory %s (%d clips with their reference)\n",
                  recording->path.c_str(), recorded);
   }
-  for (int c = 0; c < clips; ++c) {
-    ClipTracking& clip = result.clips[c];
-    finish_clip(sums[c], clip);
-    result.success_rate += clip.success ? 1.0 / clips : 0.0;
-    result.g_mpjpe_mm += clip.g_mpjpe_mm / clips;
-    result.g_rot_deg += clip.g_rot_deg / clips;
-    result.l_rot_deg += clip.l_rot_deg / clips;
-    result.j_norm += clip.j_norm / clips;
-  }
+  for (int c = 0; c < clips; ++c) finish_clip(sums[c], result.clips[c]);
+  summarize(result);
   return result;
+}
+
+void summarize(TrackingEvaluation& evaluation) {
+  const double clips = static_cast<double>(evaluation.clips.size());
+  evaluation.success_rate = evaluation.g_mpjpe_mm = evaluation.g_rot_deg = evaluation.l_rot_deg = evaluation.j_norm = 0.0;
+  for (const ClipTracking& clip : evaluation.clips) {
+    evaluation.success_rate += clip.success ? 1.0 / clips : 0.0;
+    evaluation.g_mpjpe_mm += clip.g_mpjpe_mm / clips;
+    evaluation.g_rot_deg += clip.g_rot_deg / clips;
+    evaluation.l_rot_deg += clip.l_rot_deg / clips;
+    evaluation.j_norm += clip.j_norm / clips;
+  }
+}
+
+TrackingEvaluation select_clips(const TrackingEvaluation& evaluation, const std::vector<int>& clips) {
+  TrackingEvaluation part;
+  part.failure = evaluation.failure;
+  for (const int c : clips) part.clips.push_back(evaluation.clips.at(static_cast<size_t>(c)));
+  summarize(part);
+  return part;
 }
 
 }  // namespace mpyr::rl

@@ -41,6 +41,11 @@ struct TrackingEvaluation {
   double success_rate = 0.0, g_mpjpe_mm = 0.0, g_rot_deg = 0.0, l_rot_deg = 0.0, j_norm = 0.0;
 };
 
+// Sets the overall figures of `evaluation` to the means over its clips.
+void summarize(TrackingEvaluation& evaluation);
+// The evaluation of the clips with these indices (in this order), overall figures over them alone.
+TrackingEvaluation select_clips(const TrackingEvaluation& evaluation, const std::vector<int>& clips);
+
 // Optional trajectory of the first clips' rollouts, with their reference as a ghost.
 struct TrackingRecording {
   std::string path;

@@ -6,6 +6,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "engine/random.hpp"
 #include "humanoid/body_state.hpp"
 
 namespace mpyr::rl {
@@ -18,6 +19,27 @@ TrackingTask::TrackingTask(const engine::Model& model, std::shared_ptr<const hum
   for (int c : config_.fixed_clips) {
     if (c < 0 || c >= motions_->clip_count()) throw std::invalid_argument("TrackingTask: fixed clip out of range");
   }
+  for (int c : config_.held_out_clips) {
+    if (c < 0 || c >= motions_->clip_count()) throw std::invalid_argument("TrackingTask: held-out clip out of range");
+  }
+  const StartPerturbation& p = config_.perturbation;
+  if (!(p.share >= 0.0 && p.share <= 1.0) || !(p.hinge_sigma >= 0.0) || !(p.hinge_velocity_sigma >= 0.0) ||
+      !(p.push_speed >= 0.0))
+    throw std::invalid_argument("TrackingTask: start perturbation needs a share in [0, 1] and sigmas and push speed >= 0");
+  rebuild_start_weights();
+}
+
+void TrackingTask::rebuild_start_weights() {
+  if (clip_weights_.empty() && config_.held_out_clips.empty()) {
+    start_weights_.reset();
+    return;
+  }
+  std::vector<double> weights = clip_weights_;
+  if (weights.empty())
+    for (int c = 0; c < motions_->clip_count(); ++c) weights.push_back(motions_->clip(c).weight);
+  if (static_cast<int>(weights.size()) == motions_->clip_count())
+    for (int c : config_.held_out_clips) weights[static_cast<size_t>(c)] = 0.0;
+  start_weights_ = motions_->start_weights(weights);  // throws for a wrong count or all-zero weights
 }
 
 double TrackingTask::time_of(int env, int episode_step) const {
@@ -88,7 +110,37 @@ void TrackingTask::begin_episodes(const uint8_t* start, const int64_t* episode_i
   std::iota(entries.begin(), entries.end(), 0);
   motions_->sample_into(entries, clips, times, initial_, humanoid::MotionLibrary::Fields::root_and_hinges);
   humanoid::set_reference_state(model_, layout_, initial_, envs, state);
+  if (config_.perturbation.share > 0.0 && config_.fixed_clips.empty()) perturb_starts(envs, episodes, state);
   humanoid_fresh_ = false;
+}
+
+void TrackingTask::perturb_starts(std::span<const int> envs, std::span<const uint64_t> episodes,
+                                  engine::BatchState<float>& state) const {
+  // Draw indices of the counter-based stream of (seed ^ purpose, env, episode); index 0 picks the
+  // episode, 1-2 the push, then 2 normals per hinge (angle, velocity).
+  constexpr uint64_t kPurpose = 0x5045525455524231ull;  // "PERTURB1"
+  const StartPerturbation& p = config_.perturbation;
+  const uint64_t seed = config_.seed ^ kPurpose;
+  for (size_t i = 0; i < envs.size(); ++i) {
+    const int e = envs[i];
+    const uint64_t env = static_cast<uint64_t>(e), episode = episodes[i];
+    if (engine::random_uniform(seed, env, episode, 0) >= p.share) continue;
+    const double heading = 6.283185307179586 * engine::random_uniform(seed, env, episode, 1);
+    const double speed = p.push_speed * engine::random_uniform(seed, env, episode, 2);
+    state.v(layout_.root_dof + 0, e) += static_cast<float>(speed * std::cos(heading));
+    state.v(layout_.root_dof + 1, e) += static_cast<float>(speed * std::sin(heading));
+    for (size_t h = 0; h < humanoid::kHingeCount; ++h) {
+      const uint64_t draw = 2 + h;  // random_normal uses uniforms 2 * draw and 2 * draw + 1
+      // the noise does not carry a hinge past its range (MuJoCo's range is of qpos); a reference
+      // already outside it stays where it is
+      const double reference = state.q(layout_.qpos[h], e);
+      const double angle = reference + p.hinge_sigma * engine::random_normal(seed, env, episode, 2 * draw);
+      const double lower = std::min(layout_.range_lower[h], reference), upper = std::max(layout_.range_upper[h], reference);
+      state.q(layout_.qpos[h], e) = static_cast<float>(std::clamp(angle, lower, upper));
+      state.v(layout_.dof[h], e) +=
+          static_cast<float>(p.hinge_velocity_sigma * engine::random_normal(seed, env, episode, 2 * draw + 1));
+    }
+  }
 }
 
 void TrackingTask::observe(const engine::BatchState<float>& state, const int32_t* episode_step, const uint8_t* mask,
@@ -165,10 +217,14 @@ void TrackingTask::guide_targets(float* targets) const {
 }
 
 void TrackingTask::set_clip_weights(std::vector<double> weights) {
-  std::optional<humanoid::MotionLibrary::StartWeights> start;
-  if (!weights.empty()) start = motions_->start_weights(weights);  // throws before anything changes
-  start_weights_ = std::move(start);
+  std::vector<double> previous = std::move(clip_weights_);
   clip_weights_ = std::move(weights);
+  try {
+    rebuild_start_weights();
+  } catch (...) {  // a refused vector changes nothing
+    clip_weights_ = std::move(previous);
+    throw;
+  }
 }
 
 void TrackingTask::save(nn::Checkpoint& checkpoint, const std::string& prefix) const {
@@ -182,6 +238,15 @@ void TrackingTask::save(nn::Checkpoint& checkpoint, const std::string& prefix) c
   if (!clip_weights_.empty())
     checkpoint.put(prefix + ".clip_weights", {static_cast<int64_t>(clip_weights_.size())},
                    std::span<const double>(clip_weights_));
+  if (!config_.held_out_clips.empty()) {
+    const std::vector<double> held_out(config_.held_out_clips.begin(), config_.held_out_clips.end());
+    checkpoint.put(prefix + ".held_out_clips", {static_cast<int64_t>(held_out.size())}, std::span<const double>(held_out));
+  }
+  if (config_.perturbation.share > 0.0) {
+    const StartPerturbation& p = config_.perturbation;
+    const double values[4] = {p.share, p.hinge_sigma, p.hinge_velocity_sigma, p.push_speed};
+    checkpoint.put(prefix + ".start_perturbation", {4}, std::span<const double>(values));
+  }
 }
 
 void TrackingTask::load(const nn::Checkpoint& checkpoint, const std::string& prefix) {
@@ -196,6 +261,24 @@ void TrackingTask::load(const nn::Checkpoint& checkpoint, const std::string& pre
     std::vector<double> steps(static_cast<size_t>(n));
     checkpoint.get(prefix + ".observed_step", {n}, std::span<double>(steps));
     observed_step_.assign(steps.begin(), steps.end());
+  }
+  config_.held_out_clips.clear();
+  if (checkpoint.contains(prefix + ".held_out_clips")) {
+    const int64_t count = checkpoint.at(prefix + ".held_out_clips").shape.at(0);
+    std::vector<double> held_out(static_cast<size_t>(count));
+    checkpoint.get(prefix + ".held_out_clips", {count}, std::span<double>(held_out));
+    for (const double c : held_out) {
+      if (!(c >= 0 && c < motions_->clip_count()))
+        throw std::invalid_argument("TrackingTask: the checkpoint's held-out clip " + std::to_string(c) +
+                                    " is not a clip of this motion set");
+      config_.held_out_clips.push_back(static_cast<int>(c));
+    }
+  }
+  config_.perturbation = StartPerturbation{};
+  if (checkpoint.contains(prefix + ".start_perturbation")) {
+    double values[4];
+    checkpoint.get(prefix + ".start_perturbation", {4}, std::span<double>(values));
+    config_.perturbation = {values[0], values[1], values[2], values[3]};
   }
   std::vector<double> weights;
   if (checkpoint.contains(prefix + ".clip_weights")) {

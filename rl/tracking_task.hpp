@@ -17,6 +17,19 @@
 
 namespace mpyr::rl {
 
+// Episode starts off the reference (PHC trains recovery from perturbed and fallen states): a share
+// of episodes, drawn per (env, episode) from the seed, start from the reference state with every
+// hinge angle moved by N(0, hinge_sigma) (kept inside its range), every hinge velocity by
+// N(0, hinge_velocity_sigma) and the root pushed horizontally by a velocity of uniform direction
+// and magnitude uniform in [0, push_speed]. share 0 (the default) leaves every start on the reference.
+struct StartPerturbation {
+  double share = 0.0;
+  double hinge_sigma = 0.1;           // rad
+  double hinge_velocity_sigma = 1.0;  // rad/s
+  double push_speed = 0.5;            // m/s
+  bool operator==(const StartPerturbation&) const = default;
+};
+
 struct TrackingTaskConfig {
   uint64_t seed = 1;
   double control_dt = 1.0 / 30.0;  // s per control step (4 physics steps of 1/120 s)
@@ -26,6 +39,10 @@ struct TrackingTaskConfig {
   // Probes without a reference to follow (mpyr probe sample): no termination and no truncation at
   // a clip's end (the reference holds its last frame), so episodes end only at the env's cap.
   bool free_run = false;
+  // Clips never drawn for episode starts (a held-out split), whatever the library's weights or
+  // set_clip_weights say; evaluation still plays them through fixed_clips.
+  std::vector<int> held_out_clips;
+  StartPerturbation perturbation;
   // Keep copies of the frames score() compared (last_humanoid / last_reference), for metrics.
   bool keep_scored_frames = false;
 };
@@ -43,8 +60,11 @@ class TrackingTask final : public HumanoidTask {
   // The guide is the reference pose of the next control step: PD targets = reference hinge angles.
   bool provides_guide() const override { return true; }
   void guide_targets(float* targets) const override;
+  // The checkpoint keeps the held-out clips and the start perturbation with the task state; load()
+  // adopts them, so a resumed run starts its episodes as the uninterrupted one.
   void save(nn::Checkpoint& checkpoint, const std::string& prefix) const override;
   void load(const nn::Checkpoint& checkpoint, const std::string& prefix) override;
+  const TrackingTaskConfig& config() const { return config_; }
 
   // The reference and the simulated humanoid that the last score() compared (kept only with
   // config.keep_scored_frames), for evaluation metrics.
@@ -74,6 +94,10 @@ class TrackingTask final : public HumanoidTask {
   // sampled.
   void update_reference(const int32_t* episode_step, int step_offset, const uint8_t* mask);
   void invalidate_reference(int env);
+  // start_weights_ from clip_weights_ (the library's when empty) with the held-out clips at 0.
+  void rebuild_start_weights();
+  void perturb_starts(std::span<const int> envs, std::span<const uint64_t> episodes,
+                      engine::BatchState<float>& state) const;
 
   engine::Model model_;
   humanoid::HingeLayout layout_;
@@ -82,7 +106,7 @@ class TrackingTask final : public HumanoidTask {
   std::vector<int> clip_;
   std::vector<double> start_time_;
   std::vector<double> clip_weights_;  // empty: the library's
-  std::optional<humanoid::MotionLibrary::StartWeights> start_weights_;  // of clip_weights_
+  std::optional<humanoid::MotionLibrary::StartWeights> start_weights_;  // none: the library's own
   humanoid::MotionFrameBatch humanoid_, reference_, scored_humanoid_, scored_reference_, initial_, future_,
       future_humanoid_;
   std::vector<int32_t> observed_step_;  // episode step of each env at its last observe()

@@ -13,6 +13,7 @@
 #include "apps/teacher_setup.hpp"
 #include "apps/tracking_eval.hpp"
 #include "apps/training_run.hpp"
+#include "humanoid/clip_selection.hpp"
 #include "rl/tracking_task.hpp"
 
 namespace mpyr::apps {
@@ -24,18 +25,25 @@ constexpr double kTrackedClipWeight = 0.25, kFailedClipWeight = 1.25;
 // score that picks best.ckpt (most clips tracked under PHC's rule, then the smaller position
 // error) and, when focusing on failures, the clip weights of the next episode starts. A run that
 // focused once keeps focusing when resumed: its checkpoint holds the weights.
+// With a held-out split, "phc" and "strict" are the training clips' rows (the score and the
+// focusing look at those alone) and "phc_held_out" / "strict_held_out" the held-out clips'.
 TrainingRunOptions::Evaluation evaluate_and_focus(const nn::Checkpoint& policy, const rl::PpoConfig& config,
                                                   const rl::TrackingEvaluator& evaluator, rl::TrackingTask& task,
                                                   bool focus_failures) {
   TrainingRunOptions::Evaluation result;
   std::vector<double> weights;
+  const std::vector<int>& held_out = task.config().held_out_clips;
+  const std::vector<int> training = humanoid::complement_clips(held_out, evaluator.clip_count());
   for (const FailureRule rule : {FailureRule::Phc, FailureRule::Strict}) {
-    const TrackingEvaluation evaluation = evaluate_policy(evaluator, policy, config.matmul_precision, rule);
-    result.json_members += std::string(rule == FailureRule::Phc ? "\"phc\": " : ", \"strict\": ") +
-                           tracking_overall_json(evaluation);
+    const TrackingEvaluation all = evaluate_policy(evaluator, policy, config.matmul_precision, rule);
+    const TrackingEvaluation evaluation = rl::select_clips(all, training);
+    const std::string name = rule == FailureRule::Phc ? "phc" : "strict";
+    result.json_members += (rule == FailureRule::Phc ? "\"" : ", \"") + name + "\": " + tracking_overall_json(evaluation);
+    if (!held_out.empty())
+      result.json_members += ", \"" + name + "_held_out\": " + tracking_overall_json(rl::select_clips(all, held_out));
     if (rule != FailureRule::Phc) continue;
     result.score = evaluation.success_rate - 1e-6 * evaluation.g_mpjpe_mm;
-    for (const ClipTracking& clip : evaluation.clips)
+    for (const ClipTracking& clip : all.clips)  // held-out clips are never drawn, whatever their weight
       weights.push_back(clip.success ? kTrackedClipWeight : kFailedClipWeight);
   }
   if (focus_failures || !task.clip_weights().empty()) {
@@ -58,9 +66,16 @@ int train_teacher(cli::Args& args) {
   run.record_envs = static_cast<int>(args.get_int("record-envs", 4, 1, 64));
   run.evaluate_every = args.get_int("eval-every", 50, 0, 100000000);
   const bool focus_failures = args.flag("focus-failures");
+  const bool perturbed_given = args.get_optional("perturbed-starts").has_value();
+  rl::StartPerturbation perturbation;
+  perturbation.share = args.get_double("perturbed-starts", 0.0, 0.0, 1.0);
+  const auto init_policy = args.get_optional("init-policy");
   const TeacherOptions options = parse_run_env_options(args, run, 1024);
   args.finish();
   if (run.directory.empty()) throw cli::UsageError("train teacher: give --out DIR (new run) or --resume DIR");
+  if (run.resume && (perturbed_given || init_policy))
+    throw cli::UsageError("train teacher: --perturbed-starts and --init-policy start a new run; a resumed run keeps its "
+                          "checkpoint's start perturbation and policy");
   if (focus_failures && run.evaluate_every == 0)
     throw cli::UsageError("train teacher: --focus-failures takes its clip weights from the evaluations; give --eval-every K > 0");
 
@@ -74,16 +89,30 @@ int train_teacher(cli::Args& args) {
   auto motions = load_motions(options.motions, model);
   rl::TrackingTaskConfig task_config;
   task_config.seed = config.seed;
+  task_config.held_out_clips = held_out_clips(options, *motions);
+  task_config.perturbation = perturbation;
   auto task = std::make_shared<rl::TrackingTask>(model, motions, task_config);
   rl::HumanoidEnv env(model, tracking_env_config(options, options.envs), task);
   rl::Ppo ppo(env.obs_dim(), env.action_dim(), options.envs, config);
+  if (init_policy) {
+    try {
+      ppo.start_from_policy(nn::Checkpoint::load(*init_policy));
+    } catch (const std::exception& error) {
+      throw std::runtime_error("train teacher: --init-policy " + *init_policy + ": " + error.what() +
+                               " (the policy must have this run's network shapes and observation size)");
+    }
+  }
   const rl::TrackingEvaluator evaluator = make_tracking_evaluator(options, config.seed);
   run.evaluate = [&](const nn::Checkpoint& policy) {
     return evaluate_and_focus(policy, config, evaluator, *task, focus_failures);
   };
-  std::fprintf(stderr, "train teacher: %d envs, %d clips, obs %d, actions %d, gain scale %.2f, %d threads\n",
-               options.envs, motions->clip_count(), env.obs_dim(), env.action_dim(), options.engine.config.gain_scale,
-               options.engine.threads);
+  std::fprintf(stderr, "train teacher: %d envs, %d clips (%zu held out%s%s), obs %d, actions %d, gain scale %.2f, %d threads\n",
+               options.envs, motions->clip_count(), task_config.held_out_clips.size(),
+               options.held_out.empty() ? "" : ": ", options.held_out.c_str(), env.obs_dim(), env.action_dim(),
+               options.engine.config.gain_scale, options.engine.threads);
+  if (perturbation.share > 0.0)
+    std::fprintf(stderr, "train teacher: %.0f %% of episodes start perturbed (hinges +N(0, %.2f rad), +N(0, %.2f rad/s), push <= %.2f m/s)\n",
+                 100.0 * perturbation.share, perturbation.hinge_sigma, perturbation.hinge_velocity_sigma, perturbation.push_speed);
   run_training(env, ppo, run);
   std::printf("run %s: %lld iterations; log %s/log.jsonl; checkpoint %s/checkpoint.ckpt\n", run.directory.c_str(),
               static_cast<long long>(ppo.iterations()), run.directory.c_str(), run.directory.c_str());
@@ -93,7 +122,7 @@ int train_teacher(cli::Args& args) {
 const cli::Registrar registrar(
     {"train teacher",
      "--out DIR | --resume DIR [--config FILE] [--iterations N] [--envs N] [--motions SET] [--episode-steps N] "
-     "[--checkpoint-every K] [--eval-every K (50; 0: off) [--focus-failures]] [--record FILE [--record-envs E]] [--threads T] [--seed K] [--gain-scale G]",
+     "[--checkpoint-every K] [--held-out FILE|none (default: the set's .heldout)] [--perturbed-starts SHARE (0)] [--init-policy FILE] [--eval-every K (50; 0: off) [--focus-failures]] [--record FILE [--record-envs E]] [--threads T] [--seed K] [--gain-scale G]",
      "train the motion-tracking teacher with PPO (resumable run directory)", train_teacher});
 
 }  // namespace
