@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "apps/json_text.hpp"
+#include "humanoid/clip_selection.hpp"
 #include "nn/gemm_bf16.hpp"
 #include "rl/gaussian_policy.hpp"
 #include "rl/tracking_controller.hpp"
@@ -50,14 +51,43 @@ TrackingEvaluation evaluate_tracking(const TrackingEvalRequest& request) {
                          recording);
 }
 
-std::string tracking_json(const TrackingEvaluation& r) {
+TrackingRows split_rows(const TrackingEvaluation& evaluation, const std::vector<int>& held_out) {
+  if (held_out.empty()) return {};
+  const int clips = static_cast<int>(evaluation.clips.size());
+  return {{"training", rl::select_clips(evaluation, humanoid::complement_clips(held_out, clips))},
+          {"held_out", rl::select_clips(evaluation, held_out)}};
+}
+
+std::vector<int> select_clip_indices(const std::string& selection, const humanoid::MotionLibrary& library,
+                                     const std::vector<int>& held_out) {
+  if (selection == "all") return humanoid::complement_clips({}, library.clip_count());
+  if (selection == "training" || selection == "held-out") {
+    if (held_out.empty())
+      throw cli::UsageError("--clips " + selection + ": the motion set has no held-out split (give --held-out FILE)");
+    return selection == "training" ? humanoid::complement_clips(held_out, library.clip_count()) : held_out;
+  }
+  try {
+    return humanoid::parse_clip_list(selection, library, "--clips");
+  } catch (const std::invalid_argument& error) {
+    throw cli::UsageError(error.what());
+  }
+}
+
+std::string tracking_json(const TrackingEvaluation& r, const TrackingRows& rows) {
   char buffer[512];
   std::snprintf(buffer, sizeof(buffer),
                 "{\"overall\": {\"success_rate\": %.4f, \"g_mpjpe_mm\": %.2f, \"g_rot_deg\": %.3f, \"l_rot_deg\": %.3f, "
-                "\"j_norm\": %.3f, \"clips\": %d, \"failure_rule\": \"%s\"}, \"clips\": [",
+                "\"j_norm\": %.3f, \"clips\": %d, \"failure_rule\": \"%s\"}, ",
                 r.success_rate, r.g_mpjpe_mm, r.g_rot_deg, r.l_rot_deg, r.j_norm, static_cast<int>(r.clips.size()),
                 rl::failure_rule_name(r.failure));
   std::string out = buffer;
+  for (const auto& [name, row] : rows) {
+    out += json_string(name);
+    out += ": ";
+    out += tracking_overall_json(row);
+    out += ", ";
+  }
+  out += "\"clips\": [";
   for (size_t c = 0; c < r.clips.size(); ++c) {
     const ClipTracking& clip = r.clips[c];
     std::snprintf(buffer, sizeof(buffer),
@@ -79,7 +109,7 @@ std::string tracking_overall_json(const TrackingEvaluation& r) {
   return buffer;
 }
 
-void print_tracking_table(std::FILE* out, const TrackingEvaluation& r) {
+void print_tracking_table(std::FILE* out, const TrackingEvaluation& r, const TrackingRows& rows) {
   std::fprintf(out, "%-12s %5s %6s %10s %9s %9s %8s\n", "clip", "succ", "steps", "g-mpjpe mm", "g-rot deg", "l-rot deg",
                "J_norm");
   for (const ClipTracking& c : r.clips) {
@@ -88,6 +118,9 @@ void print_tracking_table(std::FILE* out, const TrackingEvaluation& r) {
   }
   std::fprintf(out, "%-12s %4.1f%% %6s %10.1f %9.2f %9.2f %8.2f   (failure: %s)\n", "overall",
                100.0 * r.success_rate, "", r.g_mpjpe_mm, r.g_rot_deg, r.l_rot_deg, r.j_norm, describe(r.failure));
+  for (const auto& [name, row] : rows)
+    std::fprintf(out, "%-12s %4.1f%% %6s %10.1f %9.2f %9.2f %8.2f   (%zu clips)\n", name.c_str(), 100.0 * row.success_rate,
+                 "", row.g_mpjpe_mm, row.g_rot_deg, row.l_rot_deg, row.j_norm, row.clips.size());
 }
 
 }  // namespace mpyr::apps

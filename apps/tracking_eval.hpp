@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "apps/teacher_setup.hpp"
@@ -44,12 +45,22 @@ TrackingEvaluation evaluate_policy(const rl::TrackingEvaluator& evaluator, const
                                    nn::MatmulPrecision precision, FailureRule failure,
                                    const std::optional<rl::TrackingRecording>& recording = std::nullopt);
 
+// Named rows over parts of an evaluation's clips (overall figures of each part).
+using TrackingRows = std::vector<std::pair<std::string, TrackingEvaluation>>;
+// The "training" and "held_out" rows of an evaluation of every clip of a set with this held-out
+// split; none without one.
+TrackingRows split_rows(const TrackingEvaluation& evaluation, const std::vector<int>& held_out);
+// The clips `selection` names: "all", "training" or "held-out" (the split's parts), or a comma-
+// separated list of clip names. Throws cli::UsageError naming the option and the clips.
+std::vector<int> select_clip_indices(const std::string& selection, const humanoid::MotionLibrary& library,
+                                     const std::vector<int>& held_out);
+
 // {"overall": {"success_rate", "g_mpjpe_mm", "g_rot_deg", "l_rot_deg", "j_norm", "clips",
-//  "failure_rule"}, "clips": [...]}
-std::string tracking_json(const TrackingEvaluation& evaluation);
+//  "failure_rule"}, <row name>: {overall figures} for each row, "clips": [...]}
+std::string tracking_json(const TrackingEvaluation& evaluation, const TrackingRows& rows = {});
 // {"success_rate", "g_mpjpe_mm", "g_rot_deg", "l_rot_deg", "j_norm"}: the overall figures alone.
 std::string tracking_overall_json(const TrackingEvaluation& evaluation);
-void print_tracking_table(std::FILE* out, const TrackingEvaluation& evaluation);
+void print_tracking_table(std::FILE* out, const TrackingEvaluation& evaluation, const TrackingRows& rows = {});
 
 // The config next to a checkpoint (its run's or export's config.txt), or `override_path`.
 rl::PpoConfig config_for_checkpoint(const std::string& checkpoint, const std::optional<std::string>& override_path);

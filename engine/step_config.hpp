@@ -1,6 +1,8 @@
 // StepConfig: numerical parameters of step() that are not part of the model.
 #pragma once
 
+#include "engine/model.hpp"
+
 namespace mpyr::engine {
 
 struct StepConfig {
@@ -12,7 +14,7 @@ struct StepConfig {
   bool implicit_coriolis = true;
   bool contacts = true;
   bool self_collision = true;
-  int max_contacts = 16;           // contact slots per environment
+  int max_contacts = 16;           // contact slots per environment (contact_slots_for: per scene)
   int solver_iterations = 16;      // projected Gauss-Seidel sweeps, fixed (lockstep, deterministic)
   bool warm_start = true;          // start each contact from its impulses of the previous step
   // Soft constraints in MuJoCo's parameterisation: reference acceleration -b v - k d r with
@@ -25,5 +27,15 @@ struct StepConfig {
   double max_linear_speed = 50.0;   // m/s
   double max_angular_speed = 300.0; // rad/s
 };
+
+// Contact slots for a scene: 16 for each free body (the humanoid; each object composed into the
+// scene brings its own ground and humanoid contacts). A standing humanoid's feet alone fill 16
+// (4 box corners on each foot and toe), so an object beside it with 16 slots in all lost its
+// contacts to the deeper foot corners (the strike target's push on the pelvis went unseen).
+inline int contact_slots_for(const Model& model) {
+  int free_bodies = 0;
+  for (const JointType type : model.joint_type) free_bodies += type == JointType::Free ? 1 : 0;
+  return 16 * (free_bodies > 1 ? free_bodies : 1);
+}
 
 }  // namespace mpyr::engine

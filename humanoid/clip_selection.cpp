@@ -23,7 +23,8 @@ std::string known_clips(const MotionLibrary& library) {
 }
 
 // The index of `name`, or a message saying why it cannot be added to `chosen`.
-int resolve(const std::string& name, const MotionLibrary& library, const std::vector<int>& chosen, std::string& problem) {
+int resolve(const std::string& name, const MotionLibrary& library, const std::vector<int>& chosen,
+            std::string& problem) {
   for (int c = 0; c < library.clip_count(); ++c) {
     if (library.clip(c).name != name) continue;
     if (std::find(chosen.begin(), chosen.end(), c) != chosen.end()) {
@@ -54,7 +55,8 @@ std::vector<int> read_clip_list(const std::string& path, const MotionLibrary& li
   return clips;
 }
 
-std::vector<int> parse_clip_list(const std::string& names, const MotionLibrary& library, const std::string& what) {
+std::vector<int> parse_clip_list(const std::string& names, const MotionLibrary& library,
+                                 const std::string& what) {
   std::vector<int> clips;
   size_t begin = 0;
   while (begin <= names.size()) {

@@ -14,7 +14,8 @@ namespace mpyr::humanoid {
 // for an unknown or repeated name, and for a file that cannot be read.
 std::vector<int> read_clip_list(const std::string& path, const MotionLibrary& library);
 // The same for "name,name,..." (a command-line list); `what` names the option in messages.
-std::vector<int> parse_clip_list(const std::string& names, const MotionLibrary& library, const std::string& what);
+std::vector<int> parse_clip_list(const std::string& names, const MotionLibrary& library,
+                                 const std::string& what);
 // Every clip index not in `clips`, ascending.
 std::vector<int> complement_clips(const std::vector<int>& clips, int clip_count);
 

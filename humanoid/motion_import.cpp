@@ -89,19 +89,24 @@ RetargetedMotion amass_to_motion(const AmassMotion& amass, const SmplSkeleton& s
   return m;
 }
 
-MotionClip import_motion_file(const std::string& path, const SmplSkeleton& smpl, const ImportOptions& options) {
-  return clip_from_motion(import_motion(path, smpl, options), std::filesystem::path(path).stem().string());
+MotionClip import_motion_file(const std::string& path, const SmplSkeleton& smpl, const ImportOptions& options,
+                              ImportReport* report) {
+  return clip_from_motion(import_motion(path, smpl, options, report), std::filesystem::path(path).stem().string());
 }
 
-RetargetedMotion import_motion(const std::string& path, const SmplSkeleton& smpl, const ImportOptions& options) {
+RetargetedMotion import_motion(const std::string& path, const SmplSkeleton& smpl, const ImportOptions& options,
+                               ImportReport* report) {
   const std::filesystem::path p(path);
   std::string extension = p.extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (report != nullptr) *report = ImportReport{};
   RetargetedMotion motion;
   if (extension == ".bvh") {
     motion = retarget_bvh(load_bvh(path), smpl, options.config);
   } else if (extension == ".npz") {
-    motion = amass_to_motion(load_amass_npz(path), smpl);
+    const AmassMotion amass = load_amass_npz(path);
+    if (report != nullptr) report->ignored_body_shape = !amass.betas.empty() || amass.has_gender;
+    motion = amass_to_motion(amass, smpl);
   } else {
     throw MotionFileError(path, 0, "expected a .bvh or .npz file, found extension '" + extension + "'");
   }

@@ -34,11 +34,19 @@ struct ImportOptions {
   bool leg_ik = true;
 };
 
+// What an import read but did not use, for the caller to mention.
+struct ImportReport {
+  // An AMASS file had `betas` or `gender`: the clip is retargeted onto the humanoid's own body.
+  bool ignored_body_shape = false;
+};
+
 // Loads a .bvh or .npz file (by extension), retargets, pins stance feet (root height), resamples,
 // puts each stance foot on the floor by leg IK at the output rate, and decomposes.
-// The clip name is the file name without directory and extension.
-MotionClip import_motion_file(const std::string& path, const SmplSkeleton& smpl, const ImportOptions& options);
+// The clip name is the file name without directory and extension. `report`, when given, is filled.
+MotionClip import_motion_file(const std::string& path, const SmplSkeleton& smpl, const ImportOptions& options,
+                              ImportReport* report = nullptr);
 // The same pipeline up to (not including) hinge decomposition: the motion at options.fps.
-RetargetedMotion import_motion(const std::string& path, const SmplSkeleton& smpl, const ImportOptions& options);
+RetargetedMotion import_motion(const std::string& path, const SmplSkeleton& smpl, const ImportOptions& options,
+                               ImportReport* report = nullptr);
 
 }  // namespace mpyr::humanoid

@@ -94,6 +94,7 @@ AmassMotion parse_amass_npz(std::vector<unsigned char> bytes, const std::string&
     require_finite(betas, source, "betas");
     motion.betas = betas.data;
   }
+  motion.has_gender = has_npz_array(archive, "gender");
   return motion;
 }
 

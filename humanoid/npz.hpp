@@ -24,6 +24,7 @@ struct AmassMotion {
   std::vector<double> trans;     // frame_count x 3: root translation (m), AMASS world frame (Z up)
   double mocap_framerate = 0.0;  // frames per second
   std::vector<double> betas;     // body shape coefficients; empty when the file has none
+  bool has_gender = false;       // the file has a `gender` member (never decoded)
 
   int joint_count() const { return pose_width / 3; }
 };

@@ -37,6 +37,7 @@ int eval_task(cli::Args& args) {
   policy.set_matmul_precision(config.matmul_precision);
 
   const engine::Model model = load_task_model(options.engine, choice);
+  options.engine = task_engine_options(options.engine, model);
   auto motions = load_motions(options.motions, load_model(options.engine));
   const uint64_t eval_seed = seed ? std::stoull(*seed) : config.seed + kTaskEvaluationSeedOffset;
   auto task = make_downstream_task(choice.task, model, options.engine.config, motions, eval_seed);

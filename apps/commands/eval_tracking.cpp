@@ -1,7 +1,8 @@
 // `mpyr eval tracking`: the paper's tracking table for a teacher checkpoint (apps/tracking_eval.hpp)
 // or a pyramid level (--pyramid, the level's encoder mean as the tracking latent controller).
-// With --min-success / --max-g-mpjpe it also checks the result (exit status 1 when it misses), which
-// the CI regression test of the committed teacher uses.
+// With --min-success / --max-g-mpjpe it also checks the result of the clips --clips chose (exit
+// status 1 when it misses), which the CI regression tests of the committed models use. With a
+// held-out split the table adds training and held-out rows.
 #include <cstdio>
 #include <string>
 
@@ -27,10 +28,15 @@ int eval_tracking(cli::Args& args) {
   request.failure = args.get_choice("failure", "phc", {"phc", "strict"}) == "phc" ? FailureRule::Phc : FailureRule::Strict;
   const std::string matmul = args.get_choice("matmul", "run", {"run", "f32", "bf16"});
   if (matmul != "run") request.precision = matmul == "f32" ? nn::MatmulPrecision::F32 : nn::MatmulPrecision::BF16;
+  const std::string clips = args.get_string("clips", "all");
   request.options = parse_teacher_options(args, 0);
   args.finish();
   if (request.checkpoint.empty() == !pyramid_path.has_value())
     throw cli::UsageError("eval tracking: give --checkpoint FILE (a policy) or --pyramid DIR --level L");
+  // the clips shown and checked, resolved before the evaluation so that a wrong name fails at once
+  const auto library = load_motions(request.options.motions, load_model(request.options.engine));
+  const std::vector<int> held_out = held_out_clips(request.options, *library);
+  const std::vector<int> chosen = select_clip_indices(clips, *library, held_out);
   TrackingEvaluation result;
   if (pyramid_path) {
     const std::string path = pyramid_checkpoint_path(*pyramid_path);
@@ -46,10 +52,12 @@ int eval_tracking(cli::Args& args) {
     request.config = config_for_checkpoint(request.checkpoint, config_override);
     result = evaluate_tracking(request);
   }
+  const TrackingRows rows = clips == "all" ? split_rows(result, held_out) : TrackingRows{};
+  if (clips != "all") result = rl::select_clips(result, chosen);
   if (json) {
-    std::printf("%s\n", tracking_json(result).c_str());
+    std::printf("%s\n", tracking_json(result, rows).c_str());
   } else {
-    print_tracking_table(stdout, result);
+    print_tracking_table(stdout, result, rows);
   }
   int status = 0;
   if (result.success_rate < min_success) {
@@ -67,7 +75,7 @@ const cli::Registrar registrar(
     {"eval tracking",
      "--checkpoint FILE [--config FILE] | --pyramid DIR [--level L (1)] [--latent mean|sample (encoder mean | posterior sample)] [--motions SET] [--json] [--record FILE.traj [--record-clips K]] "
      "[--failure phc|strict (mean body distance > 0.5 m | any body > 0.25 m)] [--min-success R] "
-     "[--max-g-mpjpe MM] [--matmul run|f32|bf16 (the policy's GEMM precision; run: its config's)] "
+     "[--max-g-mpjpe MM] [--clips all|training|held-out|NAME,NAME... (the clips shown and checked; all)] [--held-out FILE|none] [--matmul run|f32|bf16 (the policy's GEMM precision; run: its config's)] "
      "[--threads T] [--gain-scale G]",
      "the paper's tracking table (Succ, E_g-mpjpe, E_g-rot, E_l-rot, J_norm) per clip and overall", eval_tracking});
 

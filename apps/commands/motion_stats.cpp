@@ -1,5 +1,6 @@
 // `mpyr motion stats SET [--json]`: the clips of a motion-set file with their quality report
 // (contacts, skating, penetration, joint ranges, bone lengths) as a table or one JSON object.
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <numbers>
@@ -43,13 +44,15 @@ int motion_stats_main(cli::Args& args) {
   const engine::Model model = engine::load_mjcf(model_path);
   const humanoid::MotionLibrary library(humanoid::load_motion_set(path), model);
   constexpr double deg = 180.0 / std::numbers::pi;
+  int name_width = 10;  // the clip column fits the longest name (folder imports: "ACCAD/Male1/Walk")
+  for (int c = 0; c < library.clip_count(); ++c) name_width = std::max(name_width, static_cast<int>(library.clip(c).name.size()));
   if (json) {
     std::printf("{\"motion_set\":%s,\"clips\":[", quoted(path).c_str());
   } else {
     std::printf("motion set %s: %d clips\n", path.c_str(), library.clip_count());
-    std::printf("%-10s %6s %7s %6s | %7s %8s %8s | %8s %8s | %8s %-8s | %8s %8s %-12s | %8s\n", "clip", "frames", "sec", "fps", "contact",
+    std::printf("%-*s %6s %7s %6s | %7s %8s %8s | %8s %8s | %8s %-8s | %8s %8s %-12s | %8s\n", name_width, "clip", "frames", "sec", "fps", "contact",
                 "c_h_max", "c<=2cm", "skate", "skate95", "lowest", "body", "range%", "rng_max", "worst", "bone_err");
-    std::printf("%-10s %6s %7s %6s | %7s %8s %8s | %8s %8s | %8s %-8s | %8s %8s %-12s | %8s\n", "", "", "s", "Hz", "%", "cm", "%", "m/s",
+    std::printf("%-*s %6s %7s %6s | %7s %8s %8s | %8s %8s | %8s %-8s | %8s %8s %-12s | %8s\n", name_width, "", "", "s", "Hz", "%", "cm", "%", "m/s",
                 "m/s", "cm", "", "%", "deg", "hinge", "mm");
   }
   for (int c = 0; c < library.clip_count(); ++c) {
@@ -68,7 +71,7 @@ int motion_stats_main(cli::Args& args) {
                   number(q.range_violation_fraction).c_str(), number(q.range_violation_max).c_str(),
                   quoted(q.range_violation_worst).c_str(), number(q.bone_length_error_max).c_str());
     } else {
-      std::printf("%-10s %6d %7.2f %6.1f | %7.1f %8.2f %8.1f | %8.3f %8.3f | %8.2f %-8s | %8.2f %8.1f %-12s | %8.4f\n", q.name.c_str(),
+      std::printf("%-*s %6d %7.2f %6.1f | %7.1f %8.2f %8.1f | %8.3f %8.3f | %8.2f %-8s | %8.2f %8.1f %-12s | %8.4f\n", name_width, q.name.c_str(),
                   q.frames, q.duration, clip.fps, 100 * q.contact_fraction, 100 * q.contact_height_max, 100 * q.contact_within_2cm,
                   q.skate_mean, q.skate_p95, 100 * q.lowest_point, q.lowest_body.c_str(), 100 * q.range_violation_fraction, deg * q.range_violation_max,
                   q.range_violation_worst.empty() ? "-" : q.range_violation_worst.c_str(), 1000 * q.bone_length_error_max);

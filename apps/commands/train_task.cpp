@@ -63,7 +63,7 @@ int train_task(cli::Args& args) {
   run.record_envs = static_cast<int>(args.get_int("record-envs", 4, 1, 64));
   run.evaluate_every = args.get_int("eval-every", 25, 0, 100000000);
   const int eval_envs = static_cast<int>(args.get_int("eval-envs", 64, 1, 65536));
-  const TeacherOptions options = parse_run_env_options(args, run, 512);
+  TeacherOptions options = parse_run_env_options(args, run, 512);
   args.finish();
   if (run.directory.empty())
     throw cli::UsageError("train task: give --out DIR (new run) or --resume DIR");
@@ -82,6 +82,7 @@ int train_task(cli::Args& args) {
                           "; only the moi interface has a selector (over its pyramid's levels)");
 
   const engine::Model model = load_task_model(options.engine, choice);
+  options.engine = task_engine_options(options.engine, model);
   auto motions = load_motions(options.motions, load_model(options.engine));
   const std::unique_ptr<pyramid::PyramidModel> pyramid = load_task_pyramid(choice);
   auto task = make_downstream_task(choice.task, model, options.engine.config, motions, config.seed);

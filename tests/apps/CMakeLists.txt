@@ -3,6 +3,9 @@
 # The committed teacher (assets/models/teacher/) must still track: the full tracking evaluation of
 # every bundled clip (about ten seconds) against the thresholds its manifest derives from the
 # evaluation at export time, so an engine or task change that breaks the teacher fails CI.
+# The committed teacher and pyramid were trained and exported on the first ten bundled clips
+# (data/motions/cmu.motionset has seventeen since issue 18); their checks evaluate those ten.
+set(FIRST_TEN_CLIPS "07_01,10_06,115_02,115_06,13_32,16_07,16_27,35_17,80_10,83_66")
 set(TEACHER_DIR ${PROJECT_SOURCE_DIR}/assets/models/teacher)
 if(EXISTS ${TEACHER_DIR}/manifest.json)
   file(READ ${TEACHER_DIR}/manifest.json TEACHER_MANIFEST)
@@ -10,13 +13,13 @@ if(EXISTS ${TEACHER_DIR}/manifest.json)
   string(JSON TEACHER_MIN_SUCCESS GET "${TEACHER_MANIFEST}" regression min_success_rate)
   string(JSON TEACHER_MAX_G_MPJPE GET "${TEACHER_MANIFEST}" regression max_g_mpjpe_mm)
   add_test(NAME teacher_still_tracks
-           COMMAND $<TARGET_FILE:mpyr> eval tracking --checkpoint ${TEACHER_DIR}/policy.ckpt --threads 1
+           COMMAND $<TARGET_FILE:mpyr> eval tracking --checkpoint ${TEACHER_DIR}/policy.ckpt --threads 1 --clips ${FIRST_TEN_CLIPS}
                    --min-success ${TEACHER_MIN_SUCCESS} --max-g-mpjpe ${TEACHER_MAX_G_MPJPE})
   set_tests_properties(teacher_still_tracks PROPERTIES LABELS unit TIMEOUT 300)
   # The same policy with f32 GEMMs, as a CPU without a native bf16 matmul runs it (the fallback of
   # eval tracking): rounding differs, the thresholds still hold.
   add_test(NAME teacher_still_tracks_in_f32
-           COMMAND $<TARGET_FILE:mpyr> eval tracking --checkpoint ${TEACHER_DIR}/policy.ckpt --threads 1 --matmul f32
+           COMMAND $<TARGET_FILE:mpyr> eval tracking --checkpoint ${TEACHER_DIR}/policy.ckpt --threads 1 --clips ${FIRST_TEN_CLIPS} --matmul f32
                    --min-success ${TEACHER_MIN_SUCCESS} --max-g-mpjpe ${TEACHER_MAX_G_MPJPE})
   set_tests_properties(teacher_still_tracks_in_f32 PROPERTIES LABELS unit TIMEOUT 300)
 else()
@@ -26,10 +29,23 @@ endif()
 # The thresholds are enforced: the same evaluation with a bar no policy can pass must fail.
 if(EXISTS ${TEACHER_DIR}/manifest.json)
   add_test(NAME teacher_check_can_fail
-           COMMAND $<TARGET_FILE:mpyr> eval tracking --checkpoint ${TEACHER_DIR}/policy.ckpt --threads 1
+           COMMAND $<TARGET_FILE:mpyr> eval tracking --checkpoint ${TEACHER_DIR}/policy.ckpt --threads 1 --clips ${FIRST_TEN_CLIPS}
                    --max-g-mpjpe 0.001)
   set_tests_properties(teacher_check_can_fail PROPERTIES LABELS unit TIMEOUT 300
                        PASS_REGULAR_EXPRESSION "E_g-mpjpe [0-9.]+ mm is above the allowed 0.00 mm")
+endif()
+
+# The bundled set's held-out split gives the table its training and held-out rows; --clips picks
+# clips by name and refuses one the set does not have, naming it.
+if(EXISTS ${TEACHER_DIR}/manifest.json)
+  add_test(NAME eval_tracking_reports_split_rows
+           COMMAND $<TARGET_FILE:mpyr> eval tracking --checkpoint ${TEACHER_DIR}/policy.ckpt --threads 1)
+  set_tests_properties(eval_tracking_reports_split_rows PROPERTIES LABELS unit TIMEOUT 300
+                       PASS_REGULAR_EXPRESSION "training +[0-9.]+% .*\\(13 clips\\).*held_out +[0-9.]+% .*\\(4 clips\\)")
+  add_test(NAME eval_tracking_refuses_an_unknown_clip
+           COMMAND $<TARGET_FILE:mpyr> eval tracking --checkpoint ${TEACHER_DIR}/policy.ckpt --threads 1 --clips 07_01,99_99)
+  set_tests_properties(eval_tracking_refuses_an_unknown_clip PROPERTIES LABELS unit TIMEOUT 300
+                       PASS_REGULAR_EXPRESSION "no clip '99_99' in the motion set")
 endif()
 
 # Training end to end: resume is bit-exact and periodic evaluation leaves training untouched, at
@@ -85,11 +101,11 @@ foreach(level 1 2 3)
   string(JSON min_success GET "${manifest}" regression min_success_rate)
   string(JSON max_g_mpjpe GET "${manifest}" regression max_g_mpjpe_mm)
   add_test(NAME pyramid_level${level}_still_tracks
-           COMMAND $<TARGET_FILE:mpyr> eval tracking --pyramid ${PYRAMID_DIR} --level ${level} --threads 1
+           COMMAND $<TARGET_FILE:mpyr> eval tracking --pyramid ${PYRAMID_DIR} --level ${level} --threads 1 --clips ${FIRST_TEN_CLIPS}
                    --min-success ${min_success} --max-g-mpjpe ${max_g_mpjpe})
   set_tests_properties(pyramid_level${level}_still_tracks PROPERTIES LABELS unit TIMEOUT 300)
   add_test(NAME pyramid_level${level}_check_can_fail
-           COMMAND $<TARGET_FILE:mpyr> eval tracking --pyramid ${PYRAMID_DIR} --level ${level} --threads 1 --max-g-mpjpe 0.001)
+           COMMAND $<TARGET_FILE:mpyr> eval tracking --pyramid ${PYRAMID_DIR} --level ${level} --threads 1 --clips ${FIRST_TEN_CLIPS} --max-g-mpjpe 0.001)
   set_tests_properties(pyramid_level${level}_check_can_fail PROPERTIES LABELS unit TIMEOUT 300
                        PASS_REGULAR_EXPRESSION "E_g-mpjpe [0-9.]+ mm is above the allowed 0.00 mm")
   # the random-rollout statistics run on the committed level (their figures: docs/pyramid.md)
@@ -106,7 +122,7 @@ foreach(level 1 2 3)
       endif()
       add_test(NAME ${name}
                COMMAND ${CMAKE_COMMAND} -DMPYR=$<TARGET_FILE:mpyr> -DPYRAMID=${PYRAMID_DIR} -DLEVEL=${level}
-                       -DINVERT=${invert} -P ${CMAKE_CURRENT_SOURCE_DIR}/pyramid_orderings_check.cmake)
+                       -DINVERT=${invert} -DCLIPS=${FIRST_TEN_CLIPS} -P ${CMAKE_CURRENT_SOURCE_DIR}/pyramid_orderings_check.cmake)
       set_tests_properties(${name} PROPERTIES LABELS unit TIMEOUT 300)
       if(invert)
         set_tests_properties(${name} PROPERTIES PASS_REGULAR_EXPRESSION "orderings of level ${level} against level [0-9] no longer hold")
@@ -114,3 +130,11 @@ foreach(level 1 2 3)
     endforeach()
   endif()
 endforeach()
+
+# `mpyr motion import DIR --recursive` on a generated AMASS-like folder: names, skipped-file list,
+# betas/gender note, one thread against two (motion_import_folder.cmake).
+add_test(NAME motion_import_folder
+         COMMAND ${CMAKE_COMMAND} -DMPYR=$<TARGET_FILE:mpyr> -DWRITER=$<TARGET_FILE:humanoid_amass_folder_writer>
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/motion_import_folder
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/motion_import_folder.cmake)
+set_tests_properties(motion_import_folder PROPERTIES LABELS unit TIMEOUT 120)

@@ -3,11 +3,16 @@
 # below, 0 a tie) still hold: both levels are evaluated again and every non-tie sign must come out
 # the same. INVERT=1 expects the opposite signs, so the check is shown to fail when they do not hold.
 # cmake -DMPYR=<mpyr> -DPYRAMID=<dir> -DLEVEL=<2|3> [-DINVERT=1] -P pyramid_orderings_check.cmake
+# [-DCLIPS=NAME,NAME...: the clips the levels were exported on]
 file(READ ${PYRAMID}/level${LEVEL}.manifest.json manifest)
+set(clip_option "")
+if(CLIPS)
+  set(clip_option --clips ${CLIPS})
+endif()
 string(JSON below GET "${manifest}" orderings versus_level)
 
 function(evaluate level out_var)
-  execute_process(COMMAND ${MPYR} eval tracking --pyramid ${PYRAMID} --level ${level} --json --threads 1
+  execute_process(COMMAND ${MPYR} eval tracking --pyramid ${PYRAMID} --level ${level} --json --threads 1 ${clip_option}
                   RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT status EQUAL 0)
     message(FATAL_ERROR "eval tracking --level ${level}: exit ${status}\n${err}")

@@ -10,3 +10,8 @@ foreach(src ${HUMANOID_TEST_SOURCES})
     mpyr_add_test(humanoid_${name} SOURCES ${src} LIBS mpyr_humanoid ZLIB::ZLIB)
   endif()
 endforeach()
+
+# Writes the AMASS-like test folder (amass_folder_fixture.hpp) for the command-line test
+# tests/apps/motion_import_folder.cmake.
+add_executable(humanoid_amass_folder_writer amass_folder_writer.cpp)
+target_link_libraries(humanoid_amass_folder_writer PRIVATE mpyr_options ZLIB::ZLIB)

@@ -20,8 +20,9 @@ inline const SmplSkeleton& humanoid_skeleton() {
   return skeleton;
 }
 inline const std::vector<std::string>& bundled_clip_names() {
-  static const std::vector<std::string> names = {"07_01", "35_17", "16_07", "16_27", "115_02",
-                                                 "13_32", "115_06", "10_06", "80_10", "83_66"};
+  static const std::vector<std::string> names = {"07_01", "35_17", "16_07", "16_27", "115_02", "13_32",
+                                                 "115_06", "10_06", "80_10", "83_66",  // the first ten
+                                                 "09_03", "16_29", "16_51", "132_19", "16_33", "16_35", "16_53"};
   return names;
 }
 inline std::string bundled_clip_path(const std::string& name) {

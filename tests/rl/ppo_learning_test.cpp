@@ -213,6 +213,31 @@ TEST(PpoLearning, PolicyFileActsLikeTheLearner) {
   EXPECT_EQ(std::memcmp(a, b, sizeof(a)), 0);
 }
 
+// A new run that starts from a policy (train teacher --init-policy) acts like it from the start but
+// counts its own iterations from 0, with its own critic.
+TEST(PpoLearning, StartingFromAPolicyKeepsTheActorNotTheIterations) {
+  PendulumBalance env(env_config());
+  const std::unique_ptr<Ppo> owned = trained_three_iterations(env);
+  nn::Checkpoint policy;
+  owned->save_policy(policy);
+  Ppo fine_tuned(env.obs_dim(), env.action_dim(), env.num_envs(), test_config(9));
+  Ppo fresh(env.obs_dim(), env.action_dim(), env.num_envs(), test_config(9));
+  fine_tuned.start_from_policy(policy);
+  EXPECT_EQ(fine_tuned.iterations(), 0);
+  const std::vector<float>& obs = kTwoObservations;
+  float a[2], b[2], c[2];
+  owned->act_deterministic(obs.data(), 2, a);
+  fine_tuned.act_deterministic(obs.data(), 2, b);
+  fresh.act_deterministic(obs.data(), 2, c);
+  EXPECT_EQ(std::memcmp(a, b, sizeof(a)), 0);
+  EXPECT_NE(std::memcmp(a, c, sizeof(a)), 0);
+  nn::Checkpoint tuned, untouched;
+  fine_tuned.save_learner(tuned);
+  fresh.save_learner(untouched);
+  ASSERT_TRUE(tuned.contains("ppo.critic.w0"));
+  EXPECT_EQ(tuned.at("ppo.critic.w0").bytes, untouched.at("ppo.critic.w0").bytes);  // the critic is the fresh one
+}
+
 // The adaptive rate moves by 1.5 per minibatch step in the direction the KL asks for, stays in
 // [0.01, 100], is logged, and survives a checkpoint round trip.
 TEST(PpoLearning, AdaptiveLearningRateFollowsTheKl) {

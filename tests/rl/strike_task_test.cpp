@@ -16,6 +16,7 @@
 
 #include "bundled_assets.hpp"
 #include "engine/contact_report.hpp"
+#include "engine/mjcf_loader.hpp"
 #include "engine/model_compose.hpp"
 #include "engine/step.hpp"
 #include "humanoid/smpl_skeleton.hpp"
@@ -151,20 +152,42 @@ TEST(StrikeTask, APushByANonStrikeBodyEndsTheEpisodeAStrikeBodysDoesNot) {
     const humanoid::MotionFrameBatch& h = b.task->humanoid();
     b.put_target(0, h.at(h.body_position, 0, 0) - b.state.q(0, 0) + 0.28, 0.0, 0.9);
     b.state.v(b.task->target_dof(), 0) = -3.0f;  // thrown at the pelvis
-    b.sim.step(b.state, 4);
-    double strongest = 0.0;  // the hardest push on the target by a body other than the strike ones
-    for (int j = 0; j < humanoid::kSmplJointCount; ++j) {
-      const std::string name = humanoid::kSmplJointNames[static_cast<size_t>(j)];
-      if (name == "R_Hand" || name == "R_Wrist" || name == "R_Elbow") continue;
-      std::vector<double> force(1);
-      engine::pair_contact_forces(b.model, b.sim.collision_plan(), b.state,
-                                  b.model.find_body("target"), b.model.find_body(name), force);
-      strongest = std::max(strongest, force[0]);
+    // the hardest push on the target by a body other than the strike ones, physics step by step
+    // until it lands (the gap to close depends on the start pose the motion set gave)
+    double strongest = 0.0;
+    for (int step = 0; step < 16 && strongest <= 50.0; ++step) {
+      b.sim.step(b.state, 1);
+      for (int j = 0; j < humanoid::kSmplJointCount; ++j) {
+        const std::string name = humanoid::kSmplJointNames[static_cast<size_t>(j)];
+        if (name == "R_Hand" || name == "R_Wrist" || name == "R_Elbow") continue;
+        std::vector<double> force(1);
+        engine::pair_contact_forces(b.model, b.sim.collision_plan(), b.state,
+                                    b.model.find_body("target"), b.model.find_body(name), force);
+        strongest = std::max(strongest, force[0]);
+      }
     }
     ASSERT_GT(strongest, 50.0);
     b.score();
     EXPECT_EQ(b.terminated[0], exempt ? 0 : 1) << (exempt ? "every body a strike body" : "default");
   }
+}
+
+// The scene brings contact slots for its object: 16 per free body (engine::contact_slots_for),
+// and the target resting beside a standing humanoid drops no contact candidate.
+TEST(StrikeTask, TheSceneSizesContactSlotsForTheTargetToo) {
+  const std::string assets = std::string(MPYR_SOURCE_DIR) + "/assets/";
+  EXPECT_EQ(engine::contact_slots_for(engine::load_mjcf(assets + "smpl_humanoid.xml")), 16);
+  Bench b(1);
+  EXPECT_EQ(b.state.contact_slots, 32);
+  b.put_target(0, 0.28, 0.0, 0.9);
+  b.state.v(b.task->target_dof(), 0) = -3.0f;  // thrown at the pelvis, as the push test does
+  int most = 0;
+  for (int step = 0; step < 16; ++step) {
+    b.sim.step(b.state, 1);
+    most = std::max(most, static_cast<int>(b.state.contact_count[0]));
+    EXPECT_EQ(b.state.contact_overflow[0], 0) << "step " << step;
+  }
+  EXPECT_GT(most, 16);  // more than the humanoid's own 16 slots would have held
 }
 
 }  // namespace
