@@ -73,6 +73,16 @@ std::vector<int> select_clip_indices(const std::string& selection, const humanoi
   }
 }
 
+TrackingEvaluation append_eval_rows(const TrackingEvaluation& all, const std::vector<int>& held_out,
+                                    const std::string& name, std::string& members) {
+  const std::vector<int> training = humanoid::complement_clips(held_out, static_cast<int>(all.clips.size()));
+  TrackingEvaluation row = rl::select_clips(all, training);
+  members += (members.empty() ? "" : ", ") + json_string(name) + ": " + tracking_overall_json(row);
+  if (!held_out.empty())
+    members += ", " + json_string(name + "_held_out") + ": " + tracking_overall_json(rl::select_clips(all, held_out));
+  return row;
+}
+
 std::string tracking_json(const TrackingEvaluation& r, const TrackingRows& rows) {
   char buffer[512];
   std::snprintf(buffer, sizeof(buffer),

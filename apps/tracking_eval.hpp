@@ -55,6 +55,13 @@ TrackingRows split_rows(const TrackingEvaluation& evaluation, const std::vector<
 std::vector<int> select_clip_indices(const std::string& selection, const humanoid::MotionLibrary& library,
                                      const std::vector<int>& held_out);
 
+// A training run's eval.jsonl members for one failure rule: `"<name>": {overall figures}` of the
+// training clips (every clip without a split) and, with a split, `"<name>_held_out": {...}` of the
+// held-out ones, appended to `members` (", " first when it is not empty). Returns the training row,
+// which the run's score and focusing look at.
+TrackingEvaluation append_eval_rows(const TrackingEvaluation& all, const std::vector<int>& held_out,
+                                    const std::string& name, std::string& members);
+
 // {"overall": {"success_rate", "g_mpjpe_mm", "g_rot_deg", "l_rot_deg", "j_norm", "clips",
 //  "failure_rule"}, <row name>: {overall figures} for each row, "clips": [...]}
 std::string tracking_json(const TrackingEvaluation& evaluation, const TrackingRows& rows = {});

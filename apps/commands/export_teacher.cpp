@@ -1,8 +1,9 @@
 // `mpyr export teacher`: turns a teacher run into a shippable model directory — policy.ckpt (the
 // actor and observation statistics only), config.txt, eval.json (the tracking evaluation of the
 // exported policy) and manifest.json (run commands and commits, seed, iterations, samples, wall
-// time, the evaluation (PHC's rule, and the 0.25 m training rule as eval_strict), and
-// the regression thresholds the CI test of the committed teacher uses).
+// time, the evaluation (PHC's rule, and the 0.25 m training rule as eval_strict) with training and
+// held-out rows when the motion set has a split, and the regression thresholds the CI tests of the
+// committed teacher use, overall and per row).
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -66,13 +67,32 @@ int export_teacher(cli::Args& args) {
   request.checkpoint = (out_dir / "policy.ckpt").string();
   request.config = config;
   const TrackingEvaluation evaluation = evaluate_tracking(request);
-  const std::string eval_json = tracking_json(evaluation);
+  // with a held-out split: training and held-out rows, each with its own thresholds
+  const auto motions = load_motions(request.options.motions, load_model(request.options.engine));
+  const std::vector<int> held_out = held_out_clips(request.options, *motions);
+  const TrackingRows rows = split_rows(evaluation, held_out);
+  const std::string eval_json = tracking_json(evaluation, rows);
   std::ofstream(out_dir / "eval.json") << eval_json << "\n";
   request.failure = FailureRule::Strict;  // the training rule
   const TrackingEvaluation strict = evaluate_tracking(request);
+  const TrackingRows strict_rows = split_rows(strict, held_out);
 
   const RunTotals totals = load_run_totals(learner);
   const RegressionThresholds regression = thresholds_for(evaluation);
+  std::string row_thresholds, split_json = "null";
+  for (const auto& [name, row] : rows) {
+    const RegressionThresholds t = thresholds_for(row);
+    char text[160];
+    std::snprintf(text, sizeof(text), ", \"%s\": {\"min_success_rate\": %.10g, \"max_g_mpjpe_mm\": %.10g}", name.c_str(),
+                  t.min_success_rate, t.max_g_mpjpe_mm);
+    row_thresholds += text;
+  }
+  if (!held_out.empty()) {
+    split_json = "{\"file\": " + json_string(request.options.held_out) + ", \"held_out\": [";
+    for (size_t i = 0; i < held_out.size(); ++i)
+      split_json += (i ? ", " : "") + json_string(motions->clip(held_out[i]).name);
+    split_json += "]}";
+  }
   std::ostringstream manifest;
   manifest.precision(10);
   manifest << "{\n  \"model\": \"motion-tracking teacher (PPO, rl/tracking_task.hpp)\",\n"
@@ -86,19 +106,20 @@ int export_teacher(cli::Args& args) {
            << "  \"env_steps\": " << static_cast<long long>(totals.env_steps) << ",\n  \"wall_s\": " << totals.wall_s << ",\n"
            << "  \"gain_scale\": " << request.options.engine.config.gain_scale << ",\n"
            << "  \"config\": " << json_string(rl::to_string(config)) << ",\n"
+           << "  \"split\": " << split_json << ",\n"
            << "  \"eval\": " << eval_json << ",\n"
-           << "  \"eval_strict\": " << tracking_json(strict) << ",\n"
+           << "  \"eval_strict\": " << tracking_json(strict, strict_rows) << ",\n"
            << "  \"regression\": {\"min_success_rate\": " << regression.min_success_rate
-           << ", \"max_g_mpjpe_mm\": " << regression.max_g_mpjpe_mm << "}\n}\n";
+           << ", \"max_g_mpjpe_mm\": " << regression.max_g_mpjpe_mm << row_thresholds << "}\n}\n";
   std::ofstream(out_dir / "manifest.json") << manifest.str();
-  print_tracking_table(stdout, evaluation);
-  print_tracking_table(stdout, strict);
+  print_tracking_table(stdout, evaluation, rows);
+  print_tracking_table(stdout, strict, strict_rows);
   std::printf("exported %s (iteration %lld, %.0f env-steps, %.0f s of training) to %s\n", run.c_str(),
               static_cast<long long>(iteration), totals.env_steps, totals.wall_s, out.c_str());
   return 0;
 }
 
-const cli::Registrar registrar({"export teacher", "--run DIR [--checkpoint FILE (default DIR/checkpoint.ckpt)] --out DIR [--motions SET] [--gain-scale G] [--threads T]",
+const cli::Registrar registrar({"export teacher", "--run DIR [--checkpoint FILE (default DIR/checkpoint.ckpt)] --out DIR [--motions SET] [--held-out FILE|none] [--gain-scale G] [--threads T]",
                                 "write a teacher run's policy, config, evaluation and manifest to a model directory",
                                 export_teacher});
 

@@ -25,15 +25,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// "phc" / "strict": the training clips' rows; with a held-out split also "phc_held_out" /
+// "strict_held_out" (apps/tracking_eval.hpp). The score looks at the training clips alone.
 rl::RunLoopOptions::Evaluation evaluate_level(const nn::Checkpoint& saved,
-                                              const rl::TrackingEvaluator& evaluator, int level) {
+                                              const rl::TrackingEvaluator& evaluator, int level,
+                                              const std::vector<int>& held_out) {
   pyramid::PyramidModel model = pyramid::PyramidModel::load(saved);
   rl::RunLoopOptions::Evaluation result;
   for (const FailureRule rule : {FailureRule::Phc, FailureRule::Strict}) {
     const TrackingEvaluation evaluation =
-        evaluate_pyramid_level(evaluator, model, level, false, rule);
-    result.json_members += std::string(rule == FailureRule::Phc ? "\"phc\": " : ", \"strict\": ") +
-                           tracking_overall_json(evaluation);
+        append_eval_rows(evaluate_pyramid_level(evaluator, model, level, false, rule), held_out,
+                         rl::failure_rule_name(rule), result.json_members);
     if (rule == FailureRule::Phc)
       result.score = evaluation.success_rate - 1e-6 * evaluation.g_mpjpe_mm;
   }
@@ -87,6 +89,7 @@ int train_pyramid(cli::Args& args) {
   auto motions = load_motions(options.motions, model);
   rl::TrackingTaskConfig task_config;
   task_config.seed = config.seed;
+  task_config.held_out_clips = held_out_clips(options, *motions);  // a resumed run: its checkpoint's
   auto task = std::make_shared<rl::TrackingTask>(model, motions, task_config);
   rl::HumanoidEnv env(model, tracking_env_config(options, options.envs), task);
   std::unique_ptr<rl::Learner> learner;
@@ -102,13 +105,13 @@ int train_pyramid(cli::Args& args) {
   }
   const rl::TrackingEvaluator evaluator = make_tracking_evaluator(options, config.seed);
   run.evaluate = [&](const nn::Checkpoint& saved) {
-    return evaluate_level(saved, evaluator, level);
+    return evaluate_level(saved, evaluator, level, task->config().held_out_clips);
   };
   std::fprintf(stderr,
-               "train pyramid: level %d (%s profile), %s %s, %d envs, %d clips, %d threads\n",
+               "train pyramid: level %d (%s profile), %s %s, %d envs, %d clips (%zu held out), %d threads\n",
                level, config.profile.c_str(), level == 1 ? "teacher" : "frozen levels from",
                (level == 1 ? teacher_path : pyramid_path).c_str(), options.envs,
-               motions->clip_count(), options.engine.threads);
+               motions->clip_count(), task_config.held_out_clips.size(), options.engine.threads);
   rl::run_loop(*learner, run_loop_options(run));
   std::printf("run %s: %lld iterations; log %s/log.jsonl; checkpoint %s/checkpoint.ckpt\n",
               run.directory.c_str(), static_cast<long long>(learner->iterations()),
@@ -121,7 +124,7 @@ const cli::Registrar registrar(
      "--level 1|2|3 (--out DIR | --resume DIR) [--teacher DIR (level 1; assets/models/teacher)] "
      "[--pyramid DIR (levels 2, 3: the frozen lower levels; assets/models/pyramid)] [--config "
      "FILE] [--iterations N] "
-     "[--envs N (2048)] [--motions SET] [--checkpoint-every K] [--eval-every K (50; 0: off)] "
+     "[--envs N (2048)] [--motions SET] [--held-out FILE|none] [--checkpoint-every K] [--eval-every K (50; 0: off)] "
      "[--threads T] [--seed K]",
      "distil a pyramid level from the tracking teacher in closed loop (resumable run directory)",
      train_pyramid});

@@ -13,7 +13,6 @@
 #include "apps/teacher_setup.hpp"
 #include "apps/tracking_eval.hpp"
 #include "apps/training_run.hpp"
-#include "humanoid/clip_selection.hpp"
 #include "rl/tracking_task.hpp"
 
 namespace mpyr::apps {
@@ -32,15 +31,10 @@ TrainingRunOptions::Evaluation evaluate_and_focus(const nn::Checkpoint& policy, 
                                                   bool focus_failures) {
   TrainingRunOptions::Evaluation result;
   std::vector<double> weights;
-  const std::vector<int>& held_out = task.config().held_out_clips;
-  const std::vector<int> training = humanoid::complement_clips(held_out, evaluator.clip_count());
   for (const FailureRule rule : {FailureRule::Phc, FailureRule::Strict}) {
     const TrackingEvaluation all = evaluate_policy(evaluator, policy, config.matmul_precision, rule);
-    const TrackingEvaluation evaluation = rl::select_clips(all, training);
-    const std::string name = rule == FailureRule::Phc ? "phc" : "strict";
-    result.json_members += (rule == FailureRule::Phc ? "\"" : ", \"") + name + "\": " + tracking_overall_json(evaluation);
-    if (!held_out.empty())
-      result.json_members += ", \"" + name + "_held_out\": " + tracking_overall_json(rl::select_clips(all, held_out));
+    const TrackingEvaluation evaluation =
+        append_eval_rows(all, task.config().held_out_clips, rl::failure_rule_name(rule), result.json_members);
     if (rule != FailureRule::Phc) continue;
     result.score = evaluation.success_rate - 1e-6 * evaluation.g_mpjpe_mm;
     for (const ClipTracking& clip : all.clips)  // held-out clips are never drawn, whatever their weight
