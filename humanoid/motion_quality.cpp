@@ -145,6 +145,26 @@ ClipQuality clip_quality(const MotionLibrary& library, int clip, const engine::M
       }
     }
   q.range_violation_fraction = n ? violations / (static_cast<double>(n) * kHingeCount) : 0.0;
+
+  const auto local_rotation = [&](std::size_t f, std::size_t j) {
+    const double* r = &fr.body_rotation[(f * kSmplJointCount + j) * 4];
+    const Quat q_body = {r[0], r[1], r[2], r[3]};
+    if (kSmplParents[j] < 0) return q_body;
+    const double* p = &fr.body_rotation[(f * kSmplJointCount + static_cast<std::size_t>(kSmplParents[j])) * 4];
+    return quat_multiply(quat_conjugate({p[0], p[1], p[2], p[3]}), q_body);
+  };
+  for (std::size_t f = 0; f + 1 < n; ++f)
+    for (std::size_t j = 0; j < kSmplJointCount; ++j) {
+      const Quat a = local_rotation(f, j), b = local_rotation(f + 1, j);
+      const double dot = std::min(1.0, std::abs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]));
+      const double angle = 2.0 * std::acos(dot);
+      if (angle > kRotationJumpThreshold) ++q.rotation_jumps;
+      if (angle > q.rotation_jump_max) {
+        q.rotation_jump_max = angle;
+        q.rotation_jump_frame = static_cast<int>(f);
+        q.rotation_jump_body = kSmplJointNames[j];
+      }
+    }
   return q;
 }
 

@@ -1,6 +1,6 @@
 // Clip quality report of a motion library clip: foot contacts and how well they hold (height,
-// skating), ground penetration of any collision shape, hinge angles outside the MJCF ranges, and
-// bone lengths against the humanoid's. Definitions in docs/motion-data.md ("Quality report").
+// skating), ground penetration of any collision shape, hinge angles outside the MJCF ranges, bone
+// lengths against the humanoid's, and frame-to-frame rotation jumps. Definitions in docs/motion-data.md ("Quality report").
 #pragma once
 
 #include <string>
@@ -30,7 +30,17 @@ struct ClipQuality {
   double range_violation_max = 0.0;       // rad beyond the range, worst hinge-frame
   std::string range_violation_worst;      // joint name of that hinge ("" when none)
   double bone_length_error_max = 0.0;     // m: | |p_child - p_parent| - |rest offset| |, worst bone-frame
+  // Frame-to-frame jumps: the angle between consecutive frames' rotations of each body relative to
+  // its parent (the Pelvis's in the world), worst over the clip; and how many body-frames exceed
+  // kRotationJumpThreshold (capture glitches such as a foot flipping for one frame).
+  double rotation_jump_max = 0.0;  // rad
+  int rotation_jump_frame = 0;     // the jump from this frame to the next
+  std::string rotation_jump_body;  // SMPL body
+  int rotation_jumps = 0;
 };
+
+// 30 degrees between frames: the threshold of the bundled clips' glitch scan (data/motions/cmu/README-extra.md).
+inline constexpr double kRotationJumpThreshold = 0.5235987755982988;
 
 ClipQuality clip_quality(const MotionLibrary& library, int clip, const engine::Model& model,
                          const FootContactOptions& contacts = {});

@@ -50,10 +50,10 @@ int motion_stats_main(cli::Args& args) {
     std::printf("{\"motion_set\":%s,\"clips\":[", quoted(path).c_str());
   } else {
     std::printf("motion set %s: %d clips\n", path.c_str(), library.clip_count());
-    std::printf("%-*s %6s %7s %6s | %7s %8s %8s | %8s %8s | %8s %-8s | %8s %8s %-12s | %8s\n", name_width, "clip", "frames", "sec", "fps", "contact",
-                "c_h_max", "c<=2cm", "skate", "skate95", "lowest", "body", "range%", "rng_max", "worst", "bone_err");
-    std::printf("%-*s %6s %7s %6s | %7s %8s %8s | %8s %8s | %8s %-8s | %8s %8s %-12s | %8s\n", name_width, "", "", "s", "Hz", "%", "cm", "%", "m/s",
-                "m/s", "cm", "", "%", "deg", "hinge", "mm");
+    std::printf("%-*s %6s %7s %6s | %7s %8s %8s | %8s %8s | %8s %-8s | %8s %8s %-12s | %8s | %6s %8s %-14s\n", name_width, "clip", "frames", "sec", "fps", "contact",
+                "c_h_max", "c<=2cm", "skate", "skate95", "lowest", "body", "range%", "rng_max", "worst", "bone_err", "jumps", "jump_max", "at");
+    std::printf("%-*s %6s %7s %6s | %7s %8s %8s | %8s %8s | %8s %-8s | %8s %8s %-12s | %8s | %6s %8s %-14s\n", name_width, "", "", "s", "Hz", "%", "cm", "%", "m/s",
+                "m/s", "cm", "", "%", "deg", "hinge", "mm", ">30deg", "deg", "body@frame");
   }
   for (int c = 0; c < library.clip_count(); ++c) {
     const humanoid::ClipQuality q = humanoid::clip_quality(library, c, model);
@@ -63,18 +63,22 @@ int motion_stats_main(cli::Args& args) {
                   "\"contact_fraction\":%s,\"contact_height_max_m\":%s,\"contact_height_p95_m\":%s,\"contact_within_2cm\":%s,"
                   "\"skate_mean_mps\":%s,\"skate_p95_mps\":%s,\"lowest_point_m\":%s,\"lowest_frame\":%d,\"lowest_body\":%s,"
                   "\"range_violation_fraction\":%s,\"range_violation_max_rad\":%s,\"range_violation_worst\":%s,"
-                  "\"bone_length_error_max_m\":%s}",
+                  "\"bone_length_error_max_m\":%s,\"rotation_jumps\":%d,\"rotation_jump_max_rad\":%s,"
+                  "\"rotation_jump_frame\":%d,\"rotation_jump_body\":%s}",
                   c ? "," : "", quoted(q.name).c_str(), quoted(clip.source).c_str(), q.frames, number(q.duration).c_str(),
                   number(clip.fps).c_str(), number(clip.weight).c_str(), number(q.contact_fraction).c_str(),
                   number(q.contact_height_max).c_str(), number(q.contact_height_p95).c_str(), number(q.contact_within_2cm).c_str(),
                   number(q.skate_mean).c_str(), number(q.skate_p95).c_str(), number(q.lowest_point).c_str(), q.lowest_frame, quoted(q.lowest_body).c_str(),
                   number(q.range_violation_fraction).c_str(), number(q.range_violation_max).c_str(),
-                  quoted(q.range_violation_worst).c_str(), number(q.bone_length_error_max).c_str());
+                  quoted(q.range_violation_worst).c_str(), number(q.bone_length_error_max).c_str(), q.rotation_jumps,
+                  number(q.rotation_jump_max).c_str(), q.rotation_jump_frame, quoted(q.rotation_jump_body).c_str());
     } else {
-      std::printf("%-*s %6d %7.2f %6.1f | %7.1f %8.2f %8.1f | %8.3f %8.3f | %8.2f %-8s | %8.2f %8.1f %-12s | %8.4f\n", name_width, q.name.c_str(),
+      const std::string at = q.rotation_jump_body + "@" + std::to_string(q.rotation_jump_frame);
+      std::printf("%-*s %6d %7.2f %6.1f | %7.1f %8.2f %8.1f | %8.3f %8.3f | %8.2f %-8s | %8.2f %8.1f %-12s | %8.4f | %6d %8.1f %-14s%s\n", name_width, q.name.c_str(),
                   q.frames, q.duration, clip.fps, 100 * q.contact_fraction, 100 * q.contact_height_max, 100 * q.contact_within_2cm,
                   q.skate_mean, q.skate_p95, 100 * q.lowest_point, q.lowest_body.c_str(), 100 * q.range_violation_fraction, deg * q.range_violation_max,
-                  q.range_violation_worst.empty() ? "-" : q.range_violation_worst.c_str(), 1000 * q.bone_length_error_max);
+                  q.range_violation_worst.empty() ? "-" : q.range_violation_worst.c_str(), 1000 * q.bone_length_error_max,
+                  q.rotation_jumps, deg * q.rotation_jump_max, at.c_str(), q.rotation_jumps > 0 ? "  <- jumps" : "");
     }
   }
   if (json) std::printf("]}\n");

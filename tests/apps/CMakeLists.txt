@@ -1,35 +1,47 @@
 # Command-line tests of the mpyr program.
 
-# The committed teacher (assets/models/teacher/) must still track: the full tracking evaluation of
-# every bundled clip (about ten seconds) against the thresholds its manifest derives from the
-# evaluation at export time, so an engine or task change that breaks the teacher fails CI.
-# The committed teacher and pyramid were trained and exported on the first ten bundled clips
-# (data/motions/cmu.motionset has seventeen since issue 18); their checks evaluate those ten.
+# The committed teachers must still track: the full tracking evaluation against the thresholds each
+# manifest derives from its evaluation at export time (about ten seconds), so an engine or task
+# change that breaks a teacher fails CI. The default teacher (assets/models/teacher/, the second)
+# is checked on its training clips and on the held-out split, each row with its own thresholds;
+# the first (assets/models/teacher_v1/) on the ten clips it was trained and exported on. The
+# f32 variants run the bf16-trained policies with f32 GEMMs, as a CPU without a native bf16 matmul
+# does (the fallback of eval tracking): rounding differs, the thresholds still hold.
 set(FIRST_TEN_CLIPS "07_01,10_06,115_02,115_06,13_32,16_07,16_27,35_17,80_10,83_66")
 set(TEACHER_DIR ${PROJECT_SOURCE_DIR}/assets/models/teacher)
+set(TEACHER_V1_DIR ${PROJECT_SOURCE_DIR}/assets/models/teacher_v1)
+# teacher_check(NAME DIR CLIPS [ROW]): NAME and NAME_in_f32 evaluate DIR/policy.ckpt on CLIPS against the
+# manifest's regression thresholds (those of regression.ROW when ROW is given)
+function(teacher_check name dir clips)
+  file(READ ${dir}/manifest.json manifest)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${dir}/manifest.json)
+  string(JSON min_success GET "${manifest}" regression ${ARGN} min_success_rate)
+  string(JSON max_g_mpjpe GET "${manifest}" regression ${ARGN} max_g_mpjpe_mm)
+  foreach(precision run f32)
+    set(test_name ${name})
+    if(precision STREQUAL "f32")
+      set(test_name ${name}_in_f32)
+    endif()
+    add_test(NAME ${test_name}
+             COMMAND $<TARGET_FILE:mpyr> eval tracking --checkpoint ${dir}/policy.ckpt --threads 1 --clips ${clips}
+                     --matmul ${precision} --min-success ${min_success} --max-g-mpjpe ${max_g_mpjpe})
+    set_tests_properties(${test_name} PROPERTIES LABELS unit TIMEOUT 300)
+  endforeach()
+endfunction()
 if(EXISTS ${TEACHER_DIR}/manifest.json)
-  file(READ ${TEACHER_DIR}/manifest.json TEACHER_MANIFEST)
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${TEACHER_DIR}/manifest.json)
-  string(JSON TEACHER_MIN_SUCCESS GET "${TEACHER_MANIFEST}" regression min_success_rate)
-  string(JSON TEACHER_MAX_G_MPJPE GET "${TEACHER_MANIFEST}" regression max_g_mpjpe_mm)
-  add_test(NAME teacher_still_tracks
-           COMMAND $<TARGET_FILE:mpyr> eval tracking --checkpoint ${TEACHER_DIR}/policy.ckpt --threads 1 --clips ${FIRST_TEN_CLIPS}
-                   --min-success ${TEACHER_MIN_SUCCESS} --max-g-mpjpe ${TEACHER_MAX_G_MPJPE})
-  set_tests_properties(teacher_still_tracks PROPERTIES LABELS unit TIMEOUT 300)
-  # The same policy with f32 GEMMs, as a CPU without a native bf16 matmul runs it (the fallback of
-  # eval tracking): rounding differs, the thresholds still hold.
-  add_test(NAME teacher_still_tracks_in_f32
-           COMMAND $<TARGET_FILE:mpyr> eval tracking --checkpoint ${TEACHER_DIR}/policy.ckpt --threads 1 --clips ${FIRST_TEN_CLIPS} --matmul f32
-                   --min-success ${TEACHER_MIN_SUCCESS} --max-g-mpjpe ${TEACHER_MAX_G_MPJPE})
-  set_tests_properties(teacher_still_tracks_in_f32 PROPERTIES LABELS unit TIMEOUT 300)
+  teacher_check(teacher_still_tracks ${TEACHER_DIR} training training)
+  teacher_check(teacher_still_tracks_held_out ${TEACHER_DIR} held-out held_out)
 else()
   message(STATUS "tests/apps: no committed teacher (assets/models/teacher/manifest.json); teacher_still_tracks not added")
+endif()
+if(EXISTS ${TEACHER_V1_DIR}/manifest.json)
+  teacher_check(teacher_v1_still_tracks ${TEACHER_V1_DIR} ${FIRST_TEN_CLIPS})
 endif()
 
 # The thresholds are enforced: the same evaluation with a bar no policy can pass must fail.
 if(EXISTS ${TEACHER_DIR}/manifest.json)
   add_test(NAME teacher_check_can_fail
-           COMMAND $<TARGET_FILE:mpyr> eval tracking --checkpoint ${TEACHER_DIR}/policy.ckpt --threads 1 --clips ${FIRST_TEN_CLIPS}
+           COMMAND $<TARGET_FILE:mpyr> eval tracking --checkpoint ${TEACHER_DIR}/policy.ckpt --threads 1 --clips training
                    --max-g-mpjpe 0.001)
   set_tests_properties(teacher_check_can_fail PROPERTIES LABELS unit TIMEOUT 300
                        PASS_REGULAR_EXPRESSION "E_g-mpjpe [0-9.]+ mm is above the allowed 0.00 mm")

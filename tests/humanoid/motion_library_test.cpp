@@ -283,5 +283,36 @@ TEST(BundledMotionSet, LoadsWithoutPenetrationAndWithHumanoidBones) {
   }
 }
 
+// The quality report flags the glitches data/motions/cmu/README-extra.md lists, at their frames
+// (library frame = kept BVH frame - 1: the rest-pose frame 0 is dropped), and none in 132_19,
+// which that scan found clean.
+TEST(BundledMotionSet, TheQualityReportFlagsTheListedGlitches) {
+  const MotionLibrary library(load_motion_set(std::string(MPYR_SOURCE_DIR) + "/data/motions/cmu.motionset"), humanoid_model());
+  const auto quality_of = [&](const std::string& name) {
+    for (int c = 0; c < library.clip_count(); ++c)
+      if (library.clip(c).name == name) return clip_quality(library, c, humanoid_model());
+    ADD_FAILURE() << "no clip " << name;
+    return ClipQuality{};
+  };
+  struct Glitch {
+    const char* clip;
+    const char* body;
+    int frame;  // the jump from this library frame to the next
+  };
+  // 16_29 kept frame 27: the LeftFoot flip (51 deg); 16_51 kept frame 32: LeftFoot 31 deg;
+  // 16_53 kept frame 4: RightToeBase 38.8 deg; 16_33 kept frames 4-5: the left thumb spike (L_Hand)
+  for (const Glitch g : {Glitch{"16_29", "L_Ankle", 25}, Glitch{"16_51", "L_Ankle", 30}, Glitch{"16_53", "R_Toe", 2},
+                         Glitch{"16_33", "L_Hand", 3}}) {
+    const ClipQuality q = quality_of(g.clip);
+    EXPECT_GT(q.rotation_jumps, 0) << g.clip;
+    EXPECT_GT(q.rotation_jump_max, kRotationJumpThreshold) << g.clip;
+    EXPECT_EQ(q.rotation_jump_body, g.body) << g.clip;
+    EXPECT_EQ(q.rotation_jump_frame, g.frame) << g.clip;
+  }
+  const ClipQuality clean = quality_of("132_19");
+  EXPECT_EQ(clean.rotation_jumps, 0);
+  EXPECT_LT(clean.rotation_jump_max, kRotationJumpThreshold);
+}
+
 }  // namespace
 }  // namespace mpyr::humanoid
