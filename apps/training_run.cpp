@@ -1,6 +1,7 @@
 // Run directories and PPO training through the shared run loop.
 #include "apps/training_run.hpp"
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -69,6 +70,23 @@ TeacherOptions parse_run_env_options(cli::Args& args, const TrainingRunOptions& 
     throw cli::UsageError(run.label + ": " + run.directory + " steps " + std::to_string(run_envs) +
                           " envs; resume it without --envs or with --envs " + std::to_string(run_envs));
   return options;
+}
+
+std::vector<std::string> copy_run_logs(const std::string& run_dir, const std::string& out_dir, const std::string& prefix,
+                                       const std::string& command) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> copied;
+  const std::string stem = prefix.empty() ? "" : prefix + ".";
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"log.jsonl", "log.jsonl"}, {"eval.jsonl", "evals.jsonl"}}) {
+    const fs::path source = fs::path(run_dir) / from;
+    if (!fs::exists(source)) {
+      std::fprintf(stderr, "%s: %s has no %s; not copied\n", command.c_str(), run_dir.c_str(), from.c_str());
+      continue;
+    }
+    fs::copy_file(source, fs::path(out_dir) / (stem + to), fs::copy_options::overwrite_existing);
+    copied.push_back(stem + to);
+  }
+  return copied;
 }
 
 rl::RunLoopOptions run_loop_options(const TrainingRunOptions& options) {

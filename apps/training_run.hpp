@@ -9,6 +9,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "apps/cli.hpp"
 #include "apps/teacher_setup.hpp"
@@ -60,6 +61,12 @@ TrainingRunOptions parse_run_options(cli::Args& args, const std::string& label, 
 // The tracking env options of a run (apps/teacher_setup.hpp): a resumed run steps its checkpoint's
 // env count unless --envs says otherwise, which is refused naming both counts.
 TeacherOptions parse_run_env_options(cli::Args& args, const TrainingRunOptions& run, int default_envs);
+// An export's copies of a run's log.jsonl and eval.jsonl, as <prefix>.log.jsonl and
+// <prefix>.evals.jsonl in `out_dir` (log.jsonl / evals.jsonl for an empty prefix), so that its
+// curves can be plotted from the export; absent ones are skipped with a note naming `command`.
+// Returns the names written.
+std::vector<std::string> copy_run_logs(const std::string& run_dir, const std::string& out_dir, const std::string& prefix,
+                                       const std::string& command);
 // The loop's options from the command line's.
 rl::RunLoopOptions run_loop_options(const TrainingRunOptions& options);
 

@@ -52,22 +52,6 @@ std::string orderings_json(int level, const TrackingEvaluation& upper,
   return out.str();
 }
 
-// The run's log files beside the exported level (absent ones are skipped with a note).
-std::vector<std::string> copy_logs(const fs::path& run_dir, const fs::path& out_dir,
-                                   const std::string& prefix) {
-  std::vector<std::string> copied;
-  for (const auto& [from, to] : {std::pair<std::string, std::string>{"log.jsonl", ".log.jsonl"},
-                                 {"eval.jsonl", ".evals.jsonl"}}) {
-    if (!fs::exists(run_dir / from)) {
-      std::fprintf(stderr, "export pyramid: %s has no %s; not copied\n",
-                   run_dir.string().c_str(), from.c_str());
-      continue;
-    }
-    fs::copy_file(run_dir / from, out_dir / (prefix + to), fs::copy_options::overwrite_existing);
-    copied.push_back(prefix + to);
-  }
-  return copied;
-}
 
 int export_pyramid(cli::Args& args) {
   const std::string run = args.get_string("run", "");
@@ -109,7 +93,7 @@ int export_pyramid(cli::Args& args) {
   if (level > 1)
     orderings = orderings_json(
         level, phc, evaluate_pyramid_level(evaluator, model, level - 1, false, FailureRule::Phc));
-  const std::vector<std::string> logs = copy_logs(run_dir, out_dir, prefix);
+  const std::vector<std::string> logs = copy_run_logs(run_dir.string(), out_dir.string(), prefix, "export pyramid");
   const std::string eval_json = tracking_json(phc);
   std::ofstream(out_dir / (prefix + ".eval.json")) << eval_json << "\n";
 

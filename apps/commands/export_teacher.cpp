@@ -63,6 +63,7 @@ int export_teacher(cli::Args& args) {
   policy.put("ppo.iteration", {1}, std::span<const double>(&iteration, 1));
   policy.save(out_dir / "policy.ckpt");
   std::ofstream(out_dir / "config.txt") << rl::to_string(config);
+  const std::vector<std::string> logs = copy_run_logs(run, out, "", "export teacher");
 
   request.checkpoint = (out_dir / "policy.ckpt").string();
   request.config = config;
@@ -95,8 +96,10 @@ int export_teacher(cli::Args& args) {
   }
   std::ostringstream manifest;
   manifest.precision(10);
+  std::string log_files;
+  for (const std::string& name : logs) log_files += ", " + json_string(name.substr(0, name.find('.'))) + ": " + json_string(name);
   manifest << "{\n  \"model\": \"motion-tracking teacher (PPO, rl/tracking_task.hpp)\",\n"
-           << "  \"files\": {\"policy\": \"policy.ckpt\", \"config\": \"config.txt\", \"eval\": \"eval.json\"},\n"
+           << "  \"files\": {\"policy\": \"policy.ckpt\", \"config\": \"config.txt\", \"eval\": \"eval.json\"" << log_files << "},\n"
            << "  \"source_run\": " << json_string(run) << ",\n  \"source_checkpoint\": "
            << json_string(checkpoint_path.string()) << ",\n  \"invocations\": ";
   manifest << invocations_json(run);
