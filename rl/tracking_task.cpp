@@ -10,6 +10,9 @@
 #include "humanoid/body_state.hpp"
 
 namespace mpyr::rl {
+namespace {
+constexpr uint64_t kSwitchPurpose = 0x5357495443484553ull;  // "SWITCHES"
+}  // namespace
 
 TrackingTask::TrackingTask(const engine::Model& model, std::shared_ptr<const humanoid::MotionLibrary> motions,
                            TrackingTaskConfig config)
@@ -26,7 +29,22 @@ TrackingTask::TrackingTask(const engine::Model& model, std::shared_ptr<const hum
   if (!(p.share >= 0.0 && p.share <= 1.0) || !(p.hinge_sigma >= 0.0) || !(p.hinge_velocity_sigma >= 0.0) ||
       !(p.push_speed >= 0.0))
     throw std::invalid_argument("TrackingTask: start perturbation needs a share in [0, 1] and sigmas and push speed >= 0");
+  const ReferenceSwitchConfig& w = config_.switches;
+  if (!(w.share >= 0.0 && w.share <= 1.0) || w.earliest_step < 1 || w.latest_step < w.earliest_step)
+    throw std::invalid_argument("TrackingTask: switches need a share in [0, 1] and 1 <= earliest_step <= latest_step");
   rebuild_start_weights();
+  prepare_switches();
+}
+
+void TrackingTask::prepare_switches() {
+  switch_clips_.clear();
+  matcher_.reset();
+  if (config_.switches.share <= 0.0) return;
+  for (int c = 0; c < motions_->clip_count(); ++c)
+    if (std::find(config_.held_out_clips.begin(), config_.held_out_clips.end(), c) == config_.held_out_clips.end())
+      switch_clips_.push_back(c);
+  if (switch_clips_.size() < 2) throw std::invalid_argument("TrackingTask: switches need two clips to switch between");
+  matcher_ = std::make_unique<ClipMatcher>(*motions_);
 }
 
 void TrackingTask::rebuild_start_weights() {
@@ -42,8 +60,105 @@ void TrackingTask::rebuild_start_weights() {
   start_weights_ = motions_->start_weights(weights);  // throws for a wrong count or all-zero weights
 }
 
+bool TrackingTask::in_pending(int env, int episode_step) const {
+  const size_t e = static_cast<size_t>(env);
+  return e < pending_.size() && pending_[e].start_step >= 0 && episode_step >= pending_[e].start_step;
+}
+
+ReferenceSegment TrackingTask::segment_at(int env, int episode_step) const {
+  if (in_pending(env, episode_step)) return pending_[static_cast<size_t>(env)];
+  const size_t e = static_cast<size_t>(env);
+  return {clip_[e], start_time_[e], segment_step_[e], anchor_[e]};
+}
+
 double TrackingTask::time_of(int env, int episode_step) const {
-  return start_time_[static_cast<size_t>(env)] + episode_step * config_.control_dt;
+  const ReferenceSegment segment = segment_at(env, episode_step);
+  return segment.start_time + (episode_step - segment.start_step) * config_.control_dt;
+}
+
+void TrackingTask::resize_envs(size_t n) {
+  if (clip_.size() == n && segment_step_.size() == n) return;
+  clip_.resize(n, 0);
+  start_time_.resize(n, 0.0);
+  segment_step_.assign(n, 0);
+  anchor_.assign(n, ReferenceAnchor{});
+  ReferenceSegment none;
+  none.start_step = -1;
+  pending_.assign(n, none);
+  switching_.assign(n, 0);
+  switch_draws_.assign(n, 0);
+  episode_.assign(n, 0);
+  serial_.assign(n, 0);
+}
+
+void TrackingTask::start_segments(int env, uint64_t episode) {
+  const size_t e = static_cast<size_t>(env);
+  segment_step_[e] = 0;
+  anchor_[e] = ReferenceAnchor{};
+  pending_[e].start_step = -1;
+  ++serial_[e];
+  episode_[e] = episode;
+  switch_draws_[e] = 0;
+  switching_[e] = matcher_ && config_.fixed_clips.empty() &&
+                  engine::random_uniform(config_.seed ^ kSwitchPurpose, e, episode, 0) < config_.switches.share;
+  schedule_switch(env);
+}
+
+void TrackingTask::schedule_switch(int env) {
+  const size_t e = static_cast<size_t>(env);
+  if (!switching_[e]) return;
+  const ReferenceSwitchConfig& w = config_.switches;
+  const uint64_t seed = config_.seed ^ kSwitchPurpose;
+  const uint64_t draw = 1 + 2 * static_cast<uint64_t>(switch_draws_[e]++);
+  const int span = w.latest_step - w.earliest_step + 1;
+  const int step = segment_step_[e] + w.earliest_step +
+                   std::min(span - 1, static_cast<int>(engine::random_uniform(seed, e, episode_[e], draw) * span));
+  std::vector<int> candidates;
+  for (const int c : switch_clips_)
+    if (c != clip_[e]) candidates.push_back(c);
+  const int count = static_cast<int>(candidates.size());
+  const int clip = candidates[static_cast<size_t>(
+      std::min(count - 1, static_cast<int>(engine::random_uniform(seed, e, episode_[e], draw + 1) * count)))];
+  // the current segment's reference at the switch, anchored
+  humanoid::MotionFrameBatch at_switch;
+  at_switch.resize(1);
+  const int clips[1] = {clip_[e]};
+  const double times[1] = {start_time_[e] + (step - segment_step_[e]) * config_.control_dt};
+  motions_->sample(clips, times, at_switch);
+  apply_anchor(anchor_[e], 0, at_switch);
+  pending_[e] = plan_switch(*motions_, *matcher_, clip, step, at_switch, 0, config_.control_dt);
+}
+
+void TrackingTask::promote_segments(const int32_t* episode_step) {
+  for (size_t e = 0; e < pending_.size(); ++e) {
+    if (!in_pending(static_cast<int>(e), episode_step[e])) continue;
+    const ReferenceSegment next = pending_[e];
+    clip_[e] = next.clip;
+    start_time_[e] = next.start_time;
+    segment_step_[e] = next.start_step;
+    anchor_[e] = next.anchor;
+    pending_[e].start_step = -1;
+    ++serial_[e];  // the cached reference of the pending segment had this serial
+    schedule_switch(static_cast<int>(e));
+  }
+}
+
+void TrackingTask::sample_segments(const std::vector<int>& envs, const std::vector<int>& steps,
+                                   humanoid::MotionFrameBatch& out) const {
+  std::vector<int> clips(envs.size());
+  std::vector<double> times(envs.size());
+  std::vector<ReferenceAnchor> anchors(envs.size());
+  bool anchored = false;
+  for (size_t i = 0; i < envs.size(); ++i) {
+    const ReferenceSegment segment = segment_at(envs[i], steps[i]);
+    clips[i] = segment.clip;
+    times[i] = segment.start_time + (steps[i] - segment.start_step) * config_.control_dt;
+    anchors[i] = segment.anchor;
+    anchored = anchored || !segment.anchor.identity();
+  }
+  motions_->sample_into(envs, clips, times, out);
+  if (anchored)
+    for (size_t i = 0; i < envs.size(); ++i) apply_anchor(anchors[i], envs[i], out);
 }
 
 void TrackingTask::update_reference(const int32_t* episode_step, int step_offset, const uint8_t* mask) {
@@ -51,20 +166,21 @@ void TrackingTask::update_reference(const int32_t* episode_step, int step_offset
   if (static_cast<size_t>(reference_.num_envs) != n || reference_time_.size() != n) {
     reference_.resize(static_cast<int>(n));
     reference_time_.assign(n, std::numeric_limits<double>::quiet_NaN());
+    reference_serial_.assign(n, 0);
   }
-  std::vector<int> envs, clips;
-  std::vector<double> times;
+  std::vector<int> envs, steps;
   for (size_t e = 0; e < n; ++e) {
     if (mask && !mask[e]) continue;
-    const int env = static_cast<int>(e);
-    const double time = time_of(env, episode_step[e] + step_offset);
-    if (time == reference_time_[e]) continue;  // NaN never matches
+    const int env = static_cast<int>(e), step = episode_step[e] + step_offset;
+    const double time = time_of(env, step);
+    const uint32_t serial = serial_[e] + (in_pending(env, step) ? 1u : 0u);
+    if (time == reference_time_[e] && serial == reference_serial_[e]) continue;  // NaN never matches
     envs.push_back(env);
-    clips.push_back(clip_[e]);
-    times.push_back(time);
+    steps.push_back(step);
     reference_time_[e] = time;
+    reference_serial_[e] = serial;
   }
-  motions_->sample_into(envs, clips, times, reference_);
+  sample_segments(envs, steps, reference_);
 }
 
 void TrackingTask::invalidate_reference(int env) {
@@ -74,10 +190,7 @@ void TrackingTask::invalidate_reference(int env) {
 
 void TrackingTask::begin_episodes(const uint8_t* start, const int64_t* episode_index, engine::BatchState<float>& state) {
   const int n = state.num_envs;
-  if (static_cast<int>(clip_.size()) != n) {
-    clip_.assign(n, 0);
-    start_time_.assign(n, 0.0);
-  }
+  resize_envs(static_cast<size_t>(n));
   std::vector<int> envs;
   std::vector<uint64_t> episodes;
   for (int e = 0; e < n; ++e) {
@@ -101,6 +214,7 @@ void TrackingTask::begin_episodes(const uint8_t* start, const int64_t* episode_i
   for (size_t i = 0; i < envs.size(); ++i) {
     clip_[static_cast<size_t>(envs[i])] = clips[i];
     start_time_[static_cast<size_t>(envs[i])] = times[i];
+    start_segments(envs[i], episodes[i]);
     invalidate_reference(envs[i]);
   }
   // Into entries 0, 1, ... of a batch that keeps its size, so that it is not reallocated at every
@@ -159,6 +273,7 @@ void TrackingTask::observe(const engine::BatchState<float>& state, const int32_t
 void TrackingTask::score(const engine::BatchState<float>& state, const int32_t* episode_step, float* rewards,
                          uint8_t* terminated, uint8_t* truncated) {
   const int n = state.num_envs;
+  promote_segments(episode_step);
   humanoid::body_state_from_engine(model_, layout_, state, humanoid_);
   humanoid_fresh_ = true;
   update_reference(episode_step, 0, nullptr);
@@ -174,7 +289,7 @@ void TrackingTask::score(const engine::BatchState<float>& state, const int32_t* 
   }
   for (int e = 0; e < n; ++e) {
     // the clip ends: the next reference would lie past its last frame
-    truncated[e] = time_of(e, episode_step[e] + 1) > motions_->duration(clip_[static_cast<size_t>(e)]);
+    truncated[e] = time_of(e, episode_step[e] + 1) > motions_->duration(segment_at(e, episode_step[e] + 1).clip);
   }
 }
 
@@ -186,17 +301,15 @@ void TrackingTask::future_reference_observations(const engine::BatchState<float>
   if (observed_step_.size() != static_cast<size_t>(n)) observed_step_.assign(static_cast<size_t>(n), 0);
   humanoid::body_state_from_engine(model_, layout_, state, future_humanoid_, mask);
   future_rows_.resize(static_cast<size_t>(n) * width);
-  std::vector<int> envs, clips;
+  std::vector<int> envs;
   for (int e = 0; e < n; ++e) {
     if (mask && !mask[e]) continue;
     envs.push_back(e);
-    clips.push_back(clip_[static_cast<size_t>(e)]);
   }
-  std::vector<double> times(envs.size());
+  std::vector<int> steps(envs.size());
   for (size_t k = 0; k < offsets.size(); ++k) {
-    for (size_t i = 0; i < envs.size(); ++i)
-      times[i] = time_of(envs[i], observed_step_[static_cast<size_t>(envs[i])] + offsets[k]);
-    motions_->sample_into(envs, clips, times, future_);
+    for (size_t i = 0; i < envs.size(); ++i) steps[i] = observed_step_[static_cast<size_t>(envs[i])] + offsets[k];
+    sample_segments(envs, steps, future_);
     humanoid::reference_observation(future_humanoid_, future_, future_rows_);
     for (const int e : envs)
       std::copy_n(future_rows_.data() + static_cast<size_t>(e) * width, width,
@@ -247,12 +360,32 @@ void TrackingTask::save(nn::Checkpoint& checkpoint, const std::string& prefix) c
     const double values[4] = {p.share, p.hinge_sigma, p.hinge_velocity_sigma, p.push_speed};
     checkpoint.put(prefix + ".start_perturbation", {4}, std::span<const double>(values));
   }
+  if (config_.switches.share > 0.0) {
+    const ReferenceSwitchConfig& w = config_.switches;
+    const double values[3] = {w.share, static_cast<double>(w.earliest_step), static_cast<double>(w.latest_step)};
+    checkpoint.put(prefix + ".switches", {3}, std::span<const double>(values));
+    // per env: segment step, anchor (3), pending (step, clip, time, anchor 3), switching, draws, episode
+    constexpr int64_t kWidth = 13;
+    const size_t n = clip_.size();
+    std::vector<double> rows(n * kWidth);
+    for (size_t e = 0; e < n; ++e) {
+      const ReferenceSegment& p = pending_[e];
+      const double row[kWidth] = {static_cast<double>(segment_step_[e]), anchor_[e].yaw, anchor_[e].dx, anchor_[e].dy,
+                                  static_cast<double>(p.start_step), static_cast<double>(p.clip), p.start_time,
+                                  p.anchor.yaw, p.anchor.dx, p.anchor.dy, static_cast<double>(switching_[e]),
+                                  static_cast<double>(switch_draws_[e]), static_cast<double>(episode_[e])};
+      std::copy_n(row, kWidth, rows.data() + e * kWidth);
+    }
+    checkpoint.put(prefix + ".segments", {static_cast<int64_t>(n), kWidth}, std::span<const double>(rows));
+  }
 }
 
 void TrackingTask::load(const nn::Checkpoint& checkpoint, const std::string& prefix) {
   const int64_t n = checkpoint.at(prefix + ".clip").shape.at(0);
   std::vector<double> clips(static_cast<size_t>(n));
   checkpoint.get(prefix + ".clip", {n}, std::span<double>(clips));
+  clip_.clear();
+  resize_envs(static_cast<size_t>(n));
   clip_.assign(clips.begin(), clips.end());
   start_time_.resize(static_cast<size_t>(n));
   checkpoint.get(prefix + ".start_time", {n}, std::span<double>(start_time_));
@@ -280,12 +413,31 @@ void TrackingTask::load(const nn::Checkpoint& checkpoint, const std::string& pre
     checkpoint.get(prefix + ".start_perturbation", {4}, std::span<double>(values));
     config_.perturbation = {values[0], values[1], values[2], values[3]};
   }
+  config_.switches = ReferenceSwitchConfig{};
+  if (checkpoint.contains(prefix + ".switches")) {
+    double values[3];
+    checkpoint.get(prefix + ".switches", {3}, std::span<double>(values));
+    config_.switches = {values[0], static_cast<int>(values[1]), static_cast<int>(values[2])};
+    constexpr int64_t kWidth = 13;
+    std::vector<double> rows(static_cast<size_t>(n * kWidth));
+    checkpoint.get(prefix + ".segments", {n, kWidth}, std::span<double>(rows));
+    for (size_t e = 0; e < static_cast<size_t>(n); ++e) {
+      const double* row = rows.data() + e * kWidth;
+      segment_step_[e] = static_cast<int>(row[0]);
+      anchor_[e] = {row[1], row[2], row[3]};
+      pending_[e] = {static_cast<int>(row[5]), row[6], static_cast<int>(row[4]), {row[7], row[8], row[9]}};
+      switching_[e] = static_cast<uint8_t>(row[10]);
+      switch_draws_[e] = static_cast<int>(row[11]);
+      episode_[e] = static_cast<uint64_t>(row[12]);
+    }
+  }
   std::vector<double> weights;
   if (checkpoint.contains(prefix + ".clip_weights")) {
     weights.resize(static_cast<size_t>(motions_->clip_count()));
     checkpoint.get(prefix + ".clip_weights", {static_cast<int64_t>(weights.size())}, std::span<double>(weights));
   }
   set_clip_weights(std::move(weights));
+  prepare_switches();
 }
 
 }  // namespace mpyr::rl

@@ -14,6 +14,7 @@
 #include "humanoid/motion_library.hpp"
 #include "humanoid/tracking.hpp"
 #include "rl/humanoid_env.hpp"
+#include "rl/reference_switch.hpp"
 
 namespace mpyr::rl {
 
@@ -43,6 +44,8 @@ struct TrackingTaskConfig {
   // set_clip_weights say; evaluation still plays them through fixed_clips.
   std::vector<int> held_out_clips;
   StartPerturbation perturbation;
+  // Transitions: a share of episodes switches clip mid-episode (rl/reference_switch.hpp).
+  ReferenceSwitchConfig switches;
   // Keep copies of the frames score() compared (last_humanoid / last_reference), for metrics.
   bool keep_scored_frames = false;
 };
@@ -60,8 +63,8 @@ class TrackingTask final : public HumanoidTask {
   // The guide is the reference pose of the next control step: PD targets = reference hinge angles.
   bool provides_guide() const override { return true; }
   void guide_targets(float* targets) const override;
-  // The checkpoint keeps the held-out clips and the start perturbation with the task state; load()
-  // adopts them, so a resumed run starts its episodes as the uninterrupted one.
+  // The checkpoint keeps the held-out clips, the start perturbation and the switches with the task
+  // state; load() adopts them, so a resumed run starts its episodes as the uninterrupted one.
   void save(nn::Checkpoint& checkpoint, const std::string& prefix) const override;
   void load(const nn::Checkpoint& checkpoint, const std::string& prefix) override;
   const TrackingTaskConfig& config() const { return config_; }
@@ -70,7 +73,11 @@ class TrackingTask final : public HumanoidTask {
   // config.keep_scored_frames), for evaluation metrics.
   const humanoid::MotionFrameBatch& last_reference() const { return scored_reference_; }
   const humanoid::MotionFrameBatch& last_humanoid() const { return scored_humanoid_; }
+  // The clip env `env` tracks now (its current segment's).
   int clip_of(int env) const { return clip_[static_cast<size_t>(env)]; }
+  // The reference segment of env `env` at control step `episode_step`: the current one, or the
+  // scheduled next one from its first step on.
+  ReferenceSegment segment_at(int env, int episode_step) const;
 
   // Episode starts draw clips by these weights (one per clip; MotionLibrary::start_weights checks
   // them, and a refused vector changes nothing) instead of the library's, from the next begin_episodes on; an empty vector restores the
@@ -94,17 +101,39 @@ class TrackingTask final : public HumanoidTask {
   // sampled.
   void update_reference(const int32_t* episode_step, int step_offset, const uint8_t* mask);
   void invalidate_reference(int env);
+  void resize_envs(size_t n);
+  void prepare_switches();  // the clips switches may go to and the pose matcher
+  bool in_pending(int env, int episode_step) const;
   // start_weights_ from clip_weights_ (the library's when empty) with the held-out clips at 0.
   void rebuild_start_weights();
   void perturb_starts(std::span<const int> envs, std::span<const uint64_t> episodes,
                       engine::BatchState<float>& state) const;
+  // Switches: draws whether a starting episode switches, schedules an env's next segment, and
+  // makes the scheduled segment current once its step is reached.
+  void start_segments(int env, uint64_t episode);
+  void schedule_switch(int env);
+  void promote_segments(const int32_t* episode_step);
+  // Samples (clip, time) of the segments of `envs` at their steps into `out` and anchors them.
+  void sample_segments(const std::vector<int>& envs, const std::vector<int>& steps, humanoid::MotionFrameBatch& out) const;
 
   engine::Model model_;
   humanoid::HingeLayout layout_;
   std::shared_ptr<const humanoid::MotionLibrary> motions_;
   TrackingTaskConfig config_;
+  // Current segment of each env (clip, start time, start step, anchor), the scheduled next one
+  // (start_step < 0: none), whether the episode switches, how many switches it drew, its episode
+  // index (for the draws) and a serial that tells segments apart in the reference cache.
   std::vector<int> clip_;
   std::vector<double> start_time_;
+  std::vector<int> segment_step_;
+  std::vector<ReferenceAnchor> anchor_;
+  std::vector<ReferenceSegment> pending_;
+  std::vector<uint8_t> switching_;
+  std::vector<int> switch_draws_;
+  std::vector<uint64_t> episode_;
+  std::vector<uint32_t> serial_, reference_serial_;
+  std::vector<int> switch_clips_;                // clips a switch may go to (not held out)
+  std::unique_ptr<ClipMatcher> matcher_;         // only with switches
   std::vector<double> clip_weights_;  // empty: the library's
   std::optional<humanoid::MotionLibrary::StartWeights> start_weights_;  // none: the library's own
   humanoid::MotionFrameBatch humanoid_, reference_, scored_humanoid_, scored_reference_, initial_, future_,

@@ -50,10 +50,15 @@ int train_pyramid(cli::Args& args) {
   const std::string pyramid_path = args.get_string("pyramid", default_pyramid_path());
   run.evaluate_every = args.get_int("eval-every", 50, 0, 100000000);
   const auto config_file = args.get_optional("config");
+  const bool switches_given = args.get_optional("switches").has_value();
+  rl::ReferenceSwitchConfig switches;
+  switches.share = args.get_double("switches", 0.0, 0.0, 1.0);
   const TeacherOptions options = parse_run_env_options(args, run, 2048);
   args.finish();
   if (run.directory.empty())
     throw cli::UsageError("train pyramid: give --out DIR (new run) or --resume DIR");
+  if (run.resume && switches_given)
+    throw cli::UsageError("train pyramid: --switches starts a new run; a resumed run keeps its checkpoint's");
 
   pyramid::DistillConfig config = pyramid::defaults_for(level);
   config.seed = options.engine.seed;
@@ -90,6 +95,7 @@ int train_pyramid(cli::Args& args) {
   rl::TrackingTaskConfig task_config;
   task_config.seed = config.seed;
   task_config.held_out_clips = held_out_clips(options, *motions);  // a resumed run: its checkpoint's
+  task_config.switches = switches;                                  // likewise
   auto task = std::make_shared<rl::TrackingTask>(model, motions, task_config);
   rl::HumanoidEnv env(model, tracking_env_config(options, options.envs), task);
   std::unique_ptr<rl::Learner> learner;
@@ -124,7 +130,7 @@ const cli::Registrar registrar(
      "--level 1|2|3 (--out DIR | --resume DIR) [--teacher DIR (level 1; assets/models/teacher)] "
      "[--pyramid DIR (levels 2, 3: the frozen lower levels; assets/models/pyramid)] [--config "
      "FILE] [--iterations N] "
-     "[--envs N (2048)] [--motions SET] [--held-out FILE|none] [--checkpoint-every K] [--eval-every K (50; 0: off)] "
+     "[--envs N (2048)] [--motions SET] [--held-out FILE|none] [--switches SHARE (0: episodes that switch clip)] [--checkpoint-every K] [--eval-every K (50; 0: off)] "
      "[--threads T] [--seed K]",
      "distil a pyramid level from the tracking teacher in closed loop (resumable run directory)",
      train_pyramid});

@@ -63,13 +63,16 @@ int train_teacher(cli::Args& args) {
   const bool perturbed_given = args.get_optional("perturbed-starts").has_value();
   rl::StartPerturbation perturbation;
   perturbation.share = args.get_double("perturbed-starts", 0.0, 0.0, 1.0);
+  const bool switches_given = args.get_optional("switches").has_value();
+  rl::ReferenceSwitchConfig switches;
+  switches.share = args.get_double("switches", 0.0, 0.0, 1.0);
   const auto init_policy = args.get_optional("init-policy");
   const TeacherOptions options = parse_run_env_options(args, run, 1024);
   args.finish();
   if (run.directory.empty()) throw cli::UsageError("train teacher: give --out DIR (new run) or --resume DIR");
-  if (run.resume && (perturbed_given || init_policy))
-    throw cli::UsageError("train teacher: --perturbed-starts and --init-policy start a new run; a resumed run keeps its "
-                          "checkpoint's start perturbation and policy");
+  if (run.resume && (perturbed_given || switches_given || init_policy))
+    throw cli::UsageError("train teacher: --perturbed-starts, --switches and --init-policy start a new run; a resumed run "
+                          "keeps its checkpoint's start perturbation, switches and policy");
   if (focus_failures && run.evaluate_every == 0)
     throw cli::UsageError("train teacher: --focus-failures takes its clip weights from the evaluations; give --eval-every K > 0");
 
@@ -85,6 +88,7 @@ int train_teacher(cli::Args& args) {
   task_config.seed = config.seed;
   task_config.held_out_clips = held_out_clips(options, *motions);
   task_config.perturbation = perturbation;
+  task_config.switches = switches;
   auto task = std::make_shared<rl::TrackingTask>(model, motions, task_config);
   rl::HumanoidEnv env(model, tracking_env_config(options, options.envs), task);
   rl::Ppo ppo(env.obs_dim(), env.action_dim(), options.envs, config);
@@ -104,6 +108,9 @@ int train_teacher(cli::Args& args) {
                options.envs, motions->clip_count(), task_config.held_out_clips.size(),
                options.held_out.empty() ? "" : ": ", options.held_out.c_str(), env.obs_dim(), env.action_dim(),
                options.engine.config.gain_scale, options.engine.threads);
+  if (switches.share > 0.0)
+    std::fprintf(stderr, "train teacher: %.0f %% of episodes switch clip every %d-%d control steps\n", 100.0 * switches.share,
+                 switches.earliest_step, switches.latest_step);
   if (perturbation.share > 0.0)
     std::fprintf(stderr, "train teacher: %.0f %% of episodes start perturbed (hinges +N(0, %.2f rad), +N(0, %.2f rad/s), push <= %.2f m/s)\n",
                  100.0 * perturbation.share, perturbation.hinge_sigma, perturbation.hinge_velocity_sigma, perturbation.push_speed);
@@ -116,7 +123,7 @@ int train_teacher(cli::Args& args) {
 const cli::Registrar registrar(
     {"train teacher",
      "--out DIR | --resume DIR [--config FILE] [--iterations N] [--envs N] [--motions SET] [--episode-steps N] "
-     "[--checkpoint-every K] [--held-out FILE|none (default: the set's .heldout)] [--perturbed-starts SHARE (0)] [--init-policy FILE] [--eval-every K (50; 0: off) [--focus-failures]] [--record FILE [--record-envs E]] [--threads T] [--seed K] [--gain-scale G]",
+     "[--checkpoint-every K] [--held-out FILE|none (default: the set's .heldout)] [--perturbed-starts SHARE (0)] [--switches SHARE (0)] [--init-policy FILE] [--eval-every K (50; 0: off) [--focus-failures]] [--record FILE [--record-envs E]] [--threads T] [--seed K] [--gain-scale G]",
      "train the motion-tracking teacher with PPO (resumable run directory)", train_teacher});
 
 }  // namespace

@@ -1,0 +1,130 @@
+// Reference switches: anchoring, pose matching and the next segment of a switching episode.
+#include "rl/reference_switch.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "humanoid/smpl_skeleton.hpp"
+
+namespace mpyr::rl {
+namespace {
+
+constexpr int kBodies = humanoid::kSmplJointCount;
+
+// Heading (yaw) of a (w, x, y, z) root rotation: its x axis on the floor.
+double heading_of(const double* q) {
+  const double w = q[0], x = q[1], y = q[2], z = q[3];
+  return std::atan2(2.0 * (x * y + w * z), 1.0 - 2.0 * (y * y + z * z));
+}
+
+// Root-relative body positions of a pose in its root's heading frame: 72 values.
+void pose_features(const double* positions, int stride, const double* root_rotation, double* out) {
+  const double yaw = heading_of(root_rotation), c = std::cos(yaw), s = std::sin(yaw);
+  const double rx = positions[0], ry = positions[stride], rz = positions[2 * stride];
+  for (int b = 0; b < kBodies; ++b) {
+    const double x = positions[(3 * b) * stride] - rx, y = positions[(3 * b + 1) * stride] - ry;
+    out[3 * b] = c * x + s * y;
+    out[3 * b + 1] = c * y - s * x;
+    out[3 * b + 2] = positions[(3 * b + 2) * stride] - rz;
+  }
+}
+
+void env_features(const humanoid::MotionFrameBatch& frames, int env, double* out) {
+  const double q[4] = {frames.at(frames.body_rotation, 0, env), frames.at(frames.body_rotation, 1, env),
+                       frames.at(frames.body_rotation, 2, env), frames.at(frames.body_rotation, 3, env)};
+  pose_features(&frames.body_position[static_cast<size_t>(env)], frames.stride, q, out);
+}
+
+}  // namespace
+
+void apply_anchor(const ReferenceAnchor& anchor, int env, humanoid::MotionFrameBatch& frames) {
+  if (anchor.identity()) return;
+  const double c = std::cos(anchor.yaw), s = std::sin(anchor.yaw);
+  const double hc = std::cos(anchor.yaw / 2), hs = std::sin(anchor.yaw / 2);  // (hc, 0, 0, hs)
+  for (int b = 0; b < kBodies; ++b) {
+    double& px = frames.at(frames.body_position, 3 * b, env);
+    double& py = frames.at(frames.body_position, 3 * b + 1, env);
+    const double x = px, y = py;
+    px = c * x - s * y + anchor.dx;
+    py = s * x + c * y + anchor.dy;
+    for (humanoid::MotionFrameBatch::Field* field : {&frames.body_linear_velocity, &frames.body_angular_velocity}) {
+      double& vx = frames.at(*field, 3 * b, env);
+      double& vy = frames.at(*field, 3 * b + 1, env);
+      const double ux = vx, uy = vy;
+      vx = c * ux - s * uy;
+      vy = s * ux + c * uy;
+    }
+    // q' = (hc, 0, 0, hs) * q
+    double& w = frames.at(frames.body_rotation, 4 * b, env);
+    double& x4 = frames.at(frames.body_rotation, 4 * b + 1, env);
+    double& y4 = frames.at(frames.body_rotation, 4 * b + 2, env);
+    double& z4 = frames.at(frames.body_rotation, 4 * b + 3, env);
+    const double qw = w, qx = x4, qy = y4, qz = z4;
+    w = hc * qw - hs * qz;
+    x4 = hc * qx - hs * qy;
+    y4 = hc * qy + hs * qx;
+    z4 = hc * qz + hs * qw;
+  }
+}
+
+ClipMatcher::ClipMatcher(const humanoid::MotionLibrary& library) : library_(&library) {
+  features_.resize(static_cast<size_t>(library.clip_count()));
+  for (int c = 0; c < library.clip_count(); ++c) {
+    const humanoid::MotionLibrary::Frames& fr = library.frames(c);
+    const int frames = fr.clip.frame_count;
+    std::vector<double>& out = features_[static_cast<size_t>(c)];
+    out.resize(static_cast<size_t>(frames) * 3 * kBodies);
+    for (int f = 0; f < frames; ++f)
+      pose_features(&fr.body_position[static_cast<size_t>(f) * kBodies * 3], 1,
+                    &fr.body_rotation[static_cast<size_t>(f) * kBodies * 4], &out[static_cast<size_t>(f) * 3 * kBodies]);
+  }
+}
+
+double ClipMatcher::distance(int clip, int frame, const humanoid::MotionFrameBatch& frames, int env) const {
+  double pose[3 * kBodies];
+  env_features(frames, env, pose);
+  const double* f = &features_[static_cast<size_t>(clip)][static_cast<size_t>(frame) * 3 * kBodies];
+  double sum = 0.0;
+  for (int k = 0; k < 3 * kBodies; ++k) sum += (f[k] - pose[k]) * (f[k] - pose[k]);
+  return sum;
+}
+
+double ClipMatcher::closest_time(int clip, const humanoid::MotionFrameBatch& frames, int env, double tail) const {
+  const humanoid::MotionClip& c = library_->clip(clip);
+  const int count = c.frame_count;
+  int last = count - 1;
+  while (last > 0 && c.duration() - last / c.fps < tail) --last;
+  int best = 0;
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (int f = 0; f <= last; ++f) {
+    const double d = distance(clip, f, frames, env);
+    if (d < best_distance) best_distance = d, best = f;  // the first of equals
+  }
+  return best / c.fps;
+}
+
+ReferenceSegment plan_switch(const humanoid::MotionLibrary& library, const ClipMatcher& matcher, int clip, int step,
+                             const humanoid::MotionFrameBatch& at_switch, int env, double control_dt) {
+  ReferenceSegment next;
+  next.clip = clip;
+  next.start_step = step;
+  next.start_time = matcher.closest_time(clip, at_switch, env, 10 * control_dt);
+  // the new clip's root at that time, unanchored, against the reference's at the switch
+  humanoid::MotionFrameBatch target;
+  target.resize(1);
+  const int clips[1] = {clip};
+  const double times[1] = {next.start_time};
+  library.sample(clips, times, target);
+  const double q_old[4] = {at_switch.at(at_switch.body_rotation, 0, env), at_switch.at(at_switch.body_rotation, 1, env),
+                           at_switch.at(at_switch.body_rotation, 2, env), at_switch.at(at_switch.body_rotation, 3, env)};
+  const double q_new[4] = {target.at(target.body_rotation, 0, 0), target.at(target.body_rotation, 1, 0),
+                           target.at(target.body_rotation, 2, 0), target.at(target.body_rotation, 3, 0)};
+  const double yaw = heading_of(q_old) - heading_of(q_new), c = std::cos(yaw), s = std::sin(yaw);
+  const double x = target.at(target.body_position, 0, 0), y = target.at(target.body_position, 1, 0);
+  next.anchor.yaw = yaw;
+  next.anchor.dx = at_switch.at(at_switch.body_position, 0, env) - (c * x - s * y);
+  next.anchor.dy = at_switch.at(at_switch.body_position, 1, env) - (s * x + c * y);
+  return next;
+}
+
+}  // namespace mpyr::rl

@@ -1,0 +1,182 @@
+// Transitions in the tracking task (rl/reference_switch.hpp): anchoring against a hand-computed
+// quarter turn; a planned switch lands on the frame closest to the pose at the switch (against a
+// brute-force search) with its root under the old reference's root and facing the same way;
+// switching episodes change clip inside the configured window and their reference stays
+// continuous in position and heading; and a task loaded from a checkpoint mid-episode computes
+// exactly what the running one does, switches and reference cache included.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "bundled_assets.hpp"
+#include "nn/checkpoint.hpp"
+#include "rl/heading.hpp"
+#include "rl/reference_switch.hpp"
+#include "rl/tracking_task.hpp"
+
+namespace mpyr::rl {
+namespace {
+
+struct Fixture {
+  engine::Model model = testing_assets::bundled_humanoid();
+  std::shared_ptr<const humanoid::MotionLibrary> motions = testing_assets::bundled_motions(model);
+  std::unique_ptr<HumanoidEnv> env_for(std::shared_ptr<TrackingTask> task, int envs) const {
+    HumanoidEnvConfig config;
+    config.num_envs = envs;
+    return std::make_unique<HumanoidEnv>(model, config, std::move(task));
+  }
+};
+
+humanoid::MotionFrameBatch sampled(const humanoid::MotionLibrary& library, int clip, double time) {
+  humanoid::MotionFrameBatch frames;
+  const int clips[1] = {clip};
+  const double times[1] = {time};
+  library.sample(clips, times, frames);
+  return frames;
+}
+
+TEST(ReferenceSwitch, AnAnchorTurnsAndShiftsPositionsRotationsAndVelocities) {
+  Fixture f;
+  humanoid::MotionFrameBatch frames = sampled(*f.motions, 0, 0.5);
+  const humanoid::MotionFrameBatch before = frames;
+  const ReferenceAnchor quarter{M_PI / 2, 1.0, -2.0};  // (x, y) -> (-y + 1, x - 2)
+  apply_anchor(quarter, 0, frames);
+  for (int b = 0; b < 24; ++b) {
+    const double x = before.at(before.body_position, 3 * b, 0), y = before.at(before.body_position, 3 * b + 1, 0);
+    EXPECT_NEAR(frames.at(frames.body_position, 3 * b, 0), -y + 1.0, 1e-12);
+    EXPECT_NEAR(frames.at(frames.body_position, 3 * b + 1, 0), x - 2.0, 1e-12);
+    EXPECT_EQ(frames.at(frames.body_position, 3 * b + 2, 0), before.at(before.body_position, 3 * b + 2, 0));
+    const double vx = before.at(before.body_linear_velocity, 3 * b, 0), vy = before.at(before.body_linear_velocity, 3 * b + 1, 0);
+    EXPECT_NEAR(frames.at(frames.body_linear_velocity, 3 * b, 0), -vy, 1e-12);
+    EXPECT_NEAR(frames.at(frames.body_linear_velocity, 3 * b + 1, 0), vx, 1e-12);
+  }
+  // the root's heading turns by the anchor's yaw; the hinge angles stay
+  EXPECT_NEAR(std::remainder(RootHeading(frames, 0).yaw() - RootHeading(before, 0).yaw() - M_PI / 2, 2 * M_PI), 0.0, 1e-9);
+  EXPECT_EQ(frames.hinge_angle, before.hinge_angle);
+  apply_anchor(ReferenceAnchor{}, 0, frames);  // the identity changes nothing
+  humanoid::MotionFrameBatch again = frames;
+  apply_anchor(ReferenceAnchor{}, 0, again);
+  EXPECT_EQ(again.body_position, frames.body_position);
+}
+
+TEST(ReferenceSwitch, APlannedSwitchLandsOnTheClosestPoseUnderTheOldRoot) {
+  Fixture f;
+  const ClipMatcher matcher(*f.motions);
+  humanoid::MotionFrameBatch at_switch = sampled(*f.motions, 0, 1.2);  // 07_01, mid-stride
+  apply_anchor({0.7, 3.0, 1.0}, 0, at_switch);                          // wherever the episode had it
+  const int target = 6;                                                 // 16_27, a walk with a turn
+  const double dt = 1.0 / 30.0;
+  const ReferenceSegment next = plan_switch(*f.motions, matcher, target, 40, at_switch, 0, dt);
+  EXPECT_EQ(next.clip, target);
+  EXPECT_EQ(next.start_step, 40);
+  // brute force over the frames that leave 10 control steps of the clip
+  const humanoid::MotionClip& clip = f.motions->clip(target);
+  int best = 0;
+  for (int frame = 0; frame < clip.frame_count; ++frame) {
+    if (clip.duration() - frame / clip.fps < 10 * dt) break;
+    if (matcher.distance(target, frame, at_switch, 0) < matcher.distance(target, best, at_switch, 0)) best = frame;
+  }
+  EXPECT_DOUBLE_EQ(next.start_time, best / clip.fps);
+  humanoid::MotionFrameBatch landed = sampled(*f.motions, target, next.start_time);
+  apply_anchor(next.anchor, 0, landed);
+  EXPECT_NEAR(landed.at(landed.body_position, 0, 0), at_switch.at(at_switch.body_position, 0, 0), 1e-9);
+  EXPECT_NEAR(landed.at(landed.body_position, 1, 0), at_switch.at(at_switch.body_position, 1, 0), 1e-9);
+  EXPECT_NEAR(std::remainder(RootHeading(landed, 0).yaw() - RootHeading(at_switch, 0).yaw(), 2 * M_PI), 0.0, 1e-9);
+}
+
+TEST(ReferenceSwitch, SwitchingEpisodesChangeClipInTheirWindowAndStayContinuous) {
+  Fixture f;
+  TrackingTaskConfig config;
+  config.seed = 4;
+  config.switches = {1.0, 5, 9};
+  config.held_out_clips = {2};
+  auto task = std::make_shared<TrackingTask>(f.model, f.motions, config);
+  const auto env = f.env_for(task, 16);
+  env->reset(4);
+  int switched = 0;
+  for (int e = 0; e < 16; ++e) {
+    const ReferenceSegment first = task->segment_at(e, 0), next = task->segment_at(e, 9);
+    if (next.clip == first.clip && next.start_step == first.start_step) continue;  // not yet in the window?
+    ++switched;
+    EXPECT_GE(next.start_step, 5);
+    EXPECT_LE(next.start_step, 9);
+    EXPECT_NE(next.clip, first.clip);
+    EXPECT_NE(next.clip, 2) << "a held-out clip is never switched to";
+    // the old segment's reference at the switch and the new one's share root (x, y) and heading
+    const int k = next.start_step;
+    humanoid::MotionFrameBatch old_ref = sampled(*f.motions, first.clip, first.start_time + (k - first.start_step) / 30.0);
+    apply_anchor(first.anchor, 0, old_ref);
+    humanoid::MotionFrameBatch new_ref = sampled(*f.motions, next.clip, next.start_time);
+    apply_anchor(next.anchor, 0, new_ref);
+    EXPECT_NEAR(new_ref.at(new_ref.body_position, 0, 0), old_ref.at(old_ref.body_position, 0, 0), 1e-9) << "env " << e;
+    EXPECT_NEAR(new_ref.at(new_ref.body_position, 1, 0), old_ref.at(old_ref.body_position, 1, 0), 1e-9) << "env " << e;
+    EXPECT_NEAR(std::remainder(RootHeading(new_ref, 0).yaw() - RootHeading(old_ref, 0).yaw(), 2 * M_PI), 0.0, 1e-9);
+  }
+  EXPECT_EQ(switched, 16);  // share 1: every episode schedules its first switch at once
+  // share 0 schedules none
+  TrackingTaskConfig none;
+  auto still = std::make_shared<TrackingTask>(f.model, f.motions, none);
+  const auto still_env = f.env_for(still, 4);
+  still_env->reset(4);
+  for (int e = 0; e < 4; ++e) EXPECT_EQ(still->segment_at(e, 200).start_step, 0);
+}
+
+// Episode steps of the envs as a checkpoint of the env holds them.
+std::vector<int32_t> episode_steps(const nn::Checkpoint& c, int envs) {
+  std::vector<double> steps(static_cast<size_t>(envs));
+  c.get("env.episode_step", {envs}, std::span<double>(steps));
+  return std::vector<int32_t>(steps.begin(), steps.end());
+}
+
+// After every step, a fresh task loaded from a checkpoint of the env observes exactly what the
+// env returned, and a fresh task with the episodes of before the step scores the same rewards:
+// the segments, anchors and scheduled switches are all in the checkpoint and the reference cache
+// never serves a stale segment.
+TEST(ReferenceSwitch, ACheckpointedTaskComputesWhatTheRunningOneDoes) {
+  Fixture f;
+  TrackingTaskConfig config;
+  config.seed = 6;
+  config.switches = {0.75, 3, 6};
+  auto task = std::make_shared<TrackingTask>(f.model, f.motions, config);
+  const auto owned_env = f.env_for(task, 12);
+  HumanoidEnv& env = *owned_env;
+  VecEnvStep last = env.reset(6);
+  const int n = env.num_envs(), nu = env.action_dim();
+  std::vector<float> actions(static_cast<size_t>(n) * nu), observations(static_cast<size_t>(n) * env.obs_dim()), rewards(n);
+  std::vector<uint8_t> terminated(n), truncated(n);
+  int switches = 0;
+  for (int t = 0; t < 14; ++t) {
+    nn::Checkpoint before, after;
+    env.save(before, "env");
+    std::vector<int> clips_before(n);
+    for (int e = 0; e < n; ++e) clips_before[e] = task->clip_of(e);
+    // the reference pose as PD targets keeps episodes going past their switches
+    actions.assign(last.guide_actions.begin(), last.guide_actions.end());
+    ASSERT_EQ(actions.size(), static_cast<size_t>(n) * nu);
+    const VecEnvStep s = env.step(actions.data());
+    last = s;
+    env.save(after, "env");
+    TrackingTaskConfig plain;  // the checkpoint brings the switches
+    TrackingTask observer(f.model, f.motions, plain);
+    observer.load(after, "env.task");
+    EXPECT_EQ(observer.config().switches, config.switches);
+    observer.observe(env.state(), episode_steps(after, n).data(), nullptr, observations.data());
+    EXPECT_TRUE(std::equal(observations.begin(), observations.end(), s.observations.begin())) << "step " << t;
+    TrackingTask scorer(f.model, f.motions, plain);
+    scorer.load(before, "env.task");
+    std::vector<int32_t> steps = episode_steps(before, n);
+    for (int32_t& k : steps) k += 1;
+    scorer.score(env.state(), steps.data(), rewards.data(), terminated.data(), truncated.data());
+    for (int e = 0; e < n; ++e) {
+      if (s.terminated[e] || s.truncated[e]) continue;
+      EXPECT_EQ(rewards[e], s.rewards[e]) << "step " << t << " env " << e;
+      switches += task->clip_of(e) != clips_before[e];
+    }
+  }
+  EXPECT_GT(switches, 0);
+}
+
+}  // namespace
+}  // namespace mpyr::rl
