@@ -58,4 +58,11 @@ TrackingEvaluation evaluate_pyramid_level(const rl::TrackingEvaluator& evaluator
   return evaluator.evaluate(controller, failure, recording);
 }
 
+pyramid::PyramidModel load_probe_pyramid(const std::string& path, int level, const std::string& command) {
+  pyramid::PyramidModel model = pyramid::PyramidModel::load(pyramid_checkpoint_path(path));
+  if (level > model.num_levels())
+    throw cli::UsageError(command + ": " + path + " has " + std::to_string(model.num_levels()) + " level(s)");
+  return model;
+}
+
 }  // namespace mpyr::apps

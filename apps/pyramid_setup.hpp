@@ -19,6 +19,9 @@ std::string default_pyramid_path();
 rl::GaussianPolicy load_teacher(const std::string& path);
 // DIR/pyramid.ckpt (an export), DIR/checkpoint.ckpt (a run), or the file itself.
 std::string pyramid_checkpoint_path(const std::string& path);
+// The pyramid of `path` for a probe of `level`: refused (cli::UsageError naming `command`) when
+// it has fewer levels.
+pyramid::PyramidModel load_probe_pyramid(const std::string& path, int level, const std::string& command);
 
 // Level `level` of a pyramid as the tracking controller (encoder mean, or a posterior sample).
 TrackingEvaluation evaluate_pyramid_level(

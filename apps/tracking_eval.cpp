@@ -19,11 +19,13 @@ rl::PpoConfig config_for_checkpoint(const std::string& checkpoint, const std::op
   return rl::load_ppo_config(path);
 }
 
-rl::TrackingEvaluator make_tracking_evaluator(const TeacherOptions& options, uint64_t seed) {
+rl::TrackingEvaluator make_tracking_evaluator(const TeacherOptions& options, uint64_t seed,
+                                              std::shared_ptr<const humanoid::MotionLibrary> motions) {
   const engine::Model model = load_model(options.engine);
   rl::TrackingTaskConfig task;
   task.seed = seed;
-  return rl::TrackingEvaluator(model, load_motions(options.motions, model), tracking_env_config(options, 1), task);
+  if (!motions) motions = load_motions(options.motions, model);
+  return rl::TrackingEvaluator(model, std::move(motions), tracking_env_config(options, 1), task);
 }
 
 TrackingEvaluation evaluate_policy(const rl::TrackingEvaluator& evaluator, const nn::Checkpoint& policy_file,
@@ -41,7 +43,7 @@ TrackingEvaluation evaluate_policy(const rl::TrackingEvaluator& evaluator, const
 }
 
 TrackingEvaluation evaluate_tracking(const TrackingEvalRequest& request) {
-  const rl::TrackingEvaluator evaluator = make_tracking_evaluator(request.options, request.config.seed);
+  const rl::TrackingEvaluator evaluator = make_tracking_evaluator(request.options, request.config.seed, request.motions);
   std::optional<rl::TrackingRecording> recording;
   if (request.record_path)
     recording = rl::TrackingRecording{*request.record_path, request.record_clips, "eval tracking " + request.checkpoint};

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdio>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -30,6 +31,7 @@ struct TrackingEvalRequest {
   // bf16 matmul is evaluated in f32 (with a note on stderr): same weights, rounding differs.
   std::optional<nn::MatmulPrecision> precision;
   TeacherOptions options;  // motions, engine options (gain scale)
+  std::shared_ptr<const humanoid::MotionLibrary> motions;  // options.motions already loaded (else loaded)
   FailureRule failure = FailureRule::Phc;
   std::optional<std::string> record_path;
   int record_clips = 4;
@@ -37,8 +39,10 @@ struct TrackingEvalRequest {
 
 TrackingEvaluation evaluate_tracking(const TrackingEvalRequest& request);
 
-// The evaluator of the motions and engine options (built once; it keeps model and motions).
-rl::TrackingEvaluator make_tracking_evaluator(const TeacherOptions& options, uint64_t seed);
+// The evaluator of the motions and engine options (built once; it keeps model and motions). Give
+// `motions` when the command has options.motions loaded already: a large set is not built twice.
+rl::TrackingEvaluator make_tracking_evaluator(const TeacherOptions& options, uint64_t seed,
+                                              std::shared_ptr<const humanoid::MotionLibrary> motions = nullptr);
 // A policy file's mean action evaluated at a GEMM precision (bf16 falls back to f32, with a note,
 // on a CPU without a native bf16 matmul).
 TrackingEvaluation evaluate_policy(const rl::TrackingEvaluator& evaluator, const nn::Checkpoint& policy,

@@ -56,7 +56,7 @@ std::vector<int> read_clip_list(const std::string& path, const MotionLibrary& li
 }
 
 std::vector<int> parse_clip_list(const std::string& names, const MotionLibrary& library,
-                                 const std::string& what) {
+                                 const std::string& what, bool allow_repeats) {
   std::vector<int> clips;
   size_t begin = 0;
   while (begin <= names.size()) {
@@ -64,7 +64,7 @@ std::vector<int> parse_clip_list(const std::string& names, const MotionLibrary& 
     const std::string name = trim(names.substr(begin, end - begin));
     if (name.empty()) throw std::invalid_argument(what + ": empty clip name in '" + names + "'");
     std::string problem;
-    const int c = resolve(name, library, clips, problem);
+    const int c = resolve(name, library, allow_repeats ? std::vector<int>{} : clips, problem);
     if (c < 0) throw std::invalid_argument(what + ": " + problem);
     clips.push_back(c);
     begin = end + 1;

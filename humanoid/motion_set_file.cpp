@@ -1,9 +1,13 @@
 // Motion-set encoding: little-endian header (magic, version, clip count, payload size, FNV-1a 64
 // of the payload) then per clip its name, source, rate, weight, frame count and three arrays of
-// doubles. Every count is checked against the bytes left before anything is allocated.
+// doubles. Every count is checked against the bytes left before anything is allocated. Files are
+// written and read in one pass, without the whole file in memory beside the set: the checksum is
+// summed as the payload goes by, written into the header last (save) or compared at the end
+// (load), where a mismatch takes precedence over any decoding error, as if checked first.
 #include "humanoid/motion_set_file.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +18,7 @@
 #include <unistd.h>
 
 #include "humanoid/file_io.hpp"
+#include "humanoid/hashed_stream.hpp"
 #include "humanoid/motion_file_error.hpp"
 
 namespace mpyr::humanoid {
@@ -24,38 +29,73 @@ constexpr char kMagic[8] = {'M', 'P', 'Y', 'R', 'M', 'S', 'E', 'T'};
 constexpr std::size_t kHeaderBytes = 8 + 4 + 4 + 8 + 8;
 constexpr std::uint32_t kMaxClips = 1u << 20;
 constexpr std::uint32_t kMaxString = 4096;
+static_assert(std::endian::native == std::endian::little, "motion-set files are little-endian");
 
+// The payload's fields, into a buffer or a file.
 class Writer {
  public:
-  void u32(std::uint32_t v) { raw(&v, 4); }
-  void u64(std::uint64_t v) { raw(&v, 8); }
-  void f64(double v) { raw(&v, 8); }
+  explicit Writer(HashedWriter& out) : out_(out) {}
+  void u32(std::uint32_t v) { out_.write(&v, 4); }
+  void f64(double v) { out_.write(&v, 8); }
   void str(const std::string& s) {
     u32(static_cast<std::uint32_t>(s.size()));
-    raw(s.data(), s.size());
+    out_.write(s.data(), s.size());
   }
-  void doubles(const std::vector<double>& v) {
-    for (double x : v) f64(x);
-  }
-  void raw(const void* p, std::size_t n) {
-    if (n == 0) return;
-    const std::size_t at = bytes.size();
-    bytes.resize(at + n);
-    std::memcpy(bytes.data() + at, p, n);
-  }
-  std::vector<unsigned char> bytes;
+  void doubles(const std::vector<double>& v) { out_.write(v.data(), v.size() * 8); }
+
+ private:
+  HashedWriter& out_;
 };
-static_assert(std::endian::native == std::endian::little, "motion-set files are little-endian");
+
+void check_clips(const MotionSet& set) {
+  for (const MotionClip& c : set.clips) {
+    const auto n = static_cast<std::size_t>(c.frame_count);
+    if (c.root_position.size() != 3 * n || c.root_rotation.size() != 4 * n || c.hinge_angle.size() != kHingeCount * n)
+      throw std::invalid_argument("encode_motion_set: clip '" + c.name + "' has arrays that do not match its frame count");
+  }
+}
+
+std::uint64_t payload_bytes(const MotionSet& set) {
+  std::uint64_t bytes = 0;
+  for (const MotionClip& c : set.clips)
+    bytes += 4 + c.name.size() + 4 + c.source.size() + 8 + 8 + 4 +
+             8 * (c.root_position.size() + c.root_rotation.size() + c.hinge_angle.size());
+  return bytes;
+}
+
+void encode_clip(HashedWriter& out, const MotionClip& c) {
+  Writer payload(out);
+  payload.str(c.name);
+  payload.str(c.source);
+  payload.f64(c.fps);
+  payload.f64(c.weight);
+  payload.u32(static_cast<std::uint32_t>(c.frame_count));
+  payload.doubles(c.root_position);
+  payload.doubles(c.root_rotation);
+  payload.doubles(c.hinge_angle);
+}
+
+std::array<unsigned char, kHeaderBytes> encode_header(std::size_t clips, const HashedWriter& payload) {
+  std::array<unsigned char, kHeaderBytes> header;
+  const std::uint32_t version = kMotionSetVersion, count = static_cast<std::uint32_t>(clips);
+  const std::uint64_t size = payload.written(), checksum = payload.hash();
+  std::memcpy(header.data(), kMagic, 8);
+  std::memcpy(header.data() + 8, &version, 4);
+  std::memcpy(header.data() + 12, &count, 4);
+  std::memcpy(header.data() + 16, &size, 8);
+  std::memcpy(header.data() + 24, &checksum, 8);
+  return header;
+}
 
 class Reader {
  public:
-  Reader(const unsigned char* data, std::size_t size, const std::string& source) : data_(data), size_(size), source_(source) {}
+  Reader(HashedSource& in, const std::string& source) : in_(in), source_(source) {}
   [[noreturn]] void fail(const std::string& what) const {
-    throw MotionFileError(source_, 0, "byte " + std::to_string(at_) + ": " + what);
+    throw MotionFileError(source_, 0, "byte " + std::to_string(in_.at()) + ": " + what);
   }
   void need(std::size_t n, const char* what) const {
-    if (size_ - at_ < n)
-      fail(std::string("expected ") + what + " (" + std::to_string(n) + " bytes), found " + std::to_string(size_ - at_) +
+    if (left() < n)
+      fail(std::string("expected ") + what + " (" + std::to_string(n) + " bytes), found " + std::to_string(left()) +
            " bytes left (truncated file)");
   }
   std::uint32_t u32(const char* what) {
@@ -72,97 +112,73 @@ class Reader {
     const std::uint32_t n = u32(what);
     if (n > kMaxString) fail(std::string("expected ") + what + " of at most 4096 bytes, found length " + std::to_string(n));
     need(n, what);
-    std::string s(reinterpret_cast<const char*>(data_ + at_), n);
-    at_ += n;
+    std::string s(n, '\0');
+    in_.read(s.data(), n);
     return s;
   }
   std::vector<double> doubles(std::size_t count, const char* what) {
-    if (count > (size_ - at_) / 8) need(count * 8, what);
+    if (count > left() / 8) need(count * 8, what);
     std::vector<double> v(count);
-    std::memcpy(v.data(), data_ + at_, count * 8);
-    at_ += count * 8;
+    in_.read(v.data(), count * 8);
     for (double x : v)
       if (!std::isfinite(x)) fail(std::string("expected finite ") + what + ", found a non-finite value");
     return v;
   }
-  bool done() const { return at_ == size_; }
-  std::size_t left() const { return size_ - at_; }
+  bool done() const { return left() == 0; }
+  std::size_t left() const { return static_cast<std::size_t>(in_.left()); }
 
  private:
   void get(void* out, std::size_t n, const char* what) {
     need(n, what);
-    std::memcpy(out, data_ + at_, n);
-    at_ += n;
+    in_.read(out, n);
   }
-  const unsigned char* data_;
-  std::size_t size_;
-  std::size_t at_ = 0;
+  HashedSource& in_;
   const std::string& source_;
 };
 
-}  // namespace
+struct Header {
+  std::uint32_t clips = 0;
+  std::uint64_t payload_size = 0, checksum = 0;
+};
 
-std::uint64_t fnv1a64(const unsigned char* data, std::size_t size) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (std::size_t i = 0; i < size; ++i) h = (h ^ data[i]) * 1099511628211ull;
-  return h;
-}
-
-std::vector<unsigned char> encode_motion_set(const MotionSet& set) {
-  Writer payload;
-  for (const MotionClip& c : set.clips) {
-    const auto n = static_cast<std::size_t>(c.frame_count);
-    if (c.root_position.size() != 3 * n || c.root_rotation.size() != 4 * n || c.hinge_angle.size() != kHingeCount * n)
-      throw std::invalid_argument("encode_motion_set: clip '" + c.name + "' has arrays that do not match its frame count");
-    payload.str(c.name);
-    payload.str(c.source);
-    payload.f64(c.fps);
-    payload.f64(c.weight);
-    payload.u32(static_cast<std::uint32_t>(c.frame_count));
-    payload.doubles(c.root_position);
-    payload.doubles(c.root_rotation);
-    payload.doubles(c.hinge_angle);
-  }
-  Writer file;
-  file.raw(kMagic, 8);
-  file.u32(kMotionSetVersion);
-  file.u32(static_cast<std::uint32_t>(set.clips.size()));
-  file.u64(payload.bytes.size());
-  file.u64(fnv1a64(payload.bytes.data(), payload.bytes.size()));
-  file.raw(payload.bytes.data(), payload.bytes.size());
-  return file.bytes;
-}
-
-MotionSet decode_motion_set(const std::vector<unsigned char>& bytes, const std::string& source) {
-  if (bytes.size() < 8 || std::memcmp(bytes.data(), kMagic, 8) != 0)
+// The header of a file of `size` bytes whose first min(size, 32) bytes are at `head`.
+Header decode_header(const unsigned char* head, std::uint64_t size, const std::string& source) {
+  if (size < 8 || std::memcmp(head, kMagic, 8) != 0)
     throw MotionFileError(source, 0, "expected a motion-set file (magic 'MPYRMSET'), found " +
-                                         quote_input({reinterpret_cast<const char*>(bytes.data()), std::min<std::size_t>(bytes.size(), 8)}));
-  if (bytes.size() < kHeaderBytes)
+                                         quote_input({reinterpret_cast<const char*>(head), static_cast<std::size_t>(std::min<std::uint64_t>(size, 8))}));
+  if (size < kHeaderBytes)
     throw MotionFileError(source, 0, "expected a " + std::to_string(kHeaderBytes) + "-byte header, found " +
-                                         std::to_string(bytes.size()) + " bytes (truncated file)");
-  std::uint32_t version, clips;
-  std::uint64_t payload_size, checksum;
-  std::memcpy(&version, bytes.data() + 8, 4);
-  std::memcpy(&clips, bytes.data() + 12, 4);
-  std::memcpy(&payload_size, bytes.data() + 16, 8);
-  std::memcpy(&checksum, bytes.data() + 24, 8);
+                                         std::to_string(size) + " bytes (truncated file)");
+  std::uint32_t version;
+  Header header;
+  std::memcpy(&version, head + 8, 4);
+  std::memcpy(&header.clips, head + 12, 4);
+  std::memcpy(&header.payload_size, head + 16, 8);
+  std::memcpy(&header.checksum, head + 24, 8);
   if (version != kMotionSetVersion)
     throw MotionFileError(source, 0, "expected motion-set version " + std::to_string(kMotionSetVersion) + ", found " +
                                          std::to_string(version));
-  const std::size_t actual = bytes.size() - kHeaderBytes;
-  if (payload_size != actual)
-    throw MotionFileError(source, 0, "expected " + std::to_string(payload_size) + " payload bytes after the header, found " +
-                                         std::to_string(actual) + (actual < payload_size ? " (truncated file)" : " (trailing bytes)"));
-  const std::uint64_t computed = fnv1a64(bytes.data() + kHeaderBytes, actual);
-  if (computed != checksum) {
-    char detail[128];
-    std::snprintf(detail, sizeof detail, "expected payload checksum %016llx, found %016llx (corrupt file)",
-                  static_cast<unsigned long long>(checksum), static_cast<unsigned long long>(computed));
-    throw MotionFileError(source, 0, detail);
-  }
-  if (clips > kMaxClips) throw MotionFileError(source, 0, "expected at most 2^20 clips, found " + std::to_string(clips));
-  Reader r(bytes.data() + kHeaderBytes, actual, source);
+  const std::uint64_t actual = size - kHeaderBytes;
+  if (header.payload_size != actual)
+    throw MotionFileError(source, 0, "expected " + std::to_string(header.payload_size) + " payload bytes after the header, found " +
+                                         std::to_string(actual) + (actual < header.payload_size ? " (truncated file)" : " (trailing bytes)"));
+  return header;
+}
+
+// Throws when the payload read so far (all of it) does not have the header's checksum.
+void check_checksum(const HashedSource& in, const Header& header, const std::string& source) {
+  if (in.hash() == header.checksum) return;
+  char detail[128];
+  std::snprintf(detail, sizeof detail, "expected payload checksum %016llx, found %016llx (corrupt file)",
+                static_cast<unsigned long long>(header.checksum), static_cast<unsigned long long>(in.hash()));
+  throw MotionFileError(source, 0, detail);
+}
+
+MotionSet decode_clips(HashedSource& in, const Header& header, const std::string& source) {
+  const std::uint32_t clips = header.clips;
+  Reader r(in, source);
   MotionSet set;
+  if (clips > kMaxClips) throw MotionFileError(source, 0, "expected at most 2^20 clips, found " + std::to_string(clips));
   for (std::uint32_t i = 0; i < clips; ++i) {
     MotionClip c;
     c.name = r.str("clip name");
@@ -190,17 +206,61 @@ MotionSet decode_motion_set(const std::vector<unsigned char>& bytes, const std::
   return set;
 }
 
+// The clips of the payload; a checksum mismatch is reported before any decoding error.
+MotionSet decode_payload(HashedSource& in, const Header& header, const std::string& source) {
+  MotionSet set;
+  try {
+    set = decode_clips(in, header, source);
+  } catch (const MotionFileError&) {
+    if (in.failed()) throw;  // the file could not be read: not a question of its content
+    in.drain();
+    check_checksum(in, header, source);
+    throw;
+  }
+  check_checksum(in, header, source);
+  return set;
+}
+
+}  // namespace
+
+std::uint64_t fnv1a64(const unsigned char* data, std::size_t size) { return fnv1a64_update(kFnv1a64Basis, data, size); }
+
+std::vector<unsigned char> encode_motion_set(const MotionSet& set) {
+  check_clips(set);
+  std::vector<unsigned char> bytes(kHeaderBytes);
+  bytes.reserve(kHeaderBytes + payload_bytes(set));
+  BufferWriter payload(bytes);
+  for (const MotionClip& c : set.clips) encode_clip(payload, c);
+  const auto header = encode_header(set.clips.size(), payload);
+  std::copy(header.begin(), header.end(), bytes.begin());
+  return bytes;
+}
+
+MotionSet decode_motion_set(const std::vector<unsigned char>& bytes, const std::string& source) {
+  const Header header = decode_header(bytes.data(), bytes.size(), source);
+  MemorySource in(bytes.data() + kHeaderBytes, header.payload_size);
+  return decode_payload(in, header, source);
+}
+
 void save_motion_set(const std::string& path, const MotionSet& set) {
-  const std::vector<unsigned char> bytes = encode_motion_set(set);
+  check_clips(set);
+  const std::uint64_t size = kHeaderBytes + payload_bytes(set);
   const std::string temporary = path + ".tmp." + std::to_string(::getpid());
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out) throw MotionFileError(path, 0, "expected a writable file, could not create '" + temporary + "'");
-    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    // the header goes in last, when the payload's size and checksum are known
+    const std::array<unsigned char, kHeaderBytes> placeholder{};
+    out.write(reinterpret_cast<const char*>(placeholder.data()), kHeaderBytes);
+    FileWriter payload(out);
+    for (const MotionClip& c : set.clips) encode_clip(payload, c);
+    const auto header = encode_header(set.clips.size(), payload);
+    out.seekp(0);
+    out.write(reinterpret_cast<const char*>(header.data()), kHeaderBytes);
     out.flush();
     if (!out) {
       std::remove(temporary.c_str());
-      throw MotionFileError(path, 0, "expected to write " + std::to_string(bytes.size()) + " bytes, the write failed");
+      throw MotionFileError(path, 0, "expected to write " + std::to_string(size) + " bytes, the write failed");
     }
   }
   std::error_code error;
@@ -212,7 +272,12 @@ void save_motion_set(const std::string& path, const MotionSet& set) {
 }
 
 MotionSet load_motion_set(const std::string& path) {
-  return decode_motion_set(read_file_bytes(path, std::uint64_t{1} << 32), path);
+  InputFile file(path, std::uint64_t{1} << 32);
+  unsigned char head[kHeaderBytes] = {};
+  file.read(head, static_cast<std::size_t>(std::min<std::uint64_t>(file.size(), kHeaderBytes)));
+  const Header header = decode_header(head, file.size(), path);
+  FileSource in(file, header.payload_size);
+  return decode_payload(in, header, path);
 }
 
 }  // namespace mpyr::humanoid

@@ -37,36 +37,6 @@ void env_features(const humanoid::MotionFrameBatch& frames, int env, double* out
 
 }  // namespace
 
-void apply_anchor(const ReferenceAnchor& anchor, int env, humanoid::MotionFrameBatch& frames) {
-  if (anchor.identity()) return;
-  const double c = std::cos(anchor.yaw), s = std::sin(anchor.yaw);
-  const double hc = std::cos(anchor.yaw / 2), hs = std::sin(anchor.yaw / 2);  // (hc, 0, 0, hs)
-  for (int b = 0; b < kBodies; ++b) {
-    double& px = frames.at(frames.body_position, 3 * b, env);
-    double& py = frames.at(frames.body_position, 3 * b + 1, env);
-    const double x = px, y = py;
-    px = c * x - s * y + anchor.dx;
-    py = s * x + c * y + anchor.dy;
-    for (humanoid::MotionFrameBatch::Field* field : {&frames.body_linear_velocity, &frames.body_angular_velocity}) {
-      double& vx = frames.at(*field, 3 * b, env);
-      double& vy = frames.at(*field, 3 * b + 1, env);
-      const double ux = vx, uy = vy;
-      vx = c * ux - s * uy;
-      vy = s * ux + c * uy;
-    }
-    // q' = (hc, 0, 0, hs) * q
-    double& w = frames.at(frames.body_rotation, 4 * b, env);
-    double& x4 = frames.at(frames.body_rotation, 4 * b + 1, env);
-    double& y4 = frames.at(frames.body_rotation, 4 * b + 2, env);
-    double& z4 = frames.at(frames.body_rotation, 4 * b + 3, env);
-    const double qw = w, qx = x4, qy = y4, qz = z4;
-    w = hc * qw - hs * qz;
-    x4 = hc * qx - hs * qy;
-    y4 = hc * qy + hs * qx;
-    z4 = hc * qz + hs * qw;
-  }
-}
-
 ClipMatcher::ClipMatcher(const humanoid::MotionLibrary& library) : library_(&library) {
   features_.resize(static_cast<size_t>(library.clip_count()));
   for (int c = 0; c < library.clip_count(); ++c) {
@@ -122,8 +92,8 @@ ReferenceSegment plan_switch(const humanoid::MotionLibrary& library, const ClipM
   const double yaw = heading_of(q_old) - heading_of(q_new), c = std::cos(yaw), s = std::sin(yaw);
   const double x = target.at(target.body_position, 0, 0), y = target.at(target.body_position, 1, 0);
   next.anchor.yaw = yaw;
-  next.anchor.dx = at_switch.at(at_switch.body_position, 0, env) - (c * x - s * y);
-  next.anchor.dy = at_switch.at(at_switch.body_position, 1, env) - (s * x + c * y);
+  next.anchor.to_x = at_switch.at(at_switch.body_position, 0, env) - (c * x - s * y);
+  next.anchor.to_y = at_switch.at(at_switch.body_position, 1, env) - (s * x + c * y);
   return next;
 }
 

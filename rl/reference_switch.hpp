@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "humanoid/motion_library.hpp"
+#include "humanoid/reference_anchor.hpp"
 
 namespace mpyr::rl {
 
@@ -22,25 +23,14 @@ struct ReferenceSwitchConfig {
   bool operator==(const ReferenceSwitchConfig&) const = default;
 };
 
-// Rigid placement of a clip's reference on the floor: rotation by `yaw` about the vertical, then
-// a horizontal translation (dx, dy). Heights are the clip's own.
-struct ReferenceAnchor {
-  double yaw = 0.0, dx = 0.0, dy = 0.0;
-  bool identity() const { return yaw == 0.0 && dx == 0.0 && dy == 0.0; }
-  bool operator==(const ReferenceAnchor&) const = default;
-};
-
-// Applies `anchor` to env `env` of `frames` (positions, rotations, linear and angular velocities;
-// hinge angles and velocities are local and stay).
-void apply_anchor(const ReferenceAnchor& anchor, int env, humanoid::MotionFrameBatch& frames);
-
 // One stretch of an episode's reference: clip `clip` from `start_time` (s) at control step
-// `start_step`, placed by `anchor`.
+// `start_step`, placed on the floor by `anchor` (humanoid/reference_anchor.hpp; a switch's anchor
+// has from = 0: p -> Rz(yaw) p + to).
 struct ReferenceSegment {
   int clip = 0;
   double start_time = 0.0;
   int start_step = 0;
-  ReferenceAnchor anchor;
+  humanoid::HorizontalAnchor anchor;
   bool operator==(const ReferenceSegment&) const = default;
 };
 

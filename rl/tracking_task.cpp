@@ -81,7 +81,7 @@ void TrackingTask::resize_envs(size_t n) {
   clip_.resize(n, 0);
   start_time_.resize(n, 0.0);
   segment_step_.assign(n, 0);
-  anchor_.assign(n, ReferenceAnchor{});
+  anchor_.assign(n, humanoid::HorizontalAnchor{});
   ReferenceSegment none;
   none.start_step = -1;
   pending_.assign(n, none);
@@ -94,7 +94,7 @@ void TrackingTask::resize_envs(size_t n) {
 void TrackingTask::start_segments(int env, uint64_t episode) {
   const size_t e = static_cast<size_t>(env);
   segment_step_[e] = 0;
-  anchor_[e] = ReferenceAnchor{};
+  anchor_[e] = humanoid::HorizontalAnchor{};
   pending_[e].start_step = -1;
   ++serial_[e];
   episode_[e] = episode;
@@ -125,7 +125,7 @@ void TrackingTask::schedule_switch(int env) {
   const int clips[1] = {clip_[e]};
   const double times[1] = {start_time_[e] + (step - segment_step_[e]) * config_.control_dt};
   motions_->sample(clips, times, at_switch);
-  apply_anchor(anchor_[e], 0, at_switch);
+  if (!anchor_[e].identity()) humanoid::apply_anchor(anchor_[e], at_switch, 0);
   pending_[e] = plan_switch(*motions_, *matcher_, clip, step, at_switch, 0, config_.control_dt);
 }
 
@@ -147,7 +147,7 @@ void TrackingTask::sample_segments(const std::vector<int>& envs, const std::vect
                                    humanoid::MotionFrameBatch& out) const {
   std::vector<int> clips(envs.size());
   std::vector<double> times(envs.size());
-  std::vector<ReferenceAnchor> anchors(envs.size());
+  std::vector<humanoid::HorizontalAnchor> anchors(envs.size());
   bool anchored = false;
   for (size_t i = 0; i < envs.size(); ++i) {
     const ReferenceSegment segment = segment_at(envs[i], steps[i]);
@@ -158,7 +158,8 @@ void TrackingTask::sample_segments(const std::vector<int>& envs, const std::vect
   }
   motions_->sample_into(envs, clips, times, out);
   if (anchored)
-    for (size_t i = 0; i < envs.size(); ++i) apply_anchor(anchors[i], envs[i], out);
+    for (size_t i = 0; i < envs.size(); ++i)
+      if (!anchors[i].identity()) humanoid::apply_anchor(anchors[i], out, envs[i]);
 }
 
 void TrackingTask::update_reference(const int32_t* episode_step, int step_offset, const uint8_t* mask) {
@@ -370,9 +371,10 @@ void TrackingTask::save(nn::Checkpoint& checkpoint, const std::string& prefix) c
     std::vector<double> rows(n * kWidth);
     for (size_t e = 0; e < n; ++e) {
       const ReferenceSegment& p = pending_[e];
-      const double row[kWidth] = {static_cast<double>(segment_step_[e]), anchor_[e].yaw, anchor_[e].dx, anchor_[e].dy,
+      // anchors of switches have from = 0 (rl/reference_switch.hpp): (yaw, to_x, to_y)
+      const double row[kWidth] = {static_cast<double>(segment_step_[e]), anchor_[e].yaw, anchor_[e].to_x, anchor_[e].to_y,
                                   static_cast<double>(p.start_step), static_cast<double>(p.clip), p.start_time,
-                                  p.anchor.yaw, p.anchor.dx, p.anchor.dy, static_cast<double>(switching_[e]),
+                                  p.anchor.yaw, p.anchor.to_x, p.anchor.to_y, static_cast<double>(switching_[e]),
                                   static_cast<double>(switch_draws_[e]), static_cast<double>(episode_[e])};
       std::copy_n(row, kWidth, rows.data() + e * kWidth);
     }
@@ -424,8 +426,8 @@ void TrackingTask::load(const nn::Checkpoint& checkpoint, const std::string& pre
     for (size_t e = 0; e < static_cast<size_t>(n); ++e) {
       const double* row = rows.data() + e * kWidth;
       segment_step_[e] = static_cast<int>(row[0]);
-      anchor_[e] = {row[1], row[2], row[3]};
-      pending_[e] = {static_cast<int>(row[5]), row[6], static_cast<int>(row[4]), {row[7], row[8], row[9]}};
+      anchor_[e] = {row[1], 0.0, 0.0, row[2], row[3]};
+      pending_[e] = {static_cast<int>(row[5]), row[6], static_cast<int>(row[4]), {row[7], 0.0, 0.0, row[8], row[9]}};
       switching_[e] = static_cast<uint8_t>(row[10]);
       switch_draws_[e] = static_cast<int>(row[11]);
       episode_[e] = static_cast<uint64_t>(row[12]);

@@ -126,7 +126,7 @@ class TrackingTask final : public HumanoidTask {
   std::vector<int> clip_;
   std::vector<double> start_time_;
   std::vector<int> segment_step_;
-  std::vector<ReferenceAnchor> anchor_;
+  std::vector<humanoid::HorizontalAnchor> anchor_;
   std::vector<ReferenceSegment> pending_;
   std::vector<uint8_t> switching_;
   std::vector<int> switch_draws_;

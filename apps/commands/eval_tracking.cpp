@@ -37,12 +37,13 @@ int eval_tracking(cli::Args& args) {
   const auto library = load_motions(request.options.motions, load_model(request.options.engine));
   const std::vector<int> held_out = held_out_clips(request.options, *library);
   const std::vector<int> chosen = select_clip_indices(clips, *library, held_out);
+  request.motions = library;
   TrackingEvaluation result;
   if (pyramid_path) {
     const std::string path = pyramid_checkpoint_path(*pyramid_path);
     pyramid::PyramidModel model = pyramid::PyramidModel::load(path);
     if (request.precision) model.set_matmul_precision(*request.precision);
-    const rl::TrackingEvaluator evaluator = make_tracking_evaluator(request.options, 1);
+    const rl::TrackingEvaluator evaluator = make_tracking_evaluator(request.options, 1, library);
     std::optional<rl::TrackingRecording> recording;
     if (request.record_path)
       recording = rl::TrackingRecording{*request.record_path, request.record_clips,

@@ -67,9 +67,10 @@ int export_teacher(cli::Args& args) {
 
   request.checkpoint = (out_dir / "policy.ckpt").string();
   request.config = config;
+  const auto motions = load_motions(request.options.motions, load_model(request.options.engine));
+  request.motions = motions;
   const TrackingEvaluation evaluation = evaluate_tracking(request);
   // with a held-out split: training and held-out rows, each with its own thresholds
-  const auto motions = load_motions(request.options.motions, load_model(request.options.engine));
   const std::vector<int> held_out = held_out_clips(request.options, *motions);
   const TrackingRows rows = split_rows(evaluation, held_out);
   const std::string eval_json = tracking_json(evaluation, rows);

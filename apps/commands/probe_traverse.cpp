@@ -39,10 +39,7 @@ int probe_traverse(cli::Args& args) {
   const TeacherOptions options = parse_teacher_options(args, 0);
   args.finish();
   config.seed = options.engine.seed;
-  pyramid::PyramidModel model = pyramid::PyramidModel::load(pyramid_checkpoint_path(path));
-  if (config.level > model.num_levels())
-    throw cli::UsageError("probe traverse: " + path + " has " + std::to_string(model.num_levels()) +
-                          " level(s)");
+  pyramid::PyramidModel model = load_probe_pyramid(path, config.level, "probe traverse");
   const engine::Model humanoid = load_model(options.engine);
   const auto motions = load_motions(options.motions, humanoid);
   config.clip = clip_index(*motions, clip);

@@ -109,7 +109,7 @@ int train_pyramid(cli::Args& args) {
     learner = std::make_unique<pyramid::LevelDistillation>(env, *task, std::move(*lower), config,
                                                            teacher ? &*teacher : nullptr);
   }
-  const rl::TrackingEvaluator evaluator = make_tracking_evaluator(options, config.seed);
+  const rl::TrackingEvaluator evaluator = make_tracking_evaluator(options, config.seed, motions);
   run.evaluate = [&](const nn::Checkpoint& saved) {
     return evaluate_level(saved, evaluator, level, task->config().held_out_clips);
   };

@@ -100,7 +100,7 @@ int train_teacher(cli::Args& args) {
                                " (the policy must have this run's network shapes and observation size)");
     }
   }
-  const rl::TrackingEvaluator evaluator = make_tracking_evaluator(options, config.seed);
+  const rl::TrackingEvaluator evaluator = make_tracking_evaluator(options, config.seed, motions);
   run.evaluate = [&](const nn::Checkpoint& policy) {
     return evaluate_and_focus(policy, config, evaluator, *task, focus_failures);
   };

@@ -125,6 +125,15 @@ foreach(level 1 2 3)
            COMMAND $<TARGET_FILE:mpyr> probe sample --pyramid ${PYRAMID_DIR} --level ${level} --rollouts 8 --seconds 2 --json --threads 1)
   set_tests_properties(pyramid_level${level}_prior_rollouts PROPERTIES LABELS unit TIMEOUT 300
                        PASS_REGULAR_EXPRESSION "\"falls\": [0-9]+")
+  # the interpolation and transition probes run on the committed level (their figures: docs/probes.md)
+  add_test(NAME pyramid_level${level}_interpolation
+           COMMAND $<TARGET_FILE:mpyr> probe interpolate --pyramid ${PYRAMID_DIR} --level ${level} --clips 35_17,80_10 --steps 10 --json --threads 1)
+  set_tests_properties(pyramid_level${level}_interpolation PROPERTIES LABELS unit TIMEOUT 300
+                       PASS_REGULAR_EXPRESSION "\"trend_alphas\": [0-9]+")
+  add_test(NAME pyramid_level${level}_transition
+           COMMAND $<TARGET_FILE:mpyr> probe transition --pyramid ${PYRAMID_DIR} --level ${level} --segment-steps 20 --json --threads 1)
+  set_tests_properties(pyramid_level${level}_transition PROPERTIES LABELS unit TIMEOUT 300
+                       PASS_REGULAR_EXPRESSION "\"stable\": (true|false)")
   if(level GREATER 1)
     foreach(invert 0 1)
       if(invert)

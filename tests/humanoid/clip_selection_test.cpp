@@ -1,6 +1,6 @@
 // Clip lists by name (humanoid/clip_selection.hpp): the bundled held-out split resolves to four
 // clips of the bundled set; unknown and repeated names are refused with the file and line; the
-// command-line form and the complement.
+// command-line form (repeats allowed on request) and the complement.
 #include "humanoid/clip_selection.hpp"
 
 #include <gtest/gtest.h>
@@ -65,6 +65,9 @@ TEST(ClipSelection, CommandLineListsResolveInTheirOrder) {
   EXPECT_EQ(parse_clip_list("10_06, 07_01", bundled(), "--clips"), (std::vector<int>{1, 0}));
   EXPECT_THROW(parse_clip_list("07_01,,10_06", bundled(), "--clips"), std::invalid_argument);
   EXPECT_THROW(parse_clip_list("nope", bundled(), "--clips"), std::invalid_argument);
+  EXPECT_THROW(parse_clip_list("07_01,07_01", bundled(), "--clips"), std::invalid_argument);
+  EXPECT_EQ(parse_clip_list("07_01,10_06,07_01", bundled(), "--clips", true),
+            (std::vector<int>{0, 1, 0}));  // a sequence may repeat a clip
   EXPECT_EQ(complement_clips({0, 2}, 4), (std::vector<int>{1, 3}));
 }
 

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <numbers>
 
 #include "humanoid/motion_file_error.hpp"
@@ -102,6 +103,59 @@ TEST(MotionSetFile, DamagedFilesAreNamedWithTheProblem) {
   EXPECT_NE(decode_error(flipped).find("corrupt"), std::string::npos);
 
   EXPECT_THROW(load_motion_set(temp_path("missing.motionset")), MotionFileError);
+}
+
+// save_motion_set and load_motion_set stream the file (no whole-file buffer): the file holds
+// exactly encode_motion_set's bytes, and reading any damaged file gives decode_motion_set's result
+// or error, a checksum mismatch before any decoding error.
+TEST(MotionSetFile, StreamingMatchesTheInMemoryCodec) {
+  MotionSet set;
+  set.clips = {synthetic_clip("a", 2.0), synthetic_clip("b", 0.5)};
+  const std::vector<unsigned char> good = encode_motion_set(set);
+  const std::string path = temp_path("streaming.motionset");
+  save_motion_set(path, set);
+  {
+    std::ifstream file(path, std::ios::binary);
+    const std::vector<unsigned char> saved{std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
+    EXPECT_EQ(saved, good);
+  }
+  const auto load_or_error = [&](const std::vector<unsigned char>& bytes) {
+    std::ofstream(path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    try {
+      const MotionSet back = load_motion_set(path);
+      return std::to_string(back.clips.size()) + " clips, " + back.clips.back().name;
+    } catch (const MotionFileError& e) {
+      EXPECT_EQ(e.file(), path);
+      return std::string(e.what());
+    }
+  };
+  const auto decode_or_error = [&](const std::vector<unsigned char>& bytes) {
+    try {
+      const MotionSet back = decode_motion_set(bytes, path);
+      return std::to_string(back.clips.size()) + " clips, " + back.clips.back().name;
+    } catch (const MotionFileError& e) {
+      return std::string(e.what());
+    }
+  };
+  std::vector<std::vector<unsigned char>> variants = {good, {}, {good.begin(), good.begin() + 5}};
+  for (const std::size_t keep : {std::size_t{10}, std::size_t{40}, good.size() - 1}) variants.emplace_back(good.begin(), good.begin() + static_cast<long>(keep));
+  for (const std::size_t at : {std::size_t{0}, std::size_t{8}, std::size_t{12}, std::size_t{20}, std::size_t{32}, std::size_t{40}, good.size() - 5}) {
+    variants.push_back(good);
+    variants.back()[at] ^= 0x10;
+  }
+  variants.push_back(good);
+  variants.back().push_back(0);
+  MotionSet negative;  // a decoding error under a valid checksum
+  negative.clips = {synthetic_clip("a"), synthetic_clip("minus", -1.0)};
+  variants.push_back(encode_motion_set(negative));
+  std::vector<unsigned char> many_clips = encode_motion_set(negative);
+  many_clips[14] = 0x20;  // clip count 2^21 + 2, checksum still valid
+  variants.push_back(many_clips);
+  for (std::size_t i = 0; i < variants.size(); ++i) EXPECT_EQ(load_or_error(variants[i]), decode_or_error(variants[i])) << "variant " << i;
+  EXPECT_EQ(load_or_error(good), "2 clips, b");
+  EXPECT_NE(load_or_error(variants[variants.size() - 2]).find("expected a positive weight"), std::string::npos);
+  EXPECT_NE(load_or_error(variants.back()).find("at most 2^20 clips"), std::string::npos);
+  std::filesystem::remove(path);
 }
 
 TEST(MotionLibrary, SamplesHandComputedValues) {

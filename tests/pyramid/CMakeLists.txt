@@ -9,3 +9,5 @@ mpyr_add_test(pyramid_vae_trainer_test SOURCES vae_trainer_test.cpp LIBS mpyr_py
 mpyr_add_test(pyramid_latent_interface_test SOURCES latent_interface_test.cpp LIBS mpyr_pyramid)
 mpyr_add_test(pyramid_mixture_interface_test SOURCES mixture_interface_test.cpp LIBS mpyr_pyramid)
 mpyr_add_test(pyramid_latent_traversal_test SOURCES latent_traversal_test.cpp LIBS mpyr_pyramid)
+mpyr_add_test(pyramid_latent_interpolation_test SOURCES latent_interpolation_test.cpp LIBS mpyr_pyramid)
+mpyr_add_test(pyramid_latent_transition_test SOURCES latent_transition_test.cpp LIBS mpyr_pyramid)

@@ -41,8 +41,8 @@ TEST(ReferenceSwitch, AnAnchorTurnsAndShiftsPositionsRotationsAndVelocities) {
   Fixture f;
   humanoid::MotionFrameBatch frames = sampled(*f.motions, 0, 0.5);
   const humanoid::MotionFrameBatch before = frames;
-  const ReferenceAnchor quarter{M_PI / 2, 1.0, -2.0};  // (x, y) -> (-y + 1, x - 2)
-  apply_anchor(quarter, 0, frames);
+  const humanoid::HorizontalAnchor quarter{M_PI / 2, 0.0, 0.0, 1.0, -2.0};  // (x, y) -> (-y + 1, x - 2)
+  humanoid::apply_anchor(quarter, frames, 0);
   for (int b = 0; b < 24; ++b) {
     const double x = before.at(before.body_position, 3 * b, 0), y = before.at(before.body_position, 3 * b + 1, 0);
     EXPECT_NEAR(frames.at(frames.body_position, 3 * b, 0), -y + 1.0, 1e-12);
@@ -55,17 +55,14 @@ TEST(ReferenceSwitch, AnAnchorTurnsAndShiftsPositionsRotationsAndVelocities) {
   // the root's heading turns by the anchor's yaw; the hinge angles stay
   EXPECT_NEAR(std::remainder(RootHeading(frames, 0).yaw() - RootHeading(before, 0).yaw() - M_PI / 2, 2 * M_PI), 0.0, 1e-9);
   EXPECT_EQ(frames.hinge_angle, before.hinge_angle);
-  apply_anchor(ReferenceAnchor{}, 0, frames);  // the identity changes nothing
-  humanoid::MotionFrameBatch again = frames;
-  apply_anchor(ReferenceAnchor{}, 0, again);
-  EXPECT_EQ(again.body_position, frames.body_position);
+  EXPECT_TRUE(humanoid::HorizontalAnchor{}.identity());
 }
 
 TEST(ReferenceSwitch, APlannedSwitchLandsOnTheClosestPoseUnderTheOldRoot) {
   Fixture f;
   const ClipMatcher matcher(*f.motions);
   humanoid::MotionFrameBatch at_switch = sampled(*f.motions, 0, 1.2);  // 07_01, mid-stride
-  apply_anchor({0.7, 3.0, 1.0}, 0, at_switch);                          // wherever the episode had it
+  humanoid::apply_anchor({0.7, 0.0, 0.0, 3.0, 1.0}, at_switch, 0);                          // wherever the episode had it
   const int target = 6;                                                 // 16_27, a walk with a turn
   const double dt = 1.0 / 30.0;
   const ReferenceSegment next = plan_switch(*f.motions, matcher, target, 40, at_switch, 0, dt);
@@ -80,7 +77,7 @@ TEST(ReferenceSwitch, APlannedSwitchLandsOnTheClosestPoseUnderTheOldRoot) {
   }
   EXPECT_DOUBLE_EQ(next.start_time, best / clip.fps);
   humanoid::MotionFrameBatch landed = sampled(*f.motions, target, next.start_time);
-  apply_anchor(next.anchor, 0, landed);
+  humanoid::apply_anchor(next.anchor, landed, 0);
   EXPECT_NEAR(landed.at(landed.body_position, 0, 0), at_switch.at(at_switch.body_position, 0, 0), 1e-9);
   EXPECT_NEAR(landed.at(landed.body_position, 1, 0), at_switch.at(at_switch.body_position, 1, 0), 1e-9);
   EXPECT_NEAR(std::remainder(RootHeading(landed, 0).yaw() - RootHeading(at_switch, 0).yaw(), 2 * M_PI), 0.0, 1e-9);
@@ -107,9 +104,9 @@ TEST(ReferenceSwitch, SwitchingEpisodesChangeClipInTheirWindowAndStayContinuous)
     // the old segment's reference at the switch and the new one's share root (x, y) and heading
     const int k = next.start_step;
     humanoid::MotionFrameBatch old_ref = sampled(*f.motions, first.clip, first.start_time + (k - first.start_step) / 30.0);
-    apply_anchor(first.anchor, 0, old_ref);
+    humanoid::apply_anchor(first.anchor, old_ref, 0);
     humanoid::MotionFrameBatch new_ref = sampled(*f.motions, next.clip, next.start_time);
-    apply_anchor(next.anchor, 0, new_ref);
+    humanoid::apply_anchor(next.anchor, new_ref, 0);
     EXPECT_NEAR(new_ref.at(new_ref.body_position, 0, 0), old_ref.at(old_ref.body_position, 0, 0), 1e-9) << "env " << e;
     EXPECT_NEAR(new_ref.at(new_ref.body_position, 1, 0), old_ref.at(old_ref.body_position, 1, 0), 1e-9) << "env " << e;
     EXPECT_NEAR(std::remainder(RootHeading(new_ref, 0).yaw() - RootHeading(old_ref, 0).yaw(), 2 * M_PI), 0.0, 1e-9);
