@@ -1,9 +1,11 @@
 // Transitions in the tracking task: an episode's reference switches to another clip mid-episode,
-// at the frame of that clip whose pose is closest to the reference's at the switch, placed on the
-// floor where the reference is and turned to its heading (a rigid yaw-and-translation "anchor" of
-// the new clip). With ten clips a humanoid's state nearly tells which clip plays and what comes
-// next; switches make the same states lead to different motions, which a latent that encodes the
-// goal has to tell apart (docs/teacher.md, "Transitions").
+// at the frame of that clip whose pose and motion are closest to the reference's at the switch,
+// placed on the floor where the reference is and turned to its heading (a rigid yaw-and-translation
+// "anchor" of the new clip). Only transitions a humanoid can follow are taken: a switch goes to one
+// of the clips whose closest frame lies within max_match_rms, and none happens when no clip does.
+// With ten clips a humanoid's state nearly tells which clip plays and what comes next; switches
+// make the same states lead to different motions, which a latent that encodes the goal has to tell
+// apart (docs/teacher.md, "Transitions").
 #pragma once
 
 #include <cstdint>
@@ -14,12 +16,14 @@
 
 namespace mpyr::rl {
 
-// A share of episodes (drawn per (env, episode) from the seed) switches clip every
+// A share of episodes (drawn per (env, episode) from the seed) tries to switch clip every
 // [earliest_step, latest_step] control steps (uniform), as long as the episode lasts.
 struct ReferenceSwitchConfig {
   double share = 0.0;
   int earliest_step = 20;
   int latest_step = 60;
+  // m: root-mean-square over the 24 bodies of the match distance (ClipMatcher) a switch may have
+  double max_match_rms = 0.1;
   bool operator==(const ReferenceSwitchConfig&) const = default;
 };
 
@@ -34,16 +38,23 @@ struct ReferenceSegment {
   bool operator==(const ReferenceSegment&) const = default;
 };
 
-// Pose features of every frame of every clip (body positions relative to the root in the root's
-// heading frame), for finding where a switch lands.
+// Pose and motion features of every frame of every clip, for finding where a switch lands: per
+// body its position relative to the root and kVelocityHorizon times its linear velocity, both in
+// the root's heading frame (so two frames are close when the bodies are where they are and go
+// where they go over the next tenth of a second).
 class ClipMatcher {
  public:
   explicit ClipMatcher(const humanoid::MotionLibrary& library);
-  // The time of the frame of `clip` closest to the pose of env `env` of `frames` (the sum over
-  // bodies of squared root-relative heading-frame position differences), among the frames that
-  // leave at least `tail` seconds of the clip (all of them when none does).
-  double closest_time(int clip, const humanoid::MotionFrameBatch& frames, int env, double tail) const;
-  // The same feature distance for a frame of a clip (tests).
+  static constexpr double kVelocityHorizon = 0.1;  // s
+  struct Match {
+    double time = 0.0;  // s, of the closest frame
+    double rms = 0.0;   // m: sqrt(distance / 24)
+  };
+  // The frame of `clip` closest to env `env` of `frames` (the sum over the features of squared
+  // differences), among the frames that leave at least `tail` seconds of the clip (all of them
+  // when none does).
+  Match closest(int clip, const humanoid::MotionFrameBatch& frames, int env, double tail) const;
+  // The feature distance of a frame of a clip to env `env` of `frames`.
   double distance(int clip, int frame, const humanoid::MotionFrameBatch& frames, int env) const;
 
  private:
@@ -51,11 +62,20 @@ class ClipMatcher {
   std::vector<std::vector<double>> features_;  // per clip: frames x 72
 };
 
-// The segment that follows `current` at control step `step`: clip `clip` (another than the
-// current one) at the frame closest to `at_switch` (env `env`: the current segment's reference at
-// that step, anchored), anchored so that its root lies under `at_switch`'s root and faces the same
-// way. `control_dt` converts steps to time.
-ReferenceSegment plan_switch(const humanoid::MotionLibrary& library, const ClipMatcher& matcher, int clip, int step,
-                             const humanoid::MotionFrameBatch& at_switch, int env, double control_dt);
+// Control steps a switch leaves, at least, of the clip it lands on.
+inline constexpr int kSwitchTailSteps = 10;
+
+// The segment of clip `clip` that a switch at control step `step` lands on: the frame closest to
+// `at_switch` (env `env`: the current segment's reference at that step, anchored), anchored so
+// that its root lies under `at_switch`'s root and faces the same way. `control_dt` converts steps
+// to time.
+ReferenceSegment plan_switch(const humanoid::MotionLibrary& library, const ClipMatcher& matcher,
+                             int clip, int step, const humanoid::MotionFrameBatch& at_switch,
+                             int env, double control_dt);
+// The clips of `candidates` a switch from `at_switch` may go to: those whose closest frame lies
+// within `max_rms`, in the order of `candidates`.
+std::vector<int> feasible_switches(const ClipMatcher& matcher, const std::vector<int>& candidates,
+                                   const humanoid::MotionFrameBatch& at_switch, int env,
+                                   double tail, double max_rms);
 
 }  // namespace mpyr::rl

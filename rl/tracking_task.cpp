@@ -30,8 +30,10 @@ TrackingTask::TrackingTask(const engine::Model& model, std::shared_ptr<const hum
       !(p.push_speed >= 0.0))
     throw std::invalid_argument("TrackingTask: start perturbation needs a share in [0, 1] and sigmas and push speed >= 0");
   const ReferenceSwitchConfig& w = config_.switches;
-  if (!(w.share >= 0.0 && w.share <= 1.0) || w.earliest_step < 1 || w.latest_step < w.earliest_step)
-    throw std::invalid_argument("TrackingTask: switches need a share in [0, 1] and 1 <= earliest_step <= latest_step");
+  if (!(w.share >= 0.0 && w.share <= 1.0) || w.earliest_step < 1 || w.latest_step < w.earliest_step ||
+      !(w.max_match_rms > 0.0))
+    throw std::invalid_argument(
+        "TrackingTask: switches need a share in [0, 1], 1 <= earliest_step <= latest_step and max_match_rms > 0");
   rebuild_start_weights();
   prepare_switches();
 }
@@ -113,19 +115,26 @@ void TrackingTask::schedule_switch(int env) {
   const int span = w.latest_step - w.earliest_step + 1;
   const int step = segment_step_[e] + w.earliest_step +
                    std::min(span - 1, static_cast<int>(engine::random_uniform(seed, e, episode_[e], draw) * span));
-  std::vector<int> candidates;
-  for (const int c : switch_clips_)
-    if (c != clip_[e]) candidates.push_back(c);
-  const int count = static_cast<int>(candidates.size());
-  const int clip = candidates[static_cast<size_t>(
-      std::min(count - 1, static_cast<int>(engine::random_uniform(seed, e, episode_[e], draw + 1) * count)))];
   // the current segment's reference at the switch, anchored
   humanoid::MotionFrameBatch at_switch;
   at_switch.resize(1);
   const int clips[1] = {clip_[e]};
-  const double times[1] = {start_time_[e] + (step - segment_step_[e]) * config_.control_dt};
+  const double time = start_time_[e] + (step - segment_step_[e]) * config_.control_dt;
+  const double times[1] = {time};
   motions_->sample(clips, times, at_switch);
   if (!anchor_[e].identity()) humanoid::apply_anchor(anchor_[e], at_switch, 0);
+  std::vector<int> candidates;
+  for (const int c : switch_clips_)
+    if (c != clip_[e]) candidates.push_back(c);
+  const std::vector<int> feasible = feasible_switches(*matcher_, candidates, at_switch, 0,
+                                                      kSwitchTailSteps * config_.control_dt, w.max_match_rms);
+  if (feasible.empty()) {  // no clip the humanoid could go on with: the same one continues, the next try a window later
+    pending_[e] = {clip_[e], time, step, anchor_[e]};
+    return;
+  }
+  const int count = static_cast<int>(feasible.size());
+  const int clip = feasible[static_cast<size_t>(
+      std::min(count - 1, static_cast<int>(engine::random_uniform(seed, e, episode_[e], draw + 1) * count)))];
   pending_[e] = plan_switch(*motions_, *matcher_, clip, step, at_switch, 0, config_.control_dt);
 }
 
@@ -363,8 +372,9 @@ void TrackingTask::save(nn::Checkpoint& checkpoint, const std::string& prefix) c
   }
   if (config_.switches.share > 0.0) {
     const ReferenceSwitchConfig& w = config_.switches;
-    const double values[3] = {w.share, static_cast<double>(w.earliest_step), static_cast<double>(w.latest_step)};
-    checkpoint.put(prefix + ".switches", {3}, std::span<const double>(values));
+    const double values[4] = {w.share, static_cast<double>(w.earliest_step), static_cast<double>(w.latest_step),
+                              w.max_match_rms};
+    checkpoint.put(prefix + ".switches", {4}, std::span<const double>(values));
     // per env: segment step, anchor (3), pending (step, clip, time, anchor 3), switching, draws, episode
     constexpr int64_t kWidth = 13;
     const size_t n = clip_.size();
@@ -417,9 +427,9 @@ void TrackingTask::load(const nn::Checkpoint& checkpoint, const std::string& pre
   }
   config_.switches = ReferenceSwitchConfig{};
   if (checkpoint.contains(prefix + ".switches")) {
-    double values[3];
-    checkpoint.get(prefix + ".switches", {3}, std::span<double>(values));
-    config_.switches = {values[0], static_cast<int>(values[1]), static_cast<int>(values[2])};
+    double values[4];
+    checkpoint.get(prefix + ".switches", {4}, std::span<double>(values));
+    config_.switches = {values[0], static_cast<int>(values[1]), static_cast<int>(values[2]), values[3]};
     constexpr int64_t kWidth = 13;
     std::vector<double> rows(static_cast<size_t>(n * kWidth));
     checkpoint.get(prefix + ".segments", {n, kWidth}, std::span<double>(rows));

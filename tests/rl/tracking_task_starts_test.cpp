@@ -59,7 +59,8 @@ double largest_hinge_change(const humanoid::HingeLayout& layout, const engine::B
                             const engine::BatchState<float>& b, int e) {
   double largest = 0.0;
   for (size_t h = 0; h < humanoid::kHingeCount; ++h)
-    largest = std::max(largest, std::fabs(static_cast<double>(a.q(layout.qpos[h], e)) - b.q(layout.qpos[h], e)));
+    largest = std::max(
+        largest, std::fabs(static_cast<double>(a.q(layout.qpos[h], e)) - b.q(layout.qpos[h], e)));
   return largest;
 }
 
@@ -79,10 +80,14 @@ TEST(TrackingTaskStarts, APerturbedShareStartsOffTheReferenceTheRestOnIt) {
   perturbed_env->reset(7);
   int moved = 0;
   for (int e = 0; e < kEnvs; ++e) {
-    ASSERT_EQ(reference_task->clip_of(e), perturbed_task->clip_of(e));  // the same starts, perturbed or not
-    const double change = largest_hinge_change(layout, perturbed_env->state(), reference_env->state(), e);
-    const double push = std::hypot(perturbed_env->state().v(layout.root_dof, e) - reference_env->state().v(layout.root_dof, e),
-                                   perturbed_env->state().v(layout.root_dof + 1, e) - reference_env->state().v(layout.root_dof + 1, e));
+    ASSERT_EQ(reference_task->clip_of(e),
+              perturbed_task->clip_of(e));  // the same starts, perturbed or not
+    const double change =
+        largest_hinge_change(layout, perturbed_env->state(), reference_env->state(), e);
+    const double push = std::hypot(
+        perturbed_env->state().v(layout.root_dof, e) - reference_env->state().v(layout.root_dof, e),
+        perturbed_env->state().v(layout.root_dof + 1, e) -
+            reference_env->state().v(layout.root_dof + 1, e));
     if (change == 0.0) {
       EXPECT_EQ(push, 0.0) << "env " << e;
       continue;
@@ -91,7 +96,8 @@ TEST(TrackingTaskStarts, APerturbedShareStartsOffTheReferenceTheRestOnIt) {
     EXPECT_LT(change, 8 * perturbed.perturbation.hinge_sigma) << "env " << e;
     EXPECT_LE(push, perturbed.perturbation.push_speed + 1e-5) << "env " << e;
     for (size_t h = 0; h < humanoid::kHingeCount; ++h) {  // no hinge pushed past its range
-      const double before = reference_env->state().q(layout.qpos[h], e), after = perturbed_env->state().q(layout.qpos[h], e);
+      const double before = reference_env->state().q(layout.qpos[h], e),
+                   after = perturbed_env->state().q(layout.qpos[h], e);
       EXPECT_GE(after, std::min(before, layout.range_lower[h]) - 1e-6);
       EXPECT_LE(after, std::max(before, layout.range_upper[h]) + 1e-6);
     }
@@ -103,7 +109,8 @@ TEST(TrackingTaskStarts, APerturbedShareStartsOffTheReferenceTheRestOnIt) {
   auto again = std::make_shared<TrackingTask>(f.model, f.motions, perturbed);
   const auto again_env = f.env_for(again, kEnvs);
   again_env->reset(7);
-  for (int e = 0; e < kEnvs; ++e) ASSERT_EQ(largest_hinge_change(layout, again_env->state(), perturbed_env->state(), e), 0.0);
+  for (int e = 0; e < kEnvs; ++e)
+    ASSERT_EQ(largest_hinge_change(layout, again_env->state(), perturbed_env->state(), e), 0.0);
 }
 
 TEST(TrackingTaskStarts, ACheckpointCarriesTheHeldOutClipsAndThePerturbation) {

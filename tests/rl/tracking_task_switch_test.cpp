@@ -41,19 +41,25 @@ TEST(ReferenceSwitch, AnAnchorTurnsAndShiftsPositionsRotationsAndVelocities) {
   Fixture f;
   humanoid::MotionFrameBatch frames = sampled(*f.motions, 0, 0.5);
   const humanoid::MotionFrameBatch before = frames;
-  const humanoid::HorizontalAnchor quarter{M_PI / 2, 0.0, 0.0, 1.0, -2.0};  // (x, y) -> (-y + 1, x - 2)
+  const humanoid::HorizontalAnchor quarter{M_PI / 2, 0.0, 0.0, 1.0,
+                                           -2.0};  // (x, y) -> (-y + 1, x - 2)
   humanoid::apply_anchor(quarter, frames, 0);
   for (int b = 0; b < 24; ++b) {
-    const double x = before.at(before.body_position, 3 * b, 0), y = before.at(before.body_position, 3 * b + 1, 0);
+    const double x = before.at(before.body_position, 3 * b, 0),
+                 y = before.at(before.body_position, 3 * b + 1, 0);
     EXPECT_NEAR(frames.at(frames.body_position, 3 * b, 0), -y + 1.0, 1e-12);
     EXPECT_NEAR(frames.at(frames.body_position, 3 * b + 1, 0), x - 2.0, 1e-12);
-    EXPECT_EQ(frames.at(frames.body_position, 3 * b + 2, 0), before.at(before.body_position, 3 * b + 2, 0));
-    const double vx = before.at(before.body_linear_velocity, 3 * b, 0), vy = before.at(before.body_linear_velocity, 3 * b + 1, 0);
+    EXPECT_EQ(frames.at(frames.body_position, 3 * b + 2, 0),
+              before.at(before.body_position, 3 * b + 2, 0));
+    const double vx = before.at(before.body_linear_velocity, 3 * b, 0),
+                 vy = before.at(before.body_linear_velocity, 3 * b + 1, 0);
     EXPECT_NEAR(frames.at(frames.body_linear_velocity, 3 * b, 0), -vy, 1e-12);
     EXPECT_NEAR(frames.at(frames.body_linear_velocity, 3 * b + 1, 0), vx, 1e-12);
   }
   // the root's heading turns by the anchor's yaw; the hinge angles stay
-  EXPECT_NEAR(std::remainder(RootHeading(frames, 0).yaw() - RootHeading(before, 0).yaw() - M_PI / 2, 2 * M_PI), 0.0, 1e-9);
+  EXPECT_NEAR(std::remainder(RootHeading(frames, 0).yaw() - RootHeading(before, 0).yaw() - M_PI / 2,
+                             2 * M_PI),
+              0.0, 1e-9);
   EXPECT_EQ(frames.hinge_angle, before.hinge_angle);
   EXPECT_TRUE(humanoid::HorizontalAnchor{}.identity());
 }
@@ -62,8 +68,8 @@ TEST(ReferenceSwitch, APlannedSwitchLandsOnTheClosestPoseUnderTheOldRoot) {
   Fixture f;
   const ClipMatcher matcher(*f.motions);
   humanoid::MotionFrameBatch at_switch = sampled(*f.motions, 0, 1.2);  // 07_01, mid-stride
-  humanoid::apply_anchor({0.7, 0.0, 0.0, 3.0, 1.0}, at_switch, 0);                          // wherever the episode had it
-  const int target = 6;                                                 // 16_27, a walk with a turn
+  humanoid::apply_anchor({0.7, 0.0, 0.0, 3.0, 1.0}, at_switch, 0);  // wherever the episode had it
+  const int target = 6;                                             // 16_27, a walk with a turn
   const double dt = 1.0 / 30.0;
   const ReferenceSegment next = plan_switch(*f.motions, matcher, target, 40, at_switch, 0, dt);
   EXPECT_EQ(next.clip, target);
@@ -73,21 +79,27 @@ TEST(ReferenceSwitch, APlannedSwitchLandsOnTheClosestPoseUnderTheOldRoot) {
   int best = 0;
   for (int frame = 0; frame < clip.frame_count; ++frame) {
     if (clip.duration() - frame / clip.fps < 10 * dt) break;
-    if (matcher.distance(target, frame, at_switch, 0) < matcher.distance(target, best, at_switch, 0)) best = frame;
+    if (matcher.distance(target, frame, at_switch, 0) <
+        matcher.distance(target, best, at_switch, 0))
+      best = frame;
   }
   EXPECT_DOUBLE_EQ(next.start_time, best / clip.fps);
   humanoid::MotionFrameBatch landed = sampled(*f.motions, target, next.start_time);
   humanoid::apply_anchor(next.anchor, landed, 0);
-  EXPECT_NEAR(landed.at(landed.body_position, 0, 0), at_switch.at(at_switch.body_position, 0, 0), 1e-9);
-  EXPECT_NEAR(landed.at(landed.body_position, 1, 0), at_switch.at(at_switch.body_position, 1, 0), 1e-9);
-  EXPECT_NEAR(std::remainder(RootHeading(landed, 0).yaw() - RootHeading(at_switch, 0).yaw(), 2 * M_PI), 0.0, 1e-9);
+  EXPECT_NEAR(landed.at(landed.body_position, 0, 0), at_switch.at(at_switch.body_position, 0, 0),
+              1e-9);
+  EXPECT_NEAR(landed.at(landed.body_position, 1, 0), at_switch.at(at_switch.body_position, 1, 0),
+              1e-9);
+  EXPECT_NEAR(
+      std::remainder(RootHeading(landed, 0).yaw() - RootHeading(at_switch, 0).yaw(), 2 * M_PI), 0.0,
+      1e-9);
 }
 
 TEST(ReferenceSwitch, SwitchingEpisodesChangeClipInTheirWindowAndStayContinuous) {
   Fixture f;
   TrackingTaskConfig config;
   config.seed = 4;
-  config.switches = {1.0, 5, 9};
+  config.switches = {1.0, 5, 9, 10.0};  // any match: every episode switches
   config.held_out_clips = {2};
   auto task = std::make_shared<TrackingTask>(f.model, f.motions, config);
   const auto env = f.env_for(task, 16);
@@ -95,7 +107,8 @@ TEST(ReferenceSwitch, SwitchingEpisodesChangeClipInTheirWindowAndStayContinuous)
   int switched = 0;
   for (int e = 0; e < 16; ++e) {
     const ReferenceSegment first = task->segment_at(e, 0), next = task->segment_at(e, 9);
-    if (next.clip == first.clip && next.start_step == first.start_step) continue;  // not yet in the window?
+    if (next.clip == first.clip && next.start_step == first.start_step)
+      continue;  // not yet in the window?
     ++switched;
     EXPECT_GE(next.start_step, 5);
     EXPECT_LE(next.start_step, 9);
@@ -103,13 +116,20 @@ TEST(ReferenceSwitch, SwitchingEpisodesChangeClipInTheirWindowAndStayContinuous)
     EXPECT_NE(next.clip, 2) << "a held-out clip is never switched to";
     // the old segment's reference at the switch and the new one's share root (x, y) and heading
     const int k = next.start_step;
-    humanoid::MotionFrameBatch old_ref = sampled(*f.motions, first.clip, first.start_time + (k - first.start_step) / 30.0);
+    humanoid::MotionFrameBatch old_ref =
+        sampled(*f.motions, first.clip, first.start_time + (k - first.start_step) / 30.0);
     humanoid::apply_anchor(first.anchor, old_ref, 0);
     humanoid::MotionFrameBatch new_ref = sampled(*f.motions, next.clip, next.start_time);
     humanoid::apply_anchor(next.anchor, new_ref, 0);
-    EXPECT_NEAR(new_ref.at(new_ref.body_position, 0, 0), old_ref.at(old_ref.body_position, 0, 0), 1e-9) << "env " << e;
-    EXPECT_NEAR(new_ref.at(new_ref.body_position, 1, 0), old_ref.at(old_ref.body_position, 1, 0), 1e-9) << "env " << e;
-    EXPECT_NEAR(std::remainder(RootHeading(new_ref, 0).yaw() - RootHeading(old_ref, 0).yaw(), 2 * M_PI), 0.0, 1e-9);
+    EXPECT_NEAR(new_ref.at(new_ref.body_position, 0, 0), old_ref.at(old_ref.body_position, 0, 0),
+                1e-9)
+        << "env " << e;
+    EXPECT_NEAR(new_ref.at(new_ref.body_position, 1, 0), old_ref.at(old_ref.body_position, 1, 0),
+                1e-9)
+        << "env " << e;
+    EXPECT_NEAR(
+        std::remainder(RootHeading(new_ref, 0).yaw() - RootHeading(old_ref, 0).yaw(), 2 * M_PI),
+        0.0, 1e-9);
   }
   EXPECT_EQ(switched, 16);  // share 1: every episode schedules its first switch at once
   // share 0 schedules none
@@ -118,6 +138,45 @@ TEST(ReferenceSwitch, SwitchingEpisodesChangeClipInTheirWindowAndStayContinuous)
   const auto still_env = f.env_for(still, 4);
   still_env->reset(4);
   for (int e = 0; e < 4; ++e) EXPECT_EQ(still->segment_at(e, 200).start_step, 0);
+}
+
+// Only transitions within max_match_rms are taken: feasible_switches keeps exactly the clips whose
+// closest frame (brute force) lies within it, and with a bound no clip meets the same clip goes on,
+// its time continuous, and tries again a window later.
+TEST(ReferenceSwitch, OnlyTransitionsWithinTheMatchBoundAreTaken) {
+  Fixture f;
+  const ClipMatcher matcher(*f.motions);
+  const humanoid::MotionFrameBatch walk = sampled(*f.motions, 0, 1.2);
+  std::vector<int> candidates;
+  for (int c = 1; c < f.motions->clip_count(); ++c) candidates.push_back(c);
+  const double tail = kSwitchTailSteps / 30.0;
+  for (const double bound : {0.05, 0.1, 0.2}) {
+    std::vector<int> expected;
+    for (const int c : candidates) {
+      const humanoid::MotionClip& clip = f.motions->clip(c);
+      double best = 1e300;
+      for (int frame = 0; frame < clip.frame_count; ++frame) {
+        if (frame > 0 && clip.duration() - frame / clip.fps < tail) break;
+        best = std::min(best, matcher.distance(c, frame, walk, 0));
+      }
+      if (std::sqrt(best / 24) <= bound) expected.push_back(c);
+    }
+    EXPECT_EQ(feasible_switches(matcher, candidates, walk, 0, tail, bound), expected)
+        << "bound " << bound;
+  }
+  EXPECT_FALSE(feasible_switches(matcher, candidates, walk, 0, tail, 0.2).empty());
+  TrackingTaskConfig config;
+  config.switches = {1.0, 5, 9, 1e-9};
+  auto task = std::make_shared<TrackingTask>(f.model, f.motions, config);
+  const auto env = f.env_for(task, 8);
+  env->reset(3);
+  for (int e = 0; e < 8; ++e) {
+    const ReferenceSegment first = task->segment_at(e, 0), next = task->segment_at(e, 9);
+    ASSERT_GE(next.start_step, 5);
+    EXPECT_EQ(next.clip, first.clip);
+    EXPECT_NEAR(task->time_of(e, next.start_step + 1),
+                first.start_time + (next.start_step + 1 - first.start_step) / 30.0, 1e-12);
+  }
 }
 
 // Episode steps of the envs as a checkpoint of the env holds them.
@@ -135,13 +194,14 @@ TEST(ReferenceSwitch, ACheckpointedTaskComputesWhatTheRunningOneDoes) {
   Fixture f;
   TrackingTaskConfig config;
   config.seed = 6;
-  config.switches = {0.75, 3, 6};
+  config.switches = {0.75, 3, 6, 0.1};
   auto task = std::make_shared<TrackingTask>(f.model, f.motions, config);
   const auto owned_env = f.env_for(task, 12);
   HumanoidEnv& env = *owned_env;
   VecEnvStep last = env.reset(6);
   const int n = env.num_envs(), nu = env.action_dim();
-  std::vector<float> actions(static_cast<size_t>(n) * nu), observations(static_cast<size_t>(n) * env.obs_dim()), rewards(n);
+  std::vector<float> actions(static_cast<size_t>(n) * nu),
+      observations(static_cast<size_t>(n) * env.obs_dim()), rewards(n);
   std::vector<uint8_t> terminated(n), truncated(n);
   int switches = 0;
   for (int t = 0; t < 14; ++t) {
@@ -160,7 +220,8 @@ TEST(ReferenceSwitch, ACheckpointedTaskComputesWhatTheRunningOneDoes) {
     observer.load(after, "env.task");
     EXPECT_EQ(observer.config().switches, config.switches);
     observer.observe(env.state(), episode_steps(after, n).data(), nullptr, observations.data());
-    EXPECT_TRUE(std::equal(observations.begin(), observations.end(), s.observations.begin())) << "step " << t;
+    EXPECT_TRUE(std::equal(observations.begin(), observations.end(), s.observations.begin()))
+        << "step " << t;
     TrackingTask scorer(f.model, f.motions, plain);
     scorer.load(before, "env.task");
     std::vector<int32_t> steps = episode_steps(before, n);
