@@ -30,7 +30,7 @@ std::vector<std::vector<double>> roll_out(
     const engine::Model& model, std::shared_ptr<const humanoid::MotionLibrary> motions,
     rl::HumanoidEnvConfig env_config, PyramidModel& pyramid, const TraversalConfig& config,
     const Cells& cells, int steps, std::vector<double>* prior_mean, std::vector<double>* prior_std,
-    std::vector<double>* min_root, const std::optional<std::string>& recording) {
+    std::vector<double>* min_root, std::vector<uint8_t>* diverged, const std::optional<std::string>& recording) {
   const int envs = static_cast<int>(cells.coordinate.size());
   rl::TrackingTaskConfig task_config;
   task_config.seed = config.seed;
@@ -69,6 +69,7 @@ std::vector<std::vector<double>> roll_out(
   humanoid::MotionFrameBatch frames;
   std::vector<std::vector<double>> positions;
   if (min_root) min_root->assign(static_cast<size_t>(envs), 1e9);
+  if (diverged) diverged->assign(static_cast<size_t>(envs), 0);
   engine::TrajectoryRecorder recorder(model, envs, task_config.control_dt);
   if (recording) {
     std::string label = "z";
@@ -79,6 +80,10 @@ std::vector<std::vector<double>> roll_out(
   }
   for (int t = 0; t < steps; ++t) {
     step = env.step(dz.data());
+    // free run: nothing ends an episode but a flagged lane (or the cap, past the last step)
+    if (diverged)
+      for (int e = 0; e < envs; ++e)
+        if (step.terminated[e] || step.truncated[e]) (*diverged)[static_cast<size_t>(e)] = 1;
     humanoid::body_state_from_engine(model, layout, env.state(), frames);
     std::vector<double> now(static_cast<size_t>(3 * kBodies) * envs);
     for (int c = 0; c < 3 * kBodies; ++c)
@@ -134,8 +139,9 @@ TraversalResult traverse_latents(const engine::Model& model,
       cells.offset.push_back(grid[static_cast<size_t>(j)]);
     }
   std::vector<double> min_root;
+  std::vector<uint8_t> diverged;
   const auto positions = roll_out(model, motions, env, pyramid, config, cells, result.steps,
-                                  &result.prior_mean, &result.prior_std, &min_root, std::nullopt);
+                                  &result.prior_mean, &result.prior_std, &min_root, &diverged, std::nullopt);
   const int envs = static_cast<int>(cells.coordinate.size());
   result.effect_m.assign(static_cast<size_t>(latent), 0.0);
   for (int k = 0; k < latent; ++k) {
@@ -147,7 +153,7 @@ TraversalResult traverse_latents(const engine::Model& model,
     int cells_moved = 0;
     for (int j = 0; j < per; ++j) {
       const int e = base + j;
-      if (e == zero) continue;
+      if (e == zero || diverged[static_cast<size_t>(e)] || diverged[static_cast<size_t>(zero)]) continue;
       double cell = 0.0;
       for (const auto& now : positions)
         for (int b = 0; b < kBodies; ++b) {
@@ -164,7 +170,10 @@ TraversalResult traverse_latents(const engine::Model& model,
     }
     result.effect_m[static_cast<size_t>(k)] = cells_moved ? sum / cells_moved : 0.0;
   }
-  for (int e = 0; e < envs; ++e) result.falls += min_root[static_cast<size_t>(e)] < kFallHeight;
+  for (int e = 0; e < envs; ++e) {
+    result.falls += min_root[static_cast<size_t>(e)] < kFallHeight;
+    result.diverged += diverged[static_cast<size_t>(e)];
+  }
   result.ranking.resize(static_cast<size_t>(latent));
   std::iota(result.ranking.begin(), result.ranking.end(), 0);
   std::stable_sort(result.ranking.begin(), result.ranking.end(), [&](int a, int b) {
@@ -183,7 +192,7 @@ TraversalResult traverse_latents(const engine::Model& model,
         shown.coordinate.push_back(result.ranking[static_cast<size_t>(i)]);
         shown.offset.push_back(v);
       }
-    roll_out(model, motions, env, pyramid, config, shown, result.steps, nullptr, nullptr, nullptr,
+    roll_out(model, motions, env, pyramid, config, shown, result.steps, nullptr, nullptr, nullptr, nullptr,
              recording);
   }
   return result;
@@ -204,8 +213,8 @@ std::string traversal_json(const TraversalResult& r) {
   std::snprintf(
       head, sizeof(head),
       "{\"level\": %d, \"steps\": %d, \"range_sigma\": %.3f, \"participation_ratio\": %.3f, "
-      "\"falls\": %d, ",
-      r.level, r.steps, r.range, r.participation_ratio, r.falls);
+      "\"falls\": %d, \"diverged\": %d, ",
+      r.level, r.steps, r.range, r.participation_ratio, r.falls, r.diverged);
   std::string json = head;
   json += "\"offsets\": " + list(r.offsets, "%.3f");
   json += ", \"effect_m\": " + list(r.effect_m, "%.5f");

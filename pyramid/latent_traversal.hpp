@@ -40,6 +40,9 @@ struct TraversalResult {
   std::vector<int> ranking;      // coordinates by decreasing effect
   double participation_ratio = 0.0;
   int falls = 0;  // cells whose root went below 0.15 m
+  // Cells whose physics diverged (a flagged lane, which the env restarts at the clip's start):
+  // left out of the effects, with every cell of a coordinate whose v = 0 cell diverged.
+  int diverged = 0;
 };
 
 // Rolls out latent_dim x values envs at once (env k * values + j: coordinate k, offset j).

@@ -53,8 +53,8 @@ int probe_traverse(cli::Args& args) {
       "z%d traversal from %s (t = 0): %d offsets in [-%.1f, %.1f] prior sigma, %d steps per cell\n",
       result.level, motions->clip(config.clip).name.c_str(), result.values, result.range,
       result.range, result.steps);
-  std::printf("  participation ratio %.2f of %zu coordinates; %d cells fell (root < 0.15 m)\n",
-              result.participation_ratio, result.effect_m.size(), result.falls);
+  std::printf("  participation ratio %.2f of %zu coordinates; %d cells fell (root < 0.15 m), %d diverged (left out)\n",
+              result.participation_ratio, result.effect_m.size(), result.falls, result.diverged);
   std::printf("  rank  coordinate  effect (mean body displacement, mm)  prior sigma\n");
   for (size_t i = 0; i < result.ranking.size(); ++i) {
     const int k = result.ranking[i];

@@ -8,14 +8,18 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "../support/temp_files.hpp"
 #include "engine/trajectory.hpp"
 #include "interface_scene.hpp"
+#include "probe_rollouts.hpp"
 
 namespace mpyr::pyramid {
 namespace {
+
+using probe_testing::calm;
 
 TraversalConfig config_of(int level) {
   TraversalConfig config;
@@ -28,6 +32,7 @@ TraversalConfig config_of(int level) {
 
 TEST(LatentTraversal, ACoordinateTheDecoderIgnoresHasNoEffectAndRanksLast) {
   Scene s;
+  calm(s.pyramid);  // rollouts that stay on their feet: no cell diverges
   constexpr int kIgnored = 7;
   nn::Mlp<float>& decoder = s.pyramid.level(2).decoder();  // input [z2 (32) | s^p | phase]
   const int out = decoder.layer_out(0);
@@ -56,10 +61,28 @@ TEST(LatentTraversal, ACoordinateTheDecoderIgnoresHasNoEffectAndRanksLast) {
   EXPECT_GE(r.participation_ratio, 1.0);
   EXPECT_LE(r.participation_ratio, 31.0 + 1e-9);  // 31 coordinates matter at most
   for (const double sigma : r.prior_std) EXPECT_GT(sigma, 0.0);
+  EXPECT_EQ(r.diverged, 0);
+}
+
+// The seeded decoders undamped drive the physics to diverge within a few steps; those cells
+// (restarted at the clip's start by the env) are counted and left out of the effects, so a
+// coordinate whose cells all diverged shows no effect instead of the restart's jump.
+TEST(LatentTraversal, DivergedCellsAreCountedAndLeftOut) {
+  Scene s;
+  const auto motions = rl::testing_assets::bundled_motions(s.model);
+  const TraversalResult wild =
+      traverse_latents(s.model, motions, rl::HumanoidEnvConfig{}, s.pyramid, config_of(2));
+  EXPECT_GT(wild.diverged, 0);
+  for (const double e : wild.effect_m) EXPECT_TRUE(std::isfinite(e));
+  calm(s.pyramid);
+  const TraversalResult calm_result =
+      traverse_latents(s.model, motions, rl::HumanoidEnvConfig{}, s.pyramid, config_of(2));
+  EXPECT_EQ(calm_result.diverged, 0);
 }
 
 TEST(LatentTraversal, IsDeterministicAndRecordsTheTopCells) {
   Scene s;
+  calm(s.pyramid);
   const auto motions = rl::testing_assets::bundled_motions(s.model);
   const std::string path = mpyr::testing::temp_path("latent_traversal", "top.traj");
   const TraversalResult a =
