@@ -85,6 +85,40 @@ TrackingEvaluation append_eval_rows(const TrackingEvaluation& all, const std::ve
   return row;
 }
 
+std::string regression_json(const TrackingEvaluation& evaluation, const TrackingRows& rows) {
+  const auto thresholds = [](const TrackingEvaluation& e) {
+    const double one_clip = e.clips.empty() ? 0.0 : 1.0 / static_cast<double>(e.clips.size());
+    char text[128];
+    std::snprintf(text, sizeof(text), "\"min_success_rate\": %.10g, \"max_g_mpjpe_mm\": %.10g",
+                  std::max(0.0, e.success_rate - one_clip - 1e-9), 1.25 * e.g_mpjpe_mm);
+    return std::string(text);
+  };
+  std::string json = "{";
+  json += thresholds(evaluation);
+  for (const auto& [name, row] : rows) {
+    json += ", ";
+    json += json_string(name);
+    json += ": {";
+    json += thresholds(row);
+    json += "}";
+  }
+  json += "}";
+  return json;
+}
+
+std::string split_json(const std::string& file, const std::vector<int>& held_out, const humanoid::MotionLibrary& library) {
+  if (held_out.empty()) return "null";
+  std::string json = "{\"file\": ";
+  json += json_string(file);
+  json += ", \"held_out\": [";
+  for (size_t i = 0; i < held_out.size(); ++i) {
+    if (i) json += ", ";
+    json += json_string(library.clip(held_out[i]).name);
+  }
+  json += "]}";
+  return json;
+}
+
 std::string tracking_json(const TrackingEvaluation& r, const TrackingRows& rows) {
   char buffer[512];
   std::snprintf(buffer, sizeof(buffer),

@@ -66,6 +66,14 @@ std::vector<int> select_clip_indices(const std::string& selection, const humanoi
 TrackingEvaluation append_eval_rows(const TrackingEvaluation& all, const std::vector<int>& held_out,
                                     const std::string& name, std::string& members);
 
+// What a fresh machine must still reach for a committed model to count as tracking, as the JSON
+// object of its manifest's "regression": per row (overall, then each of `rows`) one clip more may
+// fail and the position error may grow by a quarter (float rounding differs between CPUs, and
+// small engine changes shift rollouts): {"min_success_rate", "max_g_mpjpe_mm", <row>: {...}}.
+std::string regression_json(const TrackingEvaluation& evaluation, const TrackingRows& rows);
+// The manifest's "split": {"file", "held_out": [names]}, or null without one.
+std::string split_json(const std::string& file, const std::vector<int>& held_out, const humanoid::MotionLibrary& library);
+
 // {"overall": {"success_rate", "g_mpjpe_mm", "g_rot_deg", "l_rot_deg", "j_norm", "clips",
 //  "failure_rule"}, <row name>: {overall figures} for each row, "clips": [...]}
 std::string tracking_json(const TrackingEvaluation& evaluation, const TrackingRows& rows = {});

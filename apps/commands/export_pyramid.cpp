@@ -21,6 +21,7 @@
 #include "apps/pyramid_setup.hpp"
 #include "apps/teacher_setup.hpp"
 #include "apps/training_run.hpp"
+#include "humanoid/clip_selection.hpp"
 #include "pyramid/distill_config.hpp"
 
 namespace mpyr::apps {
@@ -78,30 +79,32 @@ int export_pyramid(cli::Args& args) {
   const std::string prefix = "level" + std::to_string(level);
   std::ofstream(out_dir / (prefix + ".config.txt")) << pyramid::to_string(config);
 
-  const rl::TrackingEvaluator evaluator = make_tracking_evaluator(options, 1);
+  const auto motions = load_motions(options.motions, load_model(options.engine));
+  const std::vector<int> held_out = held_out_clips(options, *motions);
+  const rl::TrackingEvaluator evaluator = make_tracking_evaluator(options, 1, motions);
   const TrackingEvaluation phc =
       evaluate_pyramid_level(evaluator, model, level, false, FailureRule::Phc);
   const TrackingEvaluation strict =
       evaluate_pyramid_level(evaluator, model, level, false, FailureRule::Strict);
+  const TrackingRows rows = split_rows(phc, held_out);
   const TrackingEvaluation sampled =
       evaluate_pyramid_level(evaluator, model, level, true, FailureRule::Phc);
   rl::GaussianPolicy teacher = load_teacher(teacher_path);
   teacher.reserve(evaluator.clip_count());
   rl::PolicyTrackingController teacher_controller(teacher);
   const TrackingEvaluation teacher_eval = evaluator.evaluate(teacher_controller, FailureRule::Phc);
+  // the orderings against the level below, over the training clips (every clip without a split)
   std::string orderings = "null";
-  if (level > 1)
+  if (level > 1) {
+    const std::vector<int> training = humanoid::complement_clips(held_out, evaluator.clip_count());
     orderings = orderings_json(
-        level, phc, evaluate_pyramid_level(evaluator, model, level - 1, false, FailureRule::Phc));
+        level, rl::select_clips(phc, training),
+        rl::select_clips(evaluate_pyramid_level(evaluator, model, level - 1, false, FailureRule::Phc), training));
+  }
   const std::vector<std::string> logs = copy_run_logs(run_dir.string(), out_dir.string(), prefix, "export pyramid");
-  const std::string eval_json = tracking_json(phc);
+  const std::string eval_json = tracking_json(phc, rows);
   std::ofstream(out_dir / (prefix + ".eval.json")) << eval_json << "\n";
 
-  // a fresh machine must still reach: one clip of ten may fail more, the error may grow by a
-  // quarter
-  const double one_clip = phc.clips.empty() ? 0.0 : 1.0 / static_cast<double>(phc.clips.size());
-  const double min_success = std::max(0.0, phc.success_rate - one_clip - 1e-9);
-  const double max_g_mpjpe = 1.25 * phc.g_mpjpe_mm;
   const RunTotals totals = load_run_totals(learner);
   std::ostringstream manifest;
   manifest.precision(10);
@@ -125,17 +128,17 @@ int export_pyramid(cli::Args& args) {
            << ",\n  \"wall_s\": " << totals.wall_s
            << ",\n  \"gain_scale\": " << options.engine.config.gain_scale << ",\n"
            << "  \"config\": " << json_string(pyramid::to_string(config)) << ",\n"
+           << "  \"split\": " << split_json(options.held_out, held_out, *motions) << ",\n"
            << "  \"eval\": " << eval_json << ",\n"
-           << "  \"eval_strict\": " << tracking_json(strict) << ",\n"
-           << "  \"eval_posterior_sample\": " << tracking_json(sampled) << ",\n"
-           << "  \"teacher_eval\": " << tracking_json(teacher_eval) << ",\n"
+           << "  \"eval_strict\": " << tracking_json(strict, split_rows(strict, held_out)) << ",\n"
+           << "  \"eval_posterior_sample\": " << tracking_json(sampled, split_rows(sampled, held_out)) << ",\n"
+           << "  \"teacher_eval\": " << tracking_json(teacher_eval, split_rows(teacher_eval, held_out)) << ",\n"
            << "  \"orderings\": " << orderings << ",\n"
-           << "  \"regression\": {\"min_success_rate\": " << min_success
-           << ", \"max_g_mpjpe_mm\": " << max_g_mpjpe << "}\n}\n";
+           << "  \"regression\": " << regression_json(phc, rows) << "\n}\n";
   std::ofstream(out_dir / (prefix + ".manifest.json")) << manifest.str();
   std::printf("level %d, encoder mean:\n", level);
-  print_tracking_table(stdout, phc);
-  print_tracking_table(stdout, strict);
+  print_tracking_table(stdout, phc, rows);
+  print_tracking_table(stdout, strict, split_rows(strict, held_out));
   std::printf("level %d, posterior sample:\n", level);
   print_tracking_table(stdout, sampled);
   std::printf("teacher:\n");

@@ -26,17 +26,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// What a fresh machine must still reach for the committed teacher to count as tracking: one clip
-// of ten may fail more, and the position error may grow by a quarter (float rounding differs
-// between CPUs, and small engine changes shift rollouts).
-struct RegressionThresholds {
-  double min_success_rate, max_g_mpjpe_mm;
-};
-RegressionThresholds thresholds_for(const TrackingEvaluation& e) {
-  const double one_clip = e.clips.empty() ? 0.0 : 1.0 / static_cast<double>(e.clips.size());
-  return {std::max(0.0, e.success_rate - one_clip - 1e-9), 1.25 * e.g_mpjpe_mm};
-}
-
 int export_teacher(cli::Args& args) {
   const std::string run = args.get_string("run", "");
   const std::string out = args.get_string("out", "");
@@ -80,21 +69,6 @@ int export_teacher(cli::Args& args) {
   const TrackingRows strict_rows = split_rows(strict, held_out);
 
   const RunTotals totals = load_run_totals(learner);
-  const RegressionThresholds regression = thresholds_for(evaluation);
-  std::string row_thresholds, split_json = "null";
-  for (const auto& [name, row] : rows) {
-    const RegressionThresholds t = thresholds_for(row);
-    char text[160];
-    std::snprintf(text, sizeof(text), ", \"%s\": {\"min_success_rate\": %.10g, \"max_g_mpjpe_mm\": %.10g}", name.c_str(),
-                  t.min_success_rate, t.max_g_mpjpe_mm);
-    row_thresholds += text;
-  }
-  if (!held_out.empty()) {
-    split_json = "{\"file\": " + json_string(request.options.held_out) + ", \"held_out\": [";
-    for (size_t i = 0; i < held_out.size(); ++i)
-      split_json += (i ? ", " : "") + json_string(motions->clip(held_out[i]).name);
-    split_json += "]}";
-  }
   std::ostringstream manifest;
   manifest.precision(10);
   std::string log_files;
@@ -110,11 +84,10 @@ int export_teacher(cli::Args& args) {
            << "  \"env_steps\": " << static_cast<long long>(totals.env_steps) << ",\n  \"wall_s\": " << totals.wall_s << ",\n"
            << "  \"gain_scale\": " << request.options.engine.config.gain_scale << ",\n"
            << "  \"config\": " << json_string(rl::to_string(config)) << ",\n"
-           << "  \"split\": " << split_json << ",\n"
+           << "  \"split\": " << split_json(request.options.held_out, held_out, *motions) << ",\n"
            << "  \"eval\": " << eval_json << ",\n"
            << "  \"eval_strict\": " << tracking_json(strict, strict_rows) << ",\n"
-           << "  \"regression\": {\"min_success_rate\": " << regression.min_success_rate
-           << ", \"max_g_mpjpe_mm\": " << regression.max_g_mpjpe_mm << row_thresholds << "}\n}\n";
+           << "  \"regression\": " << regression_json(evaluation, rows) << "\n}\n";
   std::ofstream(out_dir / "manifest.json") << manifest.str();
   print_tracking_table(stdout, evaluation, rows);
   print_tracking_table(stdout, strict, strict_rows);
