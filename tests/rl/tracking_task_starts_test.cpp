@@ -8,7 +8,7 @@
 #include <memory>
 #include <vector>
 
-#include "bundled_assets.hpp"
+#include "tracking_fixture.hpp"
 #include "humanoid/hinge_layout.hpp"
 #include "nn/checkpoint.hpp"
 #include "rl/tracking_task.hpp"
@@ -16,15 +16,8 @@
 namespace mpyr::rl {
 namespace {
 
-struct Fixture {
-  engine::Model model = testing_assets::bundled_humanoid();
-  std::shared_ptr<const humanoid::MotionLibrary> motions = testing_assets::bundled_motions(model);
-  std::unique_ptr<HumanoidEnv> env_for(std::shared_ptr<TrackingTask> task, int envs) const {
-    HumanoidEnvConfig config;
-    config.num_envs = envs;
-    return std::make_unique<HumanoidEnv>(model, config, std::move(task));
-  }
-};
+using Fixture = testing_assets::TrackingFixture;
+using testing_assets::episode_steps;
 
 TEST(TrackingTaskStarts, HeldOutClipsAreNeverDrawn) {
   Fixture f;

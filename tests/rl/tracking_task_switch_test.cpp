@@ -10,7 +10,7 @@
 #include <memory>
 #include <vector>
 
-#include "bundled_assets.hpp"
+#include "tracking_fixture.hpp"
 #include "nn/checkpoint.hpp"
 #include "rl/heading.hpp"
 #include "rl/reference_switch.hpp"
@@ -19,15 +19,8 @@
 namespace mpyr::rl {
 namespace {
 
-struct Fixture {
-  engine::Model model = testing_assets::bundled_humanoid();
-  std::shared_ptr<const humanoid::MotionLibrary> motions = testing_assets::bundled_motions(model);
-  std::unique_ptr<HumanoidEnv> env_for(std::shared_ptr<TrackingTask> task, int envs) const {
-    HumanoidEnvConfig config;
-    config.num_envs = envs;
-    return std::make_unique<HumanoidEnv>(model, config, std::move(task));
-  }
-};
+using Fixture = testing_assets::TrackingFixture;
+using testing_assets::episode_steps;
 
 humanoid::MotionFrameBatch sampled(const humanoid::MotionLibrary& library, int clip, double time) {
   humanoid::MotionFrameBatch frames;
@@ -177,13 +170,6 @@ TEST(ReferenceSwitch, OnlyTransitionsWithinTheMatchBoundAreTaken) {
     EXPECT_NEAR(task->time_of(e, next.start_step + 1),
                 first.start_time + (next.start_step + 1 - first.start_step) / 30.0, 1e-12);
   }
-}
-
-// Episode steps of the envs as a checkpoint of the env holds them.
-std::vector<int32_t> episode_steps(const nn::Checkpoint& c, int envs) {
-  std::vector<double> steps(static_cast<size_t>(envs));
-  c.get("env.episode_step", {envs}, std::span<double>(steps));
-  return std::vector<int32_t>(steps.begin(), steps.end());
 }
 
 // After every step, a fresh task loaded from a checkpoint of the env observes exactly what the

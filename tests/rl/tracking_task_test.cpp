@@ -11,7 +11,7 @@
 #include <cmath>
 #include <memory>
 
-#include "bundled_assets.hpp"
+#include "tracking_fixture.hpp"
 #include "engine/trajectory.hpp"
 #include "humanoid/trajectory_poses.hpp"
 #include "nn/checkpoint.hpp"
@@ -19,16 +19,8 @@
 namespace mpyr::rl {
 namespace {
 
-struct Fixture {
-  engine::Model model = testing_assets::bundled_humanoid();
-  std::shared_ptr<const humanoid::MotionLibrary> motions = testing_assets::bundled_motions(model);
-  // `envs` environments of the default configuration on `task`
-  std::unique_ptr<HumanoidEnv> env_for(std::shared_ptr<TrackingTask> task, int envs) const {
-    HumanoidEnvConfig config;
-    config.num_envs = envs;
-    return std::make_unique<HumanoidEnv>(model, config, std::move(task));
-  }
-};
+using Fixture = testing_assets::TrackingFixture;
+using testing_assets::episode_steps;
 
 TEST(TrackingTask, ReferenceStateInitialisationStartsOnTheReference) {
   Fixture f;
@@ -104,13 +96,6 @@ TEST(TrackingTask, ClipWeightsSteerEpisodeStarts) {
   EXPECT_THROW(task->set_clip_weights(std::vector<double>(static_cast<size_t>(clips) + 1, 1.0)), std::invalid_argument);
   EXPECT_THROW(task->set_clip_weights(std::vector<double>(static_cast<size_t>(clips), 0.0)), std::invalid_argument);
   EXPECT_TRUE(task->clip_weights().empty());  // a refused vector changes nothing
-}
-
-// Episode steps of the envs as a checkpoint of the env holds them.
-std::vector<int32_t> episode_steps(const nn::Checkpoint& c, int envs) {
-  std::vector<double> steps(static_cast<size_t>(envs));
-  c.get("env.episode_step", {envs}, std::span<double>(steps));
-  return std::vector<int32_t>(steps.begin(), steps.end());
 }
 
 // The task reuses the reference that observe() sampled for the next score(), and after episode
