@@ -88,22 +88,25 @@ ClipMatcher::Match ClipMatcher::closest(int clip, const humanoid::MotionFrameBat
   return {best / c.fps, std::sqrt(best_distance / kBodies)};
 }
 
-std::vector<int> feasible_switches(const ClipMatcher& matcher, const std::vector<int>& candidates,
-                                   const humanoid::MotionFrameBatch& at_switch, int env,
-                                   double tail, double max_rms) {
-  std::vector<int> feasible;
-  for (const int clip : candidates)
-    if (matcher.closest(clip, at_switch, env, tail).rms <= max_rms) feasible.push_back(clip);
+std::vector<FeasibleSwitch> feasible_switches(const ClipMatcher& matcher,
+                                              const std::vector<int>& candidates,
+                                              const humanoid::MotionFrameBatch& at_switch, int env,
+                                              double tail, double max_rms) {
+  std::vector<FeasibleSwitch> feasible;
+  for (const int clip : candidates) {
+    const ClipMatcher::Match match = matcher.closest(clip, at_switch, env, tail);
+    if (match.rms <= max_rms) feasible.push_back({clip, match.time});
+  }
   return feasible;
 }
 
-ReferenceSegment plan_switch(const humanoid::MotionLibrary& library, const ClipMatcher& matcher,
-                             int clip, int step, const humanoid::MotionFrameBatch& at_switch,
-                             int env, double control_dt) {
+ReferenceSegment plan_switch(const humanoid::MotionLibrary& library, const FeasibleSwitch& landing,
+                             int step, const humanoid::MotionFrameBatch& at_switch, int env) {
+  const int clip = landing.clip;
   ReferenceSegment next;
   next.clip = clip;
   next.start_step = step;
-  next.start_time = matcher.closest(clip, at_switch, env, kSwitchTailSteps * control_dt).time;
+  next.start_time = landing.time;
   // the new clip's root at that time, unanchored, against the reference's at the switch
   humanoid::MotionFrameBatch target;
   target.resize(1);

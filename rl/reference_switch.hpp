@@ -65,17 +65,23 @@ class ClipMatcher {
 // Control steps a switch leaves, at least, of the clip it lands on.
 inline constexpr int kSwitchTailSteps = 10;
 
-// The segment of clip `clip` that a switch at control step `step` lands on: the frame closest to
-// `at_switch` (env `env`: the current segment's reference at that step, anchored), anchored so
-// that its root lies under `at_switch`'s root and faces the same way. `control_dt` converts steps
-// to time.
-ReferenceSegment plan_switch(const humanoid::MotionLibrary& library, const ClipMatcher& matcher,
-                             int clip, int step, const humanoid::MotionFrameBatch& at_switch,
-                             int env, double control_dt);
-// The clips of `candidates` a switch from `at_switch` may go to: those whose closest frame lies
-// within `max_rms`, in the order of `candidates`.
-std::vector<int> feasible_switches(const ClipMatcher& matcher, const std::vector<int>& candidates,
-                                   const humanoid::MotionFrameBatch& at_switch, int env,
-                                   double tail, double max_rms);
+// A clip a switch may go to and the time of its frame closest to the reference at the switch.
+struct FeasibleSwitch {
+  int clip = 0;
+  double time = 0.0;
+  bool operator==(const FeasibleSwitch&) const = default;
+};
+// The clips of `candidates` a switch from `at_switch` (env `env`) may go to: those whose closest
+// frame, among the frames that leave `tail` seconds, lies within `max_rms`, in the order of
+// `candidates`, each with that frame's time.
+std::vector<FeasibleSwitch> feasible_switches(const ClipMatcher& matcher,
+                                              const std::vector<int>& candidates,
+                                              const humanoid::MotionFrameBatch& at_switch, int env,
+                                              double tail, double max_rms);
+// The segment a switch at control step `step` lands on: clip `landing.clip` from `landing.time`,
+// anchored so that its root lies under the root of env `env` of `at_switch` (the current
+// segment's reference at that step, anchored) and faces the same way.
+ReferenceSegment plan_switch(const humanoid::MotionLibrary& library, const FeasibleSwitch& landing,
+                             int step, const humanoid::MotionFrameBatch& at_switch, int env);
 
 }  // namespace mpyr::rl

@@ -126,16 +126,16 @@ void TrackingTask::schedule_switch(int env) {
   std::vector<int> candidates;
   for (const int c : switch_clips_)
     if (c != clip_[e]) candidates.push_back(c);
-  const std::vector<int> feasible = feasible_switches(*matcher_, candidates, at_switch, 0,
+  const std::vector<FeasibleSwitch> feasible = feasible_switches(*matcher_, candidates, at_switch, 0,
                                                       kSwitchTailSteps * config_.control_dt, w.max_match_rms);
   if (feasible.empty()) {  // no clip the humanoid could go on with: the same one continues, the next try a window later
     pending_[e] = {clip_[e], time, step, anchor_[e]};
     return;
   }
   const int count = static_cast<int>(feasible.size());
-  const int clip = feasible[static_cast<size_t>(
+  const FeasibleSwitch& target = feasible[static_cast<size_t>(
       std::min(count - 1, static_cast<int>(engine::random_uniform(seed, e, episode_[e], draw + 1) * count)))];
-  pending_[e] = plan_switch(*motions_, *matcher_, clip, step, at_switch, 0, config_.control_dt);
+  pending_[e] = plan_switch(*motions_, target, step, at_switch, 0);
 }
 
 void TrackingTask::promote_segments(const int32_t* episode_step) {

@@ -64,7 +64,8 @@ TEST(ReferenceSwitch, APlannedSwitchLandsOnTheClosestPoseUnderTheOldRoot) {
   humanoid::apply_anchor({0.7, 0.0, 0.0, 3.0, 1.0}, at_switch, 0);  // wherever the episode had it
   const int target = 6;                                             // 16_27, a walk with a turn
   const double dt = 1.0 / 30.0;
-  const ReferenceSegment next = plan_switch(*f.motions, matcher, target, 40, at_switch, 0, dt);
+  const ClipMatcher::Match match = matcher.closest(target, at_switch, 0, kSwitchTailSteps * dt);
+  const ReferenceSegment next = plan_switch(*f.motions, {target, match.time}, 40, at_switch, 0);
   EXPECT_EQ(next.clip, target);
   EXPECT_EQ(next.start_step, 40);
   // brute force over the frames that leave 10 control steps of the clip
@@ -154,7 +155,12 @@ TEST(ReferenceSwitch, OnlyTransitionsWithinTheMatchBoundAreTaken) {
       }
       if (std::sqrt(best / 24) <= bound) expected.push_back(c);
     }
-    EXPECT_EQ(feasible_switches(matcher, candidates, walk, 0, tail, bound), expected)
+    std::vector<int> feasible;
+    for (const FeasibleSwitch& s : feasible_switches(matcher, candidates, walk, 0, tail, bound)) {
+      feasible.push_back(s.clip);
+      EXPECT_EQ(s.time, matcher.closest(s.clip, walk, 0, tail).time);
+    }
+    EXPECT_EQ(feasible, expected)
         << "bound " << bound;
   }
   EXPECT_FALSE(feasible_switches(matcher, candidates, walk, 0, tail, 0.2).empty());
