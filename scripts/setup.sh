@@ -10,6 +10,7 @@ PACKAGES=(
   libpng-dev zlib1g-dev libzip-dev
   libopenblas-dev
   python3-torch python3-matplotlib libblis-dev libdnnl-dev
+  python3-dev python3-pybind11 python3-pytest python3-numpy python3-onnx
   chromium
 )
 
