@@ -1,6 +1,7 @@
 // Option parsing and the command registry for mpyr.
 #include "apps/cli.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <sstream>
@@ -95,6 +96,27 @@ double Args::get_double(const std::string& name, double fallback, double min_val
     throw UsageError(msg.str());
   }
   return x;
+}
+
+std::vector<double> Args::get_doubles(const std::string& name,
+                                      const std::vector<double>& fallback) {
+  auto v = get_optional(name);
+  if (!v) return fallback;
+  std::vector<double> values;
+  size_t begin = 0;
+  while (begin <= v->size()) {
+    const size_t end = std::min(v->find(',', begin), v->size());
+    const std::string item = v->substr(begin, end - begin);
+    errno = 0;
+    char* stop = nullptr;
+    const double x = std::strtod(item.c_str(), &stop);
+    if (item.empty() || errno != 0 || *stop != '\0')
+      throw UsageError(command_ + ": option --" + name +
+                       " expects comma-separated numbers, got '" + item + "' in '" + *v + "'");
+    values.push_back(x);
+    begin = end + 1;
+  }
+  return values;
 }
 
 std::string Args::get_choice(const std::string& name, const std::string& fallback,

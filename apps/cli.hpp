@@ -31,6 +31,8 @@ class Args {
   std::optional<std::string> get_optional(const std::string& name);
   long get_int(const std::string& name, long fallback, long min_value, long max_value);
   double get_double(const std::string& name, double fallback, double min_value, double max_value);
+  // A comma-separated list of numbers ("0,0.25,1"); fallback when the option is absent.
+  std::vector<double> get_doubles(const std::string& name, const std::vector<double>& fallback);
   std::string get_choice(const std::string& name, const std::string& fallback,
                          const std::vector<std::string>& choices);
   // Call after reading every option: unknown options are an error naming them.

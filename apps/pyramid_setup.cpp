@@ -65,4 +65,13 @@ pyramid::PyramidModel load_probe_pyramid(const std::string& path, int level, con
   return model;
 }
 
+ProbeSetup load_probe_setup(const std::string& path, int level, const TeacherOptions& options,
+                            const std::string& command) {
+  pyramid::PyramidModel pyramid = load_probe_pyramid(path, level, command);
+  engine::Model humanoid = load_model(options.engine);
+  auto motions = load_motions(options.motions, humanoid);
+  return {std::move(pyramid), std::move(humanoid), std::move(motions),
+          tracking_env_config(options, 1)};
+}
+
 }  // namespace mpyr::apps

@@ -2,8 +2,12 @@
 // exported model directory, a run directory or a checkpoint file) and the level's evaluation.
 #pragma once
 
+#include <memory>
+#include <stdexcept>
 #include <string>
 
+#include "apps/cli.hpp"
+#include "apps/teacher_setup.hpp"
 #include "apps/tracking_eval.hpp"
 #include "pyramid/pyramid_model.hpp"
 #include "rl/gaussian_policy.hpp"
@@ -22,6 +26,27 @@ std::string pyramid_checkpoint_path(const std::string& path);
 // The pyramid of `path` for a probe of `level`: refused (cli::UsageError naming `command`) when
 // it has fewer levels.
 pyramid::PyramidModel load_probe_pyramid(const std::string& path, int level, const std::string& command);
+
+// What every probe command loads once its options are read: the pyramid (load_probe_pyramid), the
+// humanoid, the motion library and the tracking env's physics settings of options.
+struct ProbeSetup {
+  pyramid::PyramidModel pyramid;
+  engine::Model humanoid;
+  std::shared_ptr<const humanoid::MotionLibrary> motions;
+  rl::HumanoidEnvConfig env;
+};
+ProbeSetup load_probe_setup(const std::string& path, int level, const TeacherOptions& options,
+                            const std::string& command);
+// Runs a probe, reporting its std::invalid_argument (a bad clip, level or setting) as a
+// cli::UsageError prefixed with the command.
+template <class Probe>
+auto run_probe(const std::string& command, Probe&& probe) {
+  try {
+    return probe();
+  } catch (const std::invalid_argument& e) {
+    throw cli::UsageError(command + ": " + e.what());
+  }
+}
 
 // Level `level` of a pyramid as the tracking controller (encoder mean, or a posterior sample).
 TrackingEvaluation evaluate_pyramid_level(

@@ -12,6 +12,7 @@
 #include "engine/trajectory.hpp"
 #include "humanoid/clip_selection.hpp"
 #include "pyramid/probe_rollout.hpp"
+#include "pyramid/two_clip_scores.hpp"
 
 namespace mpyr::pyramid {
 namespace {
@@ -122,53 +123,27 @@ InterpolationResult interpolate_latents(const engine::Model& model,
   result.clip_b = motions->clip(b).name;
 
   // clip B's time-0 Pelvis onto each env's start (all of them clip A's reference state)
-  std::vector<ClipQuery> starts(static_cast<size_t>(n));
-  for (int e = 0; e < n; ++e) starts[static_cast<size_t>(e)] = {e, b, 0, std::nullopt};
-  humanoid::MotionFrameBatch start_b;
-  rollout.encoder().reference(starts, 0, start_b);
-  std::vector<humanoid::HorizontalAnchor> anchor(static_cast<size_t>(n));
-  for (int e = 0; e < n; ++e)
-    anchor[static_cast<size_t>(e)] = humanoid::anchor_onto(start_b, e, rollout.bodies(), e);
-  result.anchor_yaw = anchor[0].yaw;
+  TwoClipScores scores(a, b, anchors_onto_envs(rollout, b));
+  result.anchor_yaw = scores.anchors_b()[0].yaw;
 
   engine::TrajectoryRecorder recorder(model, n, rollout.control_dt());
   if (recording) {
-    std::vector<std::string> labels;
-    char text[64];
-    for (const double alpha : config.alphas) {
-      std::snprintf(text, sizeof(text), "alpha %.3g", alpha);
-      labels.push_back(text);
-    }
-    recorder.set_env_labels(labels);
+    recorder.set_env_labels(value_labels("alpha", config.alphas));
     std::string label = "z";  // (not "z" + to_string: GCC 12's -Wrestrict false positive)
     label += std::to_string(config.level);
     label += " interpolation " + result.clip_a + " -> " + result.clip_b;
     recorder.set_label(std::move(label));
     recorder.capture(rollout.state());
   }
-  std::vector<MotionFeatureSums> sums(static_cast<size_t>(n));
-  std::vector<double> distance_a(static_cast<size_t>(n), 0.0), distance_b(distance_a);
   result.rollouts.resize(static_cast<size_t>(n));
-  std::vector<ClipQuery> queries, now_a, now_b;
   std::vector<float> means;
-  humanoid::MotionFrameBatch reference_a, reference_b;
   for (int t = 0; t < config.steps; ++t) {
-    // z_A and z_B of the envs at a boundary, each as one encoder batch of those envs (as
-    // LevelController batches them: a row's float rounding depends on the batch's size)
+    // z_A and z_B of the envs at a boundary
     std::vector<int> deciding;
     for (int e = 0; e < n; ++e)
       if (rollout.boundary()[static_cast<size_t>(e)]) deciding.push_back(e);
     const size_t rows = deciding.size();
-    means.resize(2 * rows * static_cast<size_t>(latent));
-    for (int side = 0; side < 2; ++side) {
-      queries.clear();
-      for (const int e : deciding)
-        queries.push_back(
-            side == 0 ? ClipQuery{e, a, rollout.episode_step(e), std::nullopt}
-                      : ClipQuery{e, b, rollout.episode_step(e), anchor[static_cast<size_t>(e)]});
-      rollout.encoder().encode(rollout.bodies(), rollout.observations(), rollout.obs_width(),
-                               queries, means.data() + side * rows * latent);
-    }
+    scores.encode(rollout.encoder(), rollout, deciding, latent, means);
     for (size_t i = 0; i < rows; ++i) {
       const int e = deciding[i];
       const double alpha = config.alphas[static_cast<size_t>(e)];
@@ -181,44 +156,21 @@ InterpolationResult interpolate_latents(const engine::Model& model,
     }
     rollout.step();
     if (recording) recorder.capture(rollout.state());
-    // the state reached against the references of its time
-    now_a.clear();
-    now_b.clear();
-    for (int e = 0; e < n; ++e) {
-      now_a.push_back({e, a, rollout.episode_step(e), std::nullopt});
-      now_b.push_back({e, b, rollout.episode_step(e), anchor[static_cast<size_t>(e)]});
-    }
-    rollout.encoder().reference(now_a, 0, reference_a);
-    rollout.encoder().reference(now_b, 0, reference_b);
-    const humanoid::MotionFrameBatch& bodies = rollout.bodies();
-    for (int e = 0; e < n; ++e) {
-      const auto s = static_cast<size_t>(e);
-      std::vector<double> p(72);
-      for (int c = 0; c < 72; ++c)
-        p[static_cast<size_t>(c)] = bodies.at(bodies.body_position, c, e);
-      result.rollouts[s].positions.push_back(std::move(p));
-      if (rollout.diverged(e)) {  // the figures stop at the last valid state
-        if (result.rollouts[s].diverged_at == 0) result.rollouts[s].diverged_at = t + 1;
-        continue;
-      }
-      sums[s].add(bodies, e);
-      distance_a[s] += mean_body_distance(bodies, e, reference_a, e);
-      distance_b[s] += mean_body_distance(bodies, e, reference_b, e);
-    }
+    scores.add(rollout, t + 1);
   }
   if (recording) {
     recorder.write(*recording);
     std::fprintf(stderr, "probe interpolate: trajectory %s (%d envs, env i = alpha i)\n",
                  recording->c_str(), n);
   }
-  const double nan = std::numeric_limits<double>::quiet_NaN();
   for (int e = 0; e < n; ++e) {
     AlphaRollout& r = result.rollouts[static_cast<size_t>(e)];
     r.alpha = config.alphas[static_cast<size_t>(e)];
-    r.features = sums[static_cast<size_t>(e)].mean();
-    const int valid = r.features.steps;
-    r.distance_a = valid ? distance_a[static_cast<size_t>(e)] / valid : nan;
-    r.distance_b = valid ? distance_b[static_cast<size_t>(e)] / valid : nan;
+    r.features = scores.features(e);
+    r.distance_a = scores.distance_a(e);
+    r.distance_b = scores.distance_b(e);
+    r.diverged_at = scores.diverged_at(e);
+    r.positions = scores.positions(e);
   }
   std::vector<double> alphas;
   for (const AlphaRollout& r : result.rollouts)

@@ -52,6 +52,13 @@ MotionFeatures MotionFeatureSums::mean() const {
   return f;
 }
 
+bool features_match(const std::array<double, kFeatureCount>& x,
+                    const std::array<double, kFeatureCount>& y) {
+  for (size_t f = 0; f < x.size(); ++f)
+    if (!(std::fabs(x[f] - y[f]) <= kFeatureTolerances[f])) return false;
+  return true;
+}
+
 double mean_body_distance(const humanoid::MotionFrameBatch& a, int env_a,
                           const humanoid::MotionFrameBatch& b, int env_b) {
   double sum = 0.0;

@@ -33,6 +33,13 @@ inline constexpr std::array<const char*, kFeatureCount> kFeatureNames = {
     "root_speed_mps", "root_height_m", "left_hand_height_m", "right_hand_height_m",
     "foot_contact_rate"};
 std::array<double, kFeatureCount> feature_values(const MotionFeatures& features);
+// Two snippets' features match where every feature differs by at most its tolerance (m/s, m, m,
+// m, share): the editing benchmark's transition match, and the composition probe's threshold for
+// a source that differs from its context at all.
+inline constexpr std::array<double, kFeatureCount> kFeatureTolerances = {0.25, 0.05, 0.10, 0.10,
+                                                                         0.25};
+bool features_match(const std::array<double, kFeatureCount>& a,
+                    const std::array<double, kFeatureCount>& b);
 
 // Sums over a snippet's steps; mean() divides them.
 class MotionFeatureSums {

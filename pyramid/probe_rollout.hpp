@@ -37,6 +37,12 @@ class ProbeRollout {
   // [num_envs]: envs whose z_M must be written before the next step().
   std::span<const uint8_t> boundary() const { return runtime_.top_boundary(); }
   float* top_latents() { return runtime_.top_latents(); }
+  // Control steps since env's top block began (0 .. H - 1), before the next step: a level-l
+  // boundary where it is a multiple of H_l.
+  int block_step(int env) const { return runtime_.block_step(env); }
+  // A residual [num_envs, latent_dim(level)] added to z_level each time it is decoded (level
+  // 1 .. top - 1; PyramidRuntime::set_residual); the caller owns it, null removes it.
+  void set_residual(int level, const float* residual) { runtime_.set_residual(level, residual); }
   ClipEncoder& encoder() { return encoder_; }
   // Tracking observations of the current state [num_envs, 934] and the simulated bodies.
   const float* observations() const { return step_.observations.data(); }

@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <stdexcept>
 #include <string>
-#include <vector>
 
 #include "apps/cli.hpp"
 #include "apps/pyramid_setup.hpp"
@@ -17,49 +16,22 @@
 namespace mpyr::apps {
 namespace {
 
-std::vector<double> parse_alphas(const std::string& text) {
-  std::vector<double> alphas;
-  size_t begin = 0;
-  while (begin <= text.size()) {
-    const size_t end = std::min(text.find(',', begin), text.size());
-    const std::string item = text.substr(begin, end - begin);
-    size_t used = 0;
-    double value = 0.0;
-    try {
-      value = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (item.empty() || used != item.size())
-      throw cli::UsageError("probe interpolate: --alphas: '" + item + "' is not a number");
-    alphas.push_back(value);
-    begin = end + 1;
-  }
-  return alphas;
-}
-
 int probe_interpolate(cli::Args& args) {
   const std::string path = args.get_string("pyramid", default_pyramid_path());
   pyramid::InterpolationConfig config;
   config.level = static_cast<int>(args.get_int("level", 1, 1, 3));
   config.clips = args.get_string("clips", config.clips);
-  config.alphas = parse_alphas(args.get_string("alphas", "0,0.25,0.5,0.75,1"));
+  config.alphas = args.get_doubles("alphas", config.alphas);
   config.steps = static_cast<int>(args.get_int("steps", config.steps, 1, 3000));
   const bool json = args.flag("json");
   const auto record = args.get_optional("record");
   const TeacherOptions options = parse_teacher_options(args, 0);
   args.finish();
   config.seed = options.engine.seed;
-  pyramid::PyramidModel model = load_probe_pyramid(path, config.level, "probe interpolate");
-  const engine::Model humanoid = load_model(options.engine);
-  const auto motions = load_motions(options.motions, humanoid);
-  pyramid::InterpolationResult result;
-  try {
-    result = pyramid::interpolate_latents(humanoid, motions, tracking_env_config(options, 1), model,
-                                          config, record);
-  } catch (const std::invalid_argument& e) {
-    throw cli::UsageError(std::string("probe interpolate: ") + e.what());
-  }
+  ProbeSetup s = load_probe_setup(path, config.level, options, "probe interpolate");
+  const pyramid::InterpolationResult result = run_probe("probe interpolate", [&] {
+    return pyramid::interpolate_latents(s.humanoid, s.motions, s.env, s.pyramid, config, record);
+  });
   if (json) {
     std::printf("%s\n", pyramid::interpolation_json(result).c_str());
     return 0;

@@ -27,16 +27,10 @@ int probe_transition(cli::Args& args) {
   const TeacherOptions options = parse_teacher_options(args, 0);
   args.finish();
   config.seed = options.engine.seed;
-  pyramid::PyramidModel model = load_probe_pyramid(path, config.level, "probe transition");
-  const engine::Model humanoid = load_model(options.engine);
-  const auto motions = load_motions(options.motions, humanoid);
-  pyramid::TransitionResult result;
-  try {
-    result = pyramid::transition_latents(humanoid, motions, tracking_env_config(options, 1), model,
-                                         config, record);
-  } catch (const std::invalid_argument& e) {
-    throw cli::UsageError(std::string("probe transition: ") + e.what());
-  }
+  ProbeSetup s = load_probe_setup(path, config.level, options, "probe transition");
+  const pyramid::TransitionResult result = run_probe("probe transition", [&] {
+    return pyramid::transition_latents(s.humanoid, s.motions, s.env, s.pyramid, config, record);
+  });
   if (json) {
     std::printf("%s\n", pyramid::transition_json(result).c_str());
     return 0;

@@ -39,19 +39,17 @@ int probe_traverse(cli::Args& args) {
   const TeacherOptions options = parse_teacher_options(args, 0);
   args.finish();
   config.seed = options.engine.seed;
-  pyramid::PyramidModel model = load_probe_pyramid(path, config.level, "probe traverse");
-  const engine::Model humanoid = load_model(options.engine);
-  const auto motions = load_motions(options.motions, humanoid);
-  config.clip = clip_index(*motions, clip);
+  ProbeSetup s = load_probe_setup(path, config.level, options, "probe traverse");
+  config.clip = clip_index(*s.motions, clip);
   const pyramid::TraversalResult result = pyramid::traverse_latents(
-      humanoid, motions, tracking_env_config(options, 1), model, config, record, top);
+      s.humanoid, s.motions, s.env, s.pyramid, config, record, top);
   if (json) {
     std::printf("%s\n", pyramid::traversal_json(result).c_str());
     return 0;
   }
   std::printf(
       "z%d traversal from %s (t = 0): %d offsets in [-%.1f, %.1f] prior sigma, %d steps per cell\n",
-      result.level, motions->clip(config.clip).name.c_str(), result.values, result.range,
+      result.level, s.motions->clip(config.clip).name.c_str(), result.values, result.range,
       result.range, result.steps);
   std::printf("  participation ratio %.2f of %zu coordinates; %d cells fell (root < 0.15 m), %d diverged (left out)\n",
               result.participation_ratio, result.effect_m.size(), result.falls, result.diverged);

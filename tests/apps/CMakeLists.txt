@@ -130,6 +130,12 @@ foreach(level 1 2 3)
            COMMAND $<TARGET_FILE:mpyr> probe interpolate --pyramid ${PYRAMID_DIR} --level ${level} --clips 35_17,80_10 --steps 10 --json --threads 1)
   set_tests_properties(pyramid_level${level}_interpolation PROPERTIES LABELS unit TIMEOUT 300
                        PASS_REGULAR_EXPRESSION "\"trend_alphas\": [0-9]+")
+  if(level GREATER 1)
+    add_test(NAME pyramid_level${level}_composition
+             COMMAND $<TARGET_FILE:mpyr> probe compose --pyramid ${PYRAMID_DIR} --context-level ${level} --edit-level 1 --clips 35_17,80_10 --steps 10 --json --threads 1)
+    set_tests_properties(pyramid_level${level}_composition PROPERTIES LABELS unit TIMEOUT 300
+                         PASS_REGULAR_EXPRESSION "\"source\": {\"weight\": 1.0000")
+  endif()
   add_test(NAME pyramid_level${level}_transition
            COMMAND $<TARGET_FILE:mpyr> probe transition --pyramid ${PYRAMID_DIR} --level ${level} --segment-steps 20 --json --threads 1)
   set_tests_properties(pyramid_level${level}_transition PROPERTIES LABELS unit TIMEOUT 300
@@ -151,6 +157,17 @@ foreach(level 1 2 3)
     endforeach()
   endif()
 endforeach()
+# the editing benchmark on the committed pyramid, briefly (its table: docs/probes.md): every level
+# reported; an empty edit leaves the motion as it was (locality 0, no distance at any step)
+add_test(NAME pyramid_editing_bench
+         COMMAND $<TARGET_FILE:mpyr> probe bench --pyramid ${PYRAMID_DIR} --quick --json --threads 1)
+set_tests_properties(pyramid_editing_bench PROPERTIES LABELS unit TIMEOUT 300
+                     PASS_REGULAR_EXPRESSION "\"level\": 3, \"horizon\": 10, \"interpolation\": {\"pairs\": 1")
+add_test(NAME pyramid_editing_bench_empty_edit
+         COMMAND $<TARGET_FILE:mpyr> probe bench --pyramid ${PYRAMID_DIR} --quick --json --threads 1 --edit-size 0)
+set_tests_properties(pyramid_editing_bench_empty_edit PROPERTIES LABELS unit TIMEOUT 300
+                     PASS_REGULAR_EXPRESSION "\"level\": 3.*\"edit\": {\"edits\": 4, \"settled\": 4, \"diverged\": 0, \"mean_locality_steps\": 0.000, \"peak_m\": 0.00000"
+                     FAIL_REGULAR_EXPRESSION "\"mean_locality_steps\": (0\\.0*[1-9]|[1-9])|\"peak_m\": 0\\.0*[1-9]|\"decay_m\": \\[[^]]*[1-9]")
 
 # `mpyr motion import DIR --recursive` on a generated AMASS-like folder: names, skipped-file list,
 # betas/gender note, one thread against two (motion_import_folder.cmake).

@@ -10,4 +10,6 @@ mpyr_add_test(pyramid_latent_interface_test SOURCES latent_interface_test.cpp LI
 mpyr_add_test(pyramid_mixture_interface_test SOURCES mixture_interface_test.cpp LIBS mpyr_pyramid)
 mpyr_add_test(pyramid_latent_traversal_test SOURCES latent_traversal_test.cpp LIBS mpyr_pyramid)
 mpyr_add_test(pyramid_latent_interpolation_test SOURCES latent_interpolation_test.cpp LIBS mpyr_pyramid)
+mpyr_add_test(pyramid_latent_composition_test SOURCES latent_composition_test.cpp LIBS mpyr_pyramid)
+mpyr_add_test(pyramid_latent_edit_test SOURCES latent_edit_test.cpp LIBS mpyr_pyramid)
 mpyr_add_test(pyramid_latent_transition_test SOURCES latent_transition_test.cpp LIBS mpyr_pyramid)
