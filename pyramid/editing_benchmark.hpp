@@ -43,7 +43,8 @@ struct EditingBenchmarkConfig {
   std::vector<std::string> transition_clips;  // every ordered pair of these
   int segment_steps = 30;                     // a multiple of 10 (every level's horizon)
   int match_window = 10;
-  std::vector<std::string> edit_clips = {"35_17", "80_10", "07_01"};
+  // clips of at least edit_step + edit_window steps (2.33 s): walk, boxing, jump
+  std::vector<std::string> edit_clips = {"07_01", "80_10", "16_07"};
   int edit_step = 10, edit_window = 60, edit_directions = 8;
   double edit_size = 2.0, edit_tolerance = 0.005;
   std::string traversal_clip = "80_10";

@@ -17,7 +17,7 @@ namespace {
 constexpr uint64_t kDirectionStream = 0xED17;
 
 void check(const humanoid::MotionLibrary& motions, const PyramidModel& pyramid,
-           const EditConfig& c) {
+           const EditConfig& c, double control_dt) {
   const std::string who = "edit_locality: ";
   if (c.level < 1 || c.level > pyramid.num_levels())
     throw std::invalid_argument(who + "level " + std::to_string(c.level) + " of a pyramid with " +
@@ -35,6 +35,18 @@ void check(const humanoid::MotionLibrary& motions, const PyramidModel& pyramid,
   if (!(c.size >= 0.0) || !std::isfinite(c.size))
     throw std::invalid_argument(who + "size must be a finite number >= 0");
   if (!(c.tolerance > 0.0)) throw std::invalid_argument(who + "tolerance must be > 0");
+  // Past its end a clip's reference holds its last frame, which a moving humanoid cannot track:
+  // the unedited rollout itself would stop being the tracking controller.
+  const double needed = (c.edit_step + c.window) * control_dt;
+  if (motions.duration(c.clip) + 1e-9 < needed) {
+    char text[160];
+    std::snprintf(text, sizeof(text),
+                  "clip %s lasts %.2f s, shorter than the edit step plus the window (%d steps, "
+                  "%.2f s)",
+                  motions.clip(c.clip).name.c_str(), motions.duration(c.clip),
+                  c.edit_step + c.window, needed);
+    throw std::invalid_argument(who + text);
+  }
 }
 
 // Seeded unit directions [directions][latent].
@@ -59,7 +71,7 @@ EditResult edit_locality(const engine::Model& model,
                          std::shared_ptr<const humanoid::MotionLibrary> motions,
                          rl::HumanoidEnvConfig env, PyramidModel& pyramid,
                          const EditConfig& config) {
-  check(*motions, pyramid, config);
+  check(*motions, pyramid, config, env.control_dt());
   LatentLevel& level = pyramid.level(config.level);
   const int latent = level.spec().latent_dim, proprio = level.spec().proprio_dim;
   const int n = 1 + config.directions, steps = config.edit_step + config.window;

@@ -48,8 +48,8 @@ struct EditResult {
 };
 
 // Throws std::invalid_argument for a level the pyramid lacks, a clip outside the library, an
-// edit step that is not a non-negative multiple of H_l, window or directions < 1, a negative size
-// or a tolerance <= 0.
+// edit step that is not a non-negative multiple of H_l, window or directions < 1, a negative size,
+// a tolerance <= 0, or a clip shorter than edit_step + window control steps.
 EditResult edit_locality(const engine::Model& model,
                          std::shared_ptr<const humanoid::MotionLibrary> motions,
                          rl::HumanoidEnvConfig env, PyramidModel& pyramid,

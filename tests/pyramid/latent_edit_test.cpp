@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "interface_scene.hpp"
 #include "probe_rollouts.hpp"
 
@@ -94,6 +96,15 @@ TEST(EditLocality, RefusesBadLevelsClipsStepsAndSizes) {
   config = config_of(1);
   config.window = 0;
   EXPECT_NE(refusal(s.model, motions, s.pyramid, config).find("window"), std::string::npos);
+  // a window past the clip's end (its last frame held) is refused, one that ends on it is not
+  const double dt = rl::HumanoidEnvConfig{}.control_dt();
+  const int fits = static_cast<int>(std::floor(motions->duration(config.clip) / dt + 1e-6));
+  config = config_of(1);
+  config.window = fits - config.edit_step + 1;
+  EXPECT_NE(refusal(s.model, motions, s.pyramid, config).find("shorter than the edit step"),
+            std::string::npos);
+  config.window = fits - config.edit_step;
+  EXPECT_EQ(refusal(s.model, motions, s.pyramid, config), "accepted");
 }
 
 }  // namespace
