@@ -37,10 +37,13 @@ EngineOptions parse_engine_options(cli::Args& args) {
   o.config.timestep = args.get_double("dt", 1.0 / 120.0, 1e-5, 0.1);
   if (args.flag("no-contacts")) o.config.contacts = false;
   if (args.flag("no-self-collision")) o.config.self_collision = false;
-  // one thread count for everything: the engine's OpenMP blocks, nn's GEMM partitions and loops
-  omp_set_num_threads(o.threads);
-  nn::set_num_threads(o.threads);
+  set_thread_count(o.threads);
   return o;
+}
+
+void set_thread_count(int threads) {
+  omp_set_num_threads(threads);
+  nn::set_num_threads(threads);
 }
 
 engine::Model load_model(const EngineOptions& options) { return engine::load_mjcf(options.model_path); }

@@ -23,8 +23,12 @@ struct EngineOptions {
 std::string default_model_path();
 
 // Reads --model, --precision, --threads, --seed, --gain-scale, --dt, --no-contacts,
-// --no-self-collision, and sets the OpenMP thread count.
+// --no-self-collision, and sets the thread count (set_thread_count).
 EngineOptions parse_engine_options(cli::Args& args);
+
+// One thread count for everything: the engine's OpenMP blocks (for the calling thread), nn's
+// GEMM partitions and loops.
+void set_thread_count(int threads);
 
 engine::Model load_model(const EngineOptions& options);
 
