@@ -15,6 +15,7 @@ option(MPYR_WERROR "Treat warnings as errors" OFF)
 option(MPYR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 include(cmake/MpyrCompileOptions.cmake)
+include(cmake/MpyrPython.cmake)
 
 find_package(OpenMP REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -24,7 +25,7 @@ enable_testing()
 include(CTest)
 
 # Layers, lowest first. A layer only links the layers listed before it.
-foreach(layer engine nn humanoid viz rl pyramid apps)
+foreach(layer engine nn humanoid viz rl pyramid apps python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()
