@@ -6,8 +6,12 @@ set(MPYR_NN_GEMM "onednn" CACHE STRING "GEMM backend of nn::gemm (eigen, openbla
 add_library(mpyr_nn
   activation.cpp adam.cpp categorical.cpp checkpoint.cpp gaussian.cpp gemm.cpp gemm_bf16.cpp gemm_eigen.cpp
   grad_clip.cpp level_pass.cpp linear.cpp mlp.cpp mse.cpp normalizer.cpp schedule.cpp smoothness.cpp state_io.cpp
+  # export formats (docs/export.md): zip, .npz, PyTorch state dicts, protobuf, ONNX
+  binary_file.cpp export_layers.cpp npz_writer.cpp onnx_model.cpp protobuf_writer.cpp torch_state_dict.cpp
+  zip_writer.cpp
 )
-target_link_libraries(mpyr_nn PUBLIC mpyr_options OpenMP::OpenMP_CXX PRIVATE Eigen3::Eigen)
+find_package(ZLIB REQUIRED)  # crc32 of zip entries
+target_link_libraries(mpyr_nn PUBLIC mpyr_options OpenMP::OpenMP_CXX PRIVATE Eigen3::Eigen ZLIB::ZLIB)
 target_compile_definitions(mpyr_nn PRIVATE MPYR_NN_DEFAULT_GEMM="${MPYR_NN_GEMM}")
 
 # OpenBLAS is linked before BLIS: both export cblas_sgemm, and the first one loaded wins.

@@ -27,6 +27,10 @@ class RunningNormalizer {
   std::span<const double> mean() const { return mean_; }
   // Population variance (M2 / count).
   std::vector<double> variance() const;
+  // The float affine map of normalize(): out = clamp(in * scale + shift, -clip, clip) with
+  // scale = 1 / sqrt(variance + epsilon), shift = -mean * scale (1 and 0 with no data yet).
+  std::span<const float> scale() const { return {scale_.data(), scale_.size()}; }
+  std::span<const float> shift() const { return {shift_.data(), shift_.size()}; }
   // Makes this normaliser's statistics exactly those of columns [first, first + dim()) of
   // `source` (same count, mean and sum of squares), so it normalises those columns bit for bit
   // as `source` does. Throws std::invalid_argument when the columns do not fit.

@@ -15,3 +15,7 @@ mpyr_add_test(nn_tests
 
 # Its own executable: it replaces global operator new to count allocations.
 mpyr_add_test(nn_no_allocation_tests SOURCES test_no_allocation.cpp LIBS mpyr_nn)
+
+# The export writers (zip, npz, PyTorch state dicts, protobuf, ONNX), read back by the humanoid
+# layer's zip and npy readers.
+mpyr_add_test(nn_export_formats_test SOURCES test_export_formats.cpp LIBS mpyr_nn mpyr_humanoid)
