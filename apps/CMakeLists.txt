@@ -1,7 +1,13 @@
 # apps/: the mpyr command-line program. Every file in commands/ registers one sub-command.
 file(GLOB MPYR_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
-add_executable(mpyr main.cpp cli.cpp engine_setup.cpp json_text.cpp provenance.cpp pyramid_setup.cpp task_setup.cpp teacher_setup.cpp tracking_eval.cpp training_run.cpp
-               ${MPYR_COMMAND_SOURCES})
+# The PyTorch module `export pyramid --format torch` writes beside its state dicts, compiled in
+# from export/pyramid_torch.py (as a raw string literal) so the program needs no source tree.
+set(MPYR_TORCH_MODULE ${CMAKE_CURRENT_SOURCE_DIR}/export/pyramid_torch.py)
+file(READ ${MPYR_TORCH_MODULE} MPYR_TORCH_MODULE_TEXT)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${MPYR_TORCH_MODULE})
+configure_file(export/pyramid_torch_module.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/pyramid_torch_module.cpp @ONLY)
+add_executable(mpyr main.cpp cli.cpp engine_setup.cpp json_text.cpp provenance.cpp pyramid_formats.cpp pyramid_setup.cpp task_setup.cpp teacher_setup.cpp tracking_eval.cpp training_run.cpp
+               ${CMAKE_CURRENT_BINARY_DIR}/pyramid_torch_module.cpp ${MPYR_COMMAND_SOURCES})
 set(MPYR_APP_LIBS mpyr_engine)
 foreach(lib mpyr_nn mpyr_humanoid mpyr_viz mpyr_rl mpyr_pyramid)
   if(TARGET ${lib})

@@ -5,7 +5,8 @@
 // failure rules, the posterior-sample evaluation, the teacher's table beside it, the regression
 // thresholds of the CI check and, above level 1, the orderings against the level below), and the
 // run's logs as level<L>.log.jsonl and level<L>.evals.jsonl so the curves can be plotted from the
-// commit.
+// commit. With --format torch|onnx it instead writes an exported pyramid's networks as PyTorch
+// state dicts and ONNX models (apps/pyramid_formats.hpp, docs/export.md).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -18,6 +19,7 @@
 #include "apps/cli.hpp"
 #include "apps/json_text.hpp"
 #include "apps/provenance.hpp"
+#include "apps/pyramid_formats.hpp"
 #include "apps/pyramid_setup.hpp"
 #include "apps/teacher_setup.hpp"
 #include "apps/training_run.hpp"
@@ -53,8 +55,65 @@ std::string orderings_json(int level, const TrackingEvaluation& upper,
   return out.str();
 }
 
+// `--format torch,onnx` and the like: which formats, each named once.
+void parse_formats(const std::string& text, PyramidFormatOptions& options) {
+  std::istringstream parts(text);
+  std::string part;
+  while (std::getline(parts, part, ',')) {
+    bool* chosen = part == "torch" ? &options.torch : part == "onnx" ? &options.onnx : nullptr;
+    if (chosen == nullptr || *chosen)
+      throw cli::UsageError("export pyramid: --format expects torch, onnx or torch,onnx, got '" +
+                            text + "'");
+    *chosen = true;
+  }
+  if (!options.torch && !options.onnx)
+    throw cli::UsageError("export pyramid: --format expects torch, onnx or torch,onnx, got '" +
+                          text + "'");
+}
+
+std::vector<int> parse_levels(const std::string& text, int num_levels) {
+  std::vector<int> levels;
+  std::istringstream parts(text);
+  std::string part;
+  while (std::getline(parts, part, ',')) {
+    const int level = part.size() == 1 && part[0] >= '1' && part[0] <= '9' ? part[0] - '0' : 0;
+    const bool repeated = std::find(levels.begin(), levels.end(), level) != levels.end();
+    if (level < 1 || level > num_levels || repeated)
+      throw cli::UsageError("export pyramid: --levels expects distinct levels in [1, " +
+                            std::to_string(num_levels) + "] of this pyramid, got '" + text + "'");
+    levels.push_back(level);
+  }
+  return levels;
+}
+
+// The format export of an exported pyramid (or a run's checkpoint): no evaluation, no manifest
+// of the training run, nothing written beside the pyramid itself.
+int export_formats(cli::Args& args, const std::string& formats) {
+  PyramidFormatOptions options;
+  parse_formats(formats, options);
+  if (args.get_optional("run"))
+    throw cli::UsageError("export pyramid: --format exports a pyramid (--pyramid DIR|FILE); --run "
+                          "is the model-directory export of a training run");
+  const std::string path = args.get_string("pyramid", default_pyramid_path());
+  const std::string out = args.get_string("out", "");
+  const std::string levels = args.get_string("levels", "");
+  options.reference_rows = static_cast<int>(args.get_int("reference-rows", 64, 0, 1 << 16));
+  options.seed = static_cast<uint64_t>(args.get_int("seed", 1, 0, 1L << 62));
+  args.finish();
+  if (out.empty()) throw cli::UsageError("export pyramid: give --out DIR");
+  options.source = pyramid_checkpoint_path(path);
+  options.command_line = args.command_line();
+  pyramid::PyramidModel model = pyramid::PyramidModel::load(options.source);
+  if (!levels.empty()) options.levels = parse_levels(levels, model.num_levels());
+  const int networks = export_pyramid_formats(model, out, options);
+  std::printf("exported %d networks of %s as %s%s%s to %s\n", networks, options.source.c_str(),
+              options.torch ? "torch" : "", options.torch && options.onnx ? " and " : "",
+              options.onnx ? "onnx" : "", out.c_str());
+  return 0;
+}
 
 int export_pyramid(cli::Args& args) {
+  if (const auto formats = args.get_optional("format")) return export_formats(args, *formats);
   const std::string run = args.get_string("run", "");
   const std::string out = args.get_string("out", "");
   const std::string chosen = args.get_string("checkpoint", "");
@@ -152,9 +211,12 @@ int export_pyramid(cli::Args& args) {
 const cli::Registrar registrar(
     {"export pyramid",
      "--run DIR [--checkpoint FILE (default DIR/checkpoint.ckpt)] --out DIR [--teacher DIR] "
-     "[--motions SET] "
-     "[--gain-scale G] [--threads T]",
-     "write a distillation run's pyramid, config, evaluation and manifest to a model directory",
+     "[--motions SET] [--gain-scale G] [--threads T]  |  --format torch|onnx|torch,onnx "
+     "[--pyramid DIR|FILE (default assets/models/pyramid)] [--levels 1,2,3] "
+     "[--reference-rows N (64; 0: none)] [--seed S] --out DIR",
+     "write a distillation run's pyramid, config, evaluation and manifest to a model directory; "
+     "with --format, a pyramid's encoders, priors and decoders as PyTorch state dicts and ONNX "
+     "models with a reference batch (docs/export.md)",
      export_pyramid});
 
 }  // namespace
