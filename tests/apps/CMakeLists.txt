@@ -159,3 +159,43 @@ add_test(NAME motion_import_folder
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/motion_import_folder
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/motion_import_folder.cmake)
 set_tests_properties(motion_import_folder PROPERTIES LABELS unit TIMEOUT 120)
+
+# The export formats (docs/export.md): `mpyr export pyramid --format torch,onnx` of a seeded pyramid
+# with every activation, phases and a multi-frame goal, and of the committed pyramid, read back by
+# PyTorch (the export's own pyramid_torch.py) and by ONNX's checker and a NumPy interpreter of the
+# ONNX ops (onnx_numpy.py), every output within 1e-5 relative of the C++ reference batch
+# (export_formats_check.py). The system Python (Debian's python3-torch, python3-onnx); skipped,
+# saying so, when it lacks them.
+find_program(MPYR_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(MPYR_SYSTEM_PYTHON)
+  set(EXPORT_CHECK ${MPYR_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/export_formats_check.py --mpyr $<TARGET_FILE:mpyr>)
+  add_test(NAME pyramid_export_formats_seeded
+           COMMAND ${EXPORT_CHECK} --work ${CMAKE_CURRENT_BINARY_DIR}/export_formats_seeded
+                   --make-pyramid $<TARGET_FILE:pyramid_export_sample_writer>)
+  set_tests_properties(pyramid_export_formats_seeded PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 300)
+  if(EXISTS ${PYRAMID_DIR}/pyramid.ckpt)
+    add_test(NAME pyramid_export_formats_committed
+             COMMAND ${EXPORT_CHECK} --work ${CMAKE_CURRENT_BINARY_DIR}/export_formats_committed --pyramid ${PYRAMID_DIR})
+    set_tests_properties(pyramid_export_formats_committed PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 300)
+  endif()
+else()
+  message(STATUS "tests/apps: no /usr/bin/python3; pyramid_export_formats_* not added")
+endif()
+# The format export's options: one format alone, chosen levels, no reference batch; an unknown
+# format and --format beside --run are refused, saying what was expected.
+if(EXISTS ${PYRAMID_DIR}/pyramid.ckpt)
+  add_test(NAME export_pyramid_onnx_levels
+           COMMAND $<TARGET_FILE:mpyr> export pyramid --pyramid ${PYRAMID_DIR} --format onnx --levels 2
+                   --reference-rows 0 --out ${CMAKE_CURRENT_BINARY_DIR}/export_pyramid_onnx_levels)
+  set_tests_properties(export_pyramid_onnx_levels PROPERTIES LABELS unit TIMEOUT 120
+                       PASS_REGULAR_EXPRESSION "level2_decoder .*exported 3 networks of .* as onnx to")
+endif()
+add_test(NAME export_pyramid_refuses_unknown_format
+         COMMAND $<TARGET_FILE:mpyr> export pyramid --format tf --out ${CMAKE_CURRENT_BINARY_DIR}/export_pyramid_refused)
+set_tests_properties(export_pyramid_refuses_unknown_format PROPERTIES LABELS unit TIMEOUT 60
+                     PASS_REGULAR_EXPRESSION "--format expects torch, onnx or torch,onnx, got 'tf'")
+add_test(NAME export_pyramid_refuses_format_with_run
+         COMMAND $<TARGET_FILE:mpyr> export pyramid --format onnx --run ${CMAKE_CURRENT_BINARY_DIR}/no_run
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/export_pyramid_refused)
+set_tests_properties(export_pyramid_refuses_format_with_run PROPERTIES LABELS unit TIMEOUT 60
+                     PASS_REGULAR_EXPRESSION "--format exports a pyramid \\(--pyramid DIR\\|FILE\\); --run")

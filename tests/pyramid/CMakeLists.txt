@@ -11,3 +11,8 @@ mpyr_add_test(pyramid_mixture_interface_test SOURCES mixture_interface_test.cpp 
 mpyr_add_test(pyramid_latent_traversal_test SOURCES latent_traversal_test.cpp LIBS mpyr_pyramid)
 mpyr_add_test(pyramid_latent_interpolation_test SOURCES latent_interpolation_test.cpp LIBS mpyr_pyramid)
 mpyr_add_test(pyramid_latent_transition_test SOURCES latent_transition_test.cpp LIBS mpyr_pyramid)
+
+# A seeded three-level pyramid with every activation, for the export-format check
+# (tests/apps/export_formats_check.py).
+add_executable(pyramid_export_sample_writer export_sample_writer.cpp)
+target_link_libraries(pyramid_export_sample_writer PRIVATE mpyr_options mpyr_pyramid)
