@@ -46,10 +46,10 @@ def relative_error(ours, theirs):
     return float(np.abs(ours - theirs).max() / scale) if scale > 0 else float(np.abs(theirs).max())
 
 
-def export(mpyr, pyramid, out):
+def export(mpyr, pyramid, out, seed):
     shutil.rmtree(out, ignore_errors=True)
     command = [mpyr, "export", "pyramid", "--pyramid", pyramid, "--format", "torch,onnx",
-               "--out", out, "--reference-rows", "48", "--seed", "7"]
+               "--out", out, "--reference-rows", "48", "--seed", str(seed)]
     print(" ".join(command), flush=True)
     subprocess.run(command, check=True)
     with open(os.path.join(out, "manifest.json"), encoding="utf-8") as f:
@@ -134,6 +134,7 @@ def main():
     parser.add_argument("--pyramid")
     parser.add_argument("--make-pyramid", help="a writer of a seeded pyramid checkpoint")
     parser.add_argument("--tolerance", type=float, default=1e-5)
+    parser.add_argument("--seed", type=int, default=7, help="of the reference inputs")
     args = parser.parse_args()
     import_readers()
     import numpy as np
@@ -145,7 +146,7 @@ def main():
         pyramid = os.path.join(args.work, "seeded.ckpt")
         subprocess.run([args.make_pyramid, pyramid], check=True)
     directory = os.path.join(args.work, "export")
-    manifest = export(args.mpyr, pyramid, directory)
+    manifest = export(args.mpyr, pyramid, directory, args.seed)
     reference = dict(np.load(os.path.join(directory, "reference.npz")))
 
     failures = []
