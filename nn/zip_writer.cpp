@@ -50,7 +50,9 @@ uint32_t checked_u32(size_t value, const std::string& what) {
 }  // namespace
 
 ZipWriter::ZipWriter(uint32_t alignment) : alignment_(alignment) {
-  if (alignment == 0) throw std::invalid_argument("ZipWriter: alignment must be positive");
+  if (alignment == 0 || alignment > 4096)  // the padding must fit a 16-bit extra-field length
+    throw std::invalid_argument("ZipWriter: alignment " + std::to_string(alignment) +
+                                ", expected 1 to 4096");
 }
 
 void ZipWriter::add(const std::string& name, std::string_view data) {
@@ -71,6 +73,7 @@ void ZipWriter::add(const std::string& name, std::string_view data) {
   const size_t unpadded = body_.size() + kLocalHeaderSize + name.size() + 4;
   const size_t pad = (alignment_ - unpadded % alignment_) % alignment_;
   entry.extra = alignment_ > 1 ? static_cast<uint16_t>(4 + pad) : 0;
+  checked_u32(unpadded - 4 + entry.extra + data.size(), "the archive");  // before any byte is added
 
   put32(body_, kLocalHeader);
   put_common(body_, entry.crc32, entry.size, name.size());
@@ -82,7 +85,6 @@ void ZipWriter::add(const std::string& name, std::string_view data) {
     body_.append(pad, '\0');
   }
   body_.append(data);
-  checked_u32(body_.size(), "the archive");
   entries_.push_back(std::move(entry));
 }
 

@@ -16,6 +16,7 @@ namespace mpyr::nn {
 
 class ZipWriter {
  public:
+  // alignment: 1 (none) to 4096 bytes.
   explicit ZipWriter(uint32_t alignment = 64);
 
   // Appends an entry; names must be unique (std::invalid_argument otherwise).
