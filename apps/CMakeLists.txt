@@ -13,7 +13,14 @@ target_link_libraries(mpyr_app PUBLIC mpyr_options ${MPYR_APP_LIBS})
 target_compile_definitions(mpyr_app PRIVATE MPYR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 file(GLOB MPYR_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
-add_executable(mpyr main.cpp ${MPYR_COMMAND_SOURCES})
+# The PyTorch module `export pyramid --format torch` writes beside its state dicts, compiled in
+# from export/pyramid_torch.py (as a raw string literal) so the program needs no source tree.
+set(MPYR_TORCH_MODULE ${CMAKE_CURRENT_SOURCE_DIR}/export/pyramid_torch.py)
+file(READ ${MPYR_TORCH_MODULE} MPYR_TORCH_MODULE_TEXT)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${MPYR_TORCH_MODULE})
+configure_file(export/pyramid_torch_module.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/pyramid_torch_module.cpp @ONLY)
+add_executable(mpyr main.cpp pyramid_formats.cpp ${CMAKE_CURRENT_BINARY_DIR}/pyramid_torch_module.cpp
+               ${MPYR_COMMAND_SOURCES})
 find_package(PkgConfig)
 target_link_libraries(mpyr PRIVATE mpyr_options mpyr_app mujoco)
 set_target_properties(mpyr PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

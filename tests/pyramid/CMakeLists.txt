@@ -13,3 +13,8 @@ mpyr_add_test(pyramid_latent_interpolation_test SOURCES latent_interpolation_tes
 mpyr_add_test(pyramid_latent_composition_test SOURCES latent_composition_test.cpp LIBS mpyr_pyramid)
 mpyr_add_test(pyramid_latent_edit_test SOURCES latent_edit_test.cpp LIBS mpyr_pyramid)
 mpyr_add_test(pyramid_latent_transition_test SOURCES latent_transition_test.cpp LIBS mpyr_pyramid)
+
+# A seeded three-level pyramid with every activation, for the export-format check
+# (tests/apps/export_formats_check.py).
+add_executable(pyramid_export_sample_writer export_sample_writer.cpp)
+target_link_libraries(pyramid_export_sample_writer PRIVATE mpyr_options mpyr_pyramid)
