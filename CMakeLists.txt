@@ -17,6 +17,14 @@ option(MPYR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 include(cmake/MpyrCompileOptions.cmake)
 
 find_package(OpenMP REQUIRED)
+# Data-parallel training (docs/mpi.md): on when an MPI is found (Debian: libopenmpi-dev); without it
+# mpyr builds and runs as one process.
+find_package(MPI COMPONENTS CXX QUIET)
+option(MPYR_MPI "Data-parallel training over MPI (mpirun -np N mpyr train ...)" ${MPI_CXX_FOUND})
+if(MPYR_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "MPYR_MPI is ON but no MPI for C++ was found (Debian: libopenmpi-dev)")
+endif()
+message(STATUS "MPYR_MPI: ${MPYR_MPI}")
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 

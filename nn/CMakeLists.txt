@@ -4,8 +4,9 @@
 set(MPYR_NN_GEMM "onednn" CACHE STRING "GEMM backend of nn::gemm (eigen, openblas, blis, onednn)")
 
 add_library(mpyr_nn
-  activation.cpp adam.cpp categorical.cpp checkpoint.cpp gaussian.cpp gemm.cpp gemm_bf16.cpp gemm_eigen.cpp
-  grad_clip.cpp level_pass.cpp linear.cpp mlp.cpp mse.cpp normalizer.cpp schedule.cpp smoothness.cpp state_io.cpp
+  activation.cpp adam.cpp categorical.cpp checkpoint.cpp communicator.cpp gaussian.cpp gemm.cpp gemm_bf16.cpp
+  gemm_eigen.cpp grad_clip.cpp level_pass.cpp linear.cpp mlp.cpp mse.cpp normalizer.cpp rank_checkpoint.cpp
+  rank_reduce.cpp schedule.cpp smoothness.cpp state_io.cpp
 )
 target_link_libraries(mpyr_nn PUBLIC mpyr_options OpenMP::OpenMP_CXX PRIVATE Eigen3::Eigen)
 target_compile_definitions(mpyr_nn PRIVATE MPYR_NN_DEFAULT_GEMM="${MPYR_NN_GEMM}")
@@ -32,6 +33,13 @@ if(MPYR_DNNL_LIBRARY AND MPYR_DNNL_INCLUDE)
   target_sources(mpyr_nn PRIVATE gemm_onednn.cpp)
   target_link_libraries(mpyr_nn PRIVATE ${MPYR_DNNL_LIBRARY})
   target_compile_definitions(mpyr_nn PUBLIC MPYR_NN_HAVE_ONEDNN)
+endif()
+
+# The MPI communicator (nn/mpi_communicator.hpp) is a library of its own, linked by apps/ alone: the
+# learners see nn::Communicator and never MPI's headers.
+if(MPYR_MPI)
+  add_library(mpyr_mpi STATIC mpi_communicator.cpp)
+  target_link_libraries(mpyr_mpi PUBLIC mpyr_options mpyr_nn PRIVATE MPI::MPI_CXX)
 endif()
 
 # GCC 12 reports a false maybe-uninitialized inside its own AVX-512 intrinsics when inlining

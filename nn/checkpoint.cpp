@@ -131,6 +131,10 @@ void Checkpoint::put(const std::string& name, const std::vector<int64_t>& shape,
   put_bytes(name, DType::Float64, shape, data.data(), data.size_bytes());
 }
 
+void Checkpoint::put_tensor(const CheckpointTensor& tensor) {
+  put_bytes(tensor.name, tensor.dtype, tensor.shape, tensor.bytes.data(), tensor.bytes.size());
+}
+
 bool Checkpoint::contains(const std::string& name) const {
   for (const CheckpointTensor& tensor : tensors_)
     if (tensor.name == name) return true;
@@ -175,7 +179,7 @@ void Checkpoint::get(const std::string& name, const std::vector<int64_t>& expect
   get_typed(name, expected_shape, DType::Float64, out);
 }
 
-void Checkpoint::save(const std::filesystem::path& path) const {
+std::vector<std::byte> Checkpoint::to_bytes() const {
   Writer writer;
   writer.raw(kMagic, sizeof(kMagic));
   writer.value<uint32_t>(kVersion);
@@ -191,7 +195,11 @@ void Checkpoint::save(const std::filesystem::path& path) const {
     writer.raw(tensor.bytes.data(), tensor.bytes.size());
   }
   writer.value<uint64_t>(fnv1a64(writer.buffer().data(), writer.buffer().size()));
+  return std::move(writer.buffer());
+}
 
+void Checkpoint::save(const std::filesystem::path& path) const {
+  const std::vector<std::byte> bytes = to_bytes();
   // A crash mid-write must never leave a half file under the real name: write a sibling temp
   // file, fsync it, then rename over the target (atomic on POSIX file systems).
   const std::filesystem::path temp = path.string() + ".tmp." + std::to_string(::getpid());
@@ -199,7 +207,6 @@ void Checkpoint::save(const std::filesystem::path& path) const {
   if (fd < 0)
     throw CheckpointError("checkpoint " + path.string() + ": cannot create " + temp.string() +
                           ": " + std::strerror(errno));
-  const std::vector<std::byte>& bytes = writer.buffer();
   size_t written = 0;
   while (written < bytes.size()) {
     const ssize_t result = ::write(fd, bytes.data() + written, bytes.size() - written);
@@ -232,6 +239,10 @@ Checkpoint Checkpoint::load(const std::filesystem::path& path) {
   std::vector<char> chars((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   std::vector<std::byte> data(chars.size());
   std::memcpy(data.data(), chars.data(), chars.size());
+  return from_bytes(data, file);
+}
+
+Checkpoint Checkpoint::from_bytes(const std::vector<std::byte>& data, const std::string& file) {
   if (data.size() < sizeof(kMagic) + 8 + 8)
     throw CheckpointError("checkpoint " + file + ": truncated (" + std::to_string(data.size()) +
                           " bytes is shorter than the header)");

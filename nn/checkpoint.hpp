@@ -37,6 +37,9 @@ class Checkpoint {
   void put(const std::string& name, const std::vector<int64_t>& shape,
            std::span<const double> data);
 
+  // Adds or replaces a copy of `tensor` (e.g. one of another checkpoint's tensors()).
+  void put_tensor(const CheckpointTensor& tensor);
+
   bool contains(const std::string& name) const;
   const CheckpointTensor& at(const std::string& name) const;
   // Copies a tensor out after checking dtype and that its shape equals expected_shape.
@@ -48,6 +51,10 @@ class Checkpoint {
 
   void save(const std::filesystem::path& path) const;
   static Checkpoint load(const std::filesystem::path& path);
+  // The file's bytes, and a checkpoint from them (`source` names them in error messages), e.g. to
+  // send a checkpoint between the ranks of a data-parallel run.
+  std::vector<std::byte> to_bytes() const;
+  static Checkpoint from_bytes(const std::vector<std::byte>& data, const std::string& source);
 
   // Where the tensors came from ("<memory>" until loaded), used in error messages.
   const std::string& source() const { return source_; }

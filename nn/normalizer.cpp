@@ -24,24 +24,33 @@ RunningNormalizer::RunningNormalizer(int dim, double epsilon, float clip)
 
 void RunningNormalizer::update(const float* rows, int batch) {
   if (batch <= 0) return;
-  std::fill(batch_mean_.begin(), batch_mean_.end(), 0.0);
-  std::fill(batch_m2_.begin(), batch_m2_.end(), 0.0);
+  batch_moments(rows, batch, batch_mean_.data(), batch_m2_.data());
+  add_moments(batch, batch_mean_.data(), batch_m2_.data());
+}
+
+void RunningNormalizer::batch_moments(const float* rows, int batch, double* mean,
+                                      double* m2) const {
+  std::fill(mean, mean + dim_, 0.0);
+  std::fill(m2, m2 + dim_, 0.0);
+  if (batch <= 0) return;
   for (int r = 0; r < batch; ++r)
-    for (int d = 0; d < dim_; ++d)
-      batch_mean_[static_cast<size_t>(d)] += rows[static_cast<int64_t>(r) * dim_ + d];
-  for (double& m : batch_mean_) m /= batch;
+    for (int d = 0; d < dim_; ++d) mean[d] += rows[static_cast<int64_t>(r) * dim_ + d];
+  for (int d = 0; d < dim_; ++d) mean[d] /= batch;
   for (int r = 0; r < batch; ++r) {
     for (int d = 0; d < dim_; ++d) {
-      const double deviation =
-          rows[static_cast<int64_t>(r) * dim_ + d] - batch_mean_[static_cast<size_t>(d)];
-      batch_m2_[static_cast<size_t>(d)] += deviation * deviation;
+      const double deviation = rows[static_cast<int64_t>(r) * dim_ + d] - mean[d];
+      m2[d] += deviation * deviation;
     }
   }
-  const double total = count_ + batch;
+}
+
+void RunningNormalizer::add_moments(double count, const double* mean, const double* m2) {
+  if (count <= 0.0) return;
+  const double total = count_ + count;
   for (size_t d = 0; d < mean_.size(); ++d) {
-    const double delta = batch_mean_[d] - mean_[d];
-    mean_[d] += delta * batch / total;
-    m2_[d] += batch_m2_[d] + delta * delta * count_ * batch / total;
+    const double delta = mean[d] - mean_[d];
+    mean_[d] += delta * count / total;
+    m2_[d] += m2[d] + delta * delta * count_ * count / total;
   }
   count_ = total;
   refresh_affine();

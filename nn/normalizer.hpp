@@ -17,6 +17,11 @@ class RunningNormalizer {
   // Adds a batch [batch, dim]; the batch's own mean and variance are two-pass. Allocates nothing.
   void update(const float* rows, int batch);
   void merge(const RunningNormalizer& other);
+  // What update() does in two halves, for batches spread over ranks (nn/rank_reduce.hpp): the
+  // two-pass mean and sum of squared deviations (M2) of rows [batch, dim] into mean and m2 [dim],
+  // and adding a batch of `count` rows given by its mean and M2 (Chan's merge).
+  void batch_moments(const float* rows, int batch, double* mean, double* m2) const;
+  void add_moments(double count, const double* mean, const double* m2);
   // out may alias in. With no data yet, the identity map (mean 0, variance 1) is used.
   void normalize(const float* in, float* out, int batch) const;
 

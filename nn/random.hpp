@@ -43,6 +43,20 @@ class Random {
     has_spare_ = true;
     return radius * std::cos(angle);
   }
+  // Skips `count` draws of next_u64() / uniform() (not a pending normal's spare): a rank of a
+  // data-parallel run starts where the rows of the ranks before it end.
+  void discard(uint64_t count) { counter_ += count; }
+  // Skips `count` draws of normal(), spare included: afterwards normal() returns what the
+  // (count + 1)-th call would have.
+  void discard_normals(uint64_t count) {
+    if (count == 0) return;
+    if (has_spare_) {
+      has_spare_ = false;
+      --count;
+    }
+    counter_ += 2 * (count / 2);  // each pair of normals takes two uniforms
+    if (count % 2 == 1) normal();
+  }
 
  private:
   uint64_t key_;

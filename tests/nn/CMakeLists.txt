@@ -11,6 +11,7 @@ mpyr_add_test(nn_tests
     test_mlp.cpp
     test_normalizer.cpp
     test_optim.cpp
+    test_rank_reduce.cpp
   LIBS mpyr_nn)
 
 # Its own executable: it replaces global operator new to count allocations.
