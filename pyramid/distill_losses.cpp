@@ -7,10 +7,11 @@
 namespace mpyr::pyramid {
 
 template <class T>
-double reconstruction_l2(const T* x, const T* target, int rows, int dim, T* d_x, T scale) {
+double reconstruction_l2(const T* x, const T* target, int rows, int dim, T* d_x, T scale,
+                         int mean_over) {
   if (rows <= 0) return 0.0;
   double total = 0.0;
-  const double per_row = 1.0 / rows;
+  const double per_row = 1.0 / (mean_over > 0 ? mean_over : rows);
   for (int r = 0; r < rows; ++r) {
     const T* a = x + static_cast<size_t>(r) * dim;
     const T* b = target + static_cast<size_t>(r) * dim;
@@ -27,13 +28,18 @@ double reconstruction_l2(const T* x, const T* target, int rows, int dim, T* d_x,
   return total * per_row;
 }
 
-template <class T>
-double ar1_masked_l2(const T* mean, const unsigned char* continues, int rows, int dim, T phi,
-                     T* d_mean, T scale) {
+int ar1_pairs(const unsigned char* continues, int rows) {
   int pairs = 0;
   for (int r = 1; r < rows; ++r) pairs += continues[r] != 0;
+  return pairs;
+}
+
+template <class T>
+double ar1_masked_l2(const T* mean, const unsigned char* continues, int rows, int dim, T phi,
+                     T* d_mean, T scale, int mean_over) {
+  const int pairs = ar1_pairs(continues, rows);
   if (pairs == 0) return 0.0;
-  const double per_pair = 1.0 / pairs;
+  const double per_pair = 1.0 / (mean_over > 0 ? mean_over : pairs);
   double total = 0.0;
   for (int r = 1; r < rows; ++r) {
     if (!continues[r]) continue;
@@ -59,11 +65,12 @@ double ar1_masked_l2(const T* mean, const unsigned char* continues, int rows, in
   return total * per_pair;
 }
 
-template double reconstruction_l2<float>(const float*, const float*, int, int, float*, float);
-template double reconstruction_l2<double>(const double*, const double*, int, int, double*, double);
+template double reconstruction_l2<float>(const float*, const float*, int, int, float*, float, int);
+template double reconstruction_l2<double>(const double*, const double*, int, int, double*, double,
+                                          int);
 template double ar1_masked_l2<float>(const float*, const unsigned char*, int, int, float, float*,
-                                     float);
+                                     float, int);
 template double ar1_masked_l2<double>(const double*, const unsigned char*, int, int, double,
-                                      double*, double);
+                                      double*, double, int);
 
 }  // namespace mpyr::pyramid

@@ -10,14 +10,19 @@
 namespace mpyr::pyramid {
 
 // x, target: [rows, dim]; d_x (may be null) += scale * d/dx. A row with zero error contributes
-// no gradient (the norm's subgradient 0).
+// no gradient (the norm's subgradient 0). mean_over (0: rows) is what the mean divides by: a rank
+// of a data-parallel run holds `rows` of a minibatch's mean_over, and the ranks' terms sum to it.
 template <class T>
-double reconstruction_l2(const T* x, const T* target, int rows, int dim, T* d_x, T scale = T(1));
+double reconstruction_l2(const T* x, const T* target, int rows, int dim, T* d_x, T scale = T(1),
+                         int mean_over = 0);
 
 // mean: [rows, dim]; continues: [rows], nonzero where row b-1 is the previous step of the same
 // episode (continues[0] is ignored). Returns 0 without valid pairs. d_mean may be null.
+// mean_over (0: the valid pairs) as above, counted in pairs.
 template <class T>
 double ar1_masked_l2(const T* mean, const unsigned char* continues, int rows, int dim, T phi,
-                     T* d_mean, T scale = T(1));
+                     T* d_mean, T scale = T(1), int mean_over = 0);
+// The valid pairs of ar1_masked_l2: rows b >= 1 with continues[b] != 0.
+int ar1_pairs(const unsigned char* continues, int rows);
 
 }  // namespace mpyr::pyramid

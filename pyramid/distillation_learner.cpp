@@ -27,11 +27,18 @@ void DistillUpdateStats::finish() {
 }
 
 DistillationLearner::DistillationLearner(rl::HumanoidEnv& env, DistillConfig config,
-                                         PyramidModel model)
-    : env_(env), config_(std::move(config)), model_(std::move(model)), num_envs_(env.num_envs()) {
+                                         PyramidModel model, nn::Communicator& communicator)
+    : env_(env),
+      config_(std::move(config)),
+      model_(std::move(model)),
+      reducer_(communicator),
+      num_envs_(env.num_envs()) {
+  const auto counts = reducer_.counts(num_envs_);
+  global_envs_ = static_cast<int>(nn::total_count(counts));
+  first_env_ = static_cast<int>(nn::offset_of_rank(counts, reducer_.rank()));
   LatentLevel* below = model_.num_levels() > 1 ? &model_.level(model_.num_levels() - 1) : nullptr;
-  trainer_ = std::make_unique<VaeTrainer>(trained_level(), below);
-  env_order_.resize(static_cast<size_t>(num_envs_));
+  trainer_ = std::make_unique<VaeTrainer>(trained_level(), below, communicator);
+  env_order_.resize(static_cast<size_t>(global_envs_));
 }
 
 const rl::VecEnvStep& DistillationLearner::begin_rollout() {
@@ -62,23 +69,32 @@ VaeWeights DistillationLearner::weights(const DistillUpdateStats& scheduled) con
 
 void DistillationLearner::shuffle_envs(uint64_t purpose, int epoch) {
   if (epoch == 0)
-    for (int e = 0; e < num_envs_; ++e) env_order_[static_cast<size_t>(e)] = e;
+    for (int e = 0; e < global_envs_; ++e) env_order_[static_cast<size_t>(e)] = e;
   nn::Random shuffle(config_.seed,
                      nn::stream_key(purpose, static_cast<uint64_t>(iteration_), static_cast<uint64_t>(epoch)));
-  for (int i = num_envs_ - 1; i > 0; --i)  // Fisher-Yates: same seed, same minibatches
+  for (int i = global_envs_ - 1; i > 0; --i)  // Fisher-Yates: same seed, same minibatches
     std::swap(env_order_[static_cast<size_t>(i)],
               env_order_[shuffle.next_u64() % static_cast<uint64_t>(i + 1)]);
 }
 
 int DistillationLearner::minibatch_count() const {
   const int envs_per_minibatch =
-      std::max(1, std::min(num_envs_, config_.minibatch_size / config_.horizon));
-  return (num_envs_ + envs_per_minibatch - 1) / envs_per_minibatch;
+      std::max(1, std::min(global_envs_, config_.minibatch_size / config_.horizon));
+  return (global_envs_ + envs_per_minibatch - 1) / envs_per_minibatch;
 }
 
 std::pair<int, int> DistillationLearner::minibatch_envs(int mb, int minibatches) const {
-  return {static_cast<int>(static_cast<int64_t>(num_envs_) * mb / minibatches),
-          static_cast<int>(static_cast<int64_t>(num_envs_) * (mb + 1) / minibatches)};
+  return {static_cast<int>(static_cast<int64_t>(global_envs_) * mb / minibatches),
+          static_cast<int>(static_cast<int64_t>(global_envs_) * (mb + 1) / minibatches)};
+}
+
+const std::vector<int>& DistillationLearner::local_envs(int first, int last) {
+  local_envs_.clear();
+  for (int k = first; k < last; ++k) {
+    const int e = env_order_[static_cast<size_t>(k)] - first_env_;
+    if (e >= 0 && e < num_envs_) local_envs_.push_back(e);
+  }
+  return local_envs_;
 }
 
 rl::IterationResult DistillationLearner::iterate(rl::LogLine& log, bool /*last*/) {
@@ -90,8 +106,9 @@ rl::IterationResult DistillationLearner::iterate(rl::LogLine& log, bool /*last*/
   t0 = std::chrono::steady_clock::now();
   const DistillUpdateStats stats = update();
   const double update_seconds = rl::seconds_since(t0);
-  const double steps = static_cast<double>(config_.horizon) * num_envs_;
-  const auto& episodes = env_.episode_stats();
+  const double steps = static_cast<double>(config_.horizon) * global_envs_;
+  const rl::HumanoidEnv::EpisodeStats episodes =
+      rl::episodes_over_ranks(env_.episode_stats(), reducer_.communicator());
   const double per_episode = episodes.episodes ? 1.0 / static_cast<double>(episodes.episodes) : 0.0;
   log.add("simulation_s", env_.physics_seconds() - physics_before, "%.4f")
       .add("task_s", env_.task_seconds() - task_before, "%.4f");

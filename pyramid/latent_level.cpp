@@ -143,6 +143,13 @@ void LatentLevel::update_statistics(const float* rows, int count) {
   refresh_proprio_normalizer();
 }
 
+std::span<const int64_t> LatentLevel::update_statistics(const float* rows, int count,
+                                                        nn::RankReducer& reducer) {
+  const std::span<const int64_t> counts = reducer.update(normalizer_, rows, count);
+  refresh_proprio_normalizer();
+  return counts;
+}
+
 void LatentLevel::refresh_proprio_normalizer() { proprio_normalizer_.copy_columns(normalizer_, 0); }
 
 int64_t LatentLevel::parameter_count() const {

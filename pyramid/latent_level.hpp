@@ -13,6 +13,7 @@
 #include "nn/gemm_bf16.hpp"
 #include "nn/mlp.hpp"
 #include "nn/normalizer.hpp"
+#include "nn/rank_reduce.hpp"
 #include "nn/tensor.hpp"
 #include "pyramid/level_spec.hpp"
 
@@ -41,8 +42,11 @@ class LatentLevel {
   // first proprio_dim columns, normalised by proprio_normalizer() (the same statistics).
   const nn::RunningNormalizer& normalizer() const { return normalizer_; }
   const nn::RunningNormalizer& proprio_normalizer() const { return proprio_normalizer_; }
-  // Adds raw encoder-input rows [count, proprio_dim + goal_dim] to the statistics.
+  // Adds raw encoder-input rows [count, proprio_dim + goal_dim] to the statistics; with
+  // `reducer`, every rank's rows (a collective: every rank calls it; nn/rank_reduce.hpp), and
+  // returns every rank's count.
   void update_statistics(const float* rows, int count);
+  std::span<const int64_t> update_statistics(const float* rows, int count, nn::RankReducer& reducer);
   int64_t parameter_count() const;
 
  private:

@@ -45,9 +45,10 @@ PyramidModel level1_model(const DistillConfig& config, const LevelSpec& spec) {
 }  // namespace
 
 Level1Distillation::Level1Distillation(rl::HumanoidEnv& env, rl::GaussianPolicy& teacher,
-                                       DistillConfig config)
+                                       DistillConfig config, nn::Communicator& communicator)
     : DistillationLearner(
-          env, config, level1_model(config, level1_spec(config, env.obs_dim(), env.action_dim()))),
+          env, config, level1_model(config, level1_spec(config, env.obs_dim(), env.action_dim())),
+          communicator),
       teacher_(teacher),
       spec_(model_.level(1).spec()),
       obs_dim_(env.obs_dim()),
@@ -99,13 +100,15 @@ void Level1Distillation::collect_rollout() {
     rollout_.teacher_s += rl::seconds_since(t0);
 
     t0 = std::chrono::steady_clock::now();
-    l.update_statistics(raw, n);
+    l.update_statistics(raw, n, reducer_);  // every rank's rows
     l.normalizer().normalize(raw, obs, n);
     const float* heads = l.encoder().infer(obs, n);
     split_gaussian_head(spec_, heads, n, mean_.data(), log_std_.data());
     float* noise = noise_.row(static_cast<int64_t>(base));
     nn::Random stream(config_.seed, nn::stream_key(kLatentNoise, static_cast<uint64_t>(iteration_),
                                                static_cast<uint64_t>(t)));
+    // one stream over the run's envs: this rank's rows start at its first env
+    stream.discard_normals(static_cast<uint64_t>(first_env_) * static_cast<uint64_t>(d));
     nn::fill_standard_normal(noise, static_cast<int64_t>(n) * d, stream);
     const nn::DiagGaussian<float> posterior{mean_.data(), log_std_.data(), false, n, d};
     nn::gaussian_sample(posterior, noise, mean_.data());  // in place: z = mu + sigma * eps
@@ -134,6 +137,10 @@ void Level1Distillation::collect_rollout() {
       rollout_.reward_sum += current_.rewards[i];
     }
   }
+  double sums[2] = {rollout_.reward_sum, rollout_.action_error_sum};
+  reducer_.sum(std::span<double>(sums));
+  rollout_.reward_sum = sums[0];
+  rollout_.action_error_sum = sums[1];
 }
 
 DistillUpdateStats Level1Distillation::update() {
@@ -145,11 +152,13 @@ DistillUpdateStats Level1Distillation::update() {
     shuffle_envs(kShuffle, epoch);
     for (int mb = 0; mb < minibatches; ++mb) {
       const auto [first, last] = minibatch_envs(mb, minibatches);
-      const int batch = (last - first) * horizon;
+      const std::vector<int>& envs = local_envs(first, last);  // this rank's, in order
+      const int count = static_cast<int>(envs.size());
+      const int batch = count * horizon;
       // rows env-major in time order: row k * horizon + t is step t of the k-th env
 #pragma omp parallel for schedule(static) if (static_cast <int64_t>(batch) * obs_dim_ > (1 << 18))
-      for (int k = 0; k < last - first; ++k) {
-        const int e = env_order_[static_cast<size_t>(first + k)];
+      for (int k = 0; k < count; ++k) {
+        const int e = envs[static_cast<size_t>(k)];
         for (int t = 0; t < horizon; ++t) {
           const int64_t src = static_cast<int64_t>(t) * n + e,
                         dst = static_cast<int64_t>(k) * horizon + t;
@@ -174,7 +183,7 @@ DistillUpdateStats Level1Distillation::update() {
 }
 
 void Level1Distillation::log_rollout(rl::LogLine& log) const {
-  const double steps = static_cast<double>(config_.horizon) * num_envs_;
+  const double steps = static_cast<double>(config_.horizon) * global_envs_;
   log.add("teacher_s", rollout_.teacher_s, "%.4f")
       .add("student_s", rollout_.student_s, "%.4f")
       .add("rollout_action_error", rollout_.action_error_sum / steps);

@@ -30,13 +30,15 @@ namespace mpyr::pyramid {
 class Level1Distillation final : public DistillationLearner {
  public:
   // env: a tracking env (observations s^p then the reference observation); teacher: the frozen
-  // teacher's policy over the same observations and actions.
-  Level1Distillation(rl::HumanoidEnv& env, rl::GaussianPolicy& teacher, DistillConfig config);
+  // teacher's policy over the same observations and actions; communicator: the ranks of a
+  // data-parallel run (pyramid/distillation_learner.hpp).
+  Level1Distillation(rl::HumanoidEnv& env, rl::GaussianPolicy& teacher, DistillConfig config,
+                     nn::Communicator& communicator = nn::single_process());
 
   void collect_rollout() override;
   DistillUpdateStats update() override;
 
-  // Rollout statistics of the last collect_rollout().
+  // Rollout statistics of the last collect_rollout() (the sums over every rank's envs).
   struct RolloutStats {
     double reward_sum = 0.0;
     double action_error_sum = 0.0;  // sum over steps and envs of ||student - teacher||_2

@@ -56,8 +56,9 @@ PyramidModel with_trained_level(PyramidModel lower, const DistillConfig& config)
 
 LevelDistillation::LevelDistillation(rl::HumanoidEnv& env, rl::TrackingTask& task,
                                      PyramidModel lower, DistillConfig config,
-                                     rl::GaussianPolicy* teacher)
-    : DistillationLearner(env, config, with_trained_level(std::move(lower), config)),
+                                     rl::GaussianPolicy* teacher, nn::Communicator& communicator)
+    : DistillationLearner(env, config, with_trained_level(std::move(lower), config),
+                          communicator),
       task_(task),
       teacher_(teacher),
       level_(config.level),
@@ -137,8 +138,10 @@ void LevelDistillation::collect_rollout() {
     std::copy(boundary.begin(), boundary.end(), mask_.begin());
     encoder_inputs(level_, obs, mask_.data(), inputs_, envs_);
     const int k = static_cast<int>(envs_.size());
+    // every rank's new blocks (a collective: every rank, with or without blocks of its own)
+    const int64_t offset =
+        nn::offset_of_rank(l.update_statistics(inputs_.data(), k, reducer_), reducer_.rank());
     if (k > 0) {
-      l.update_statistics(inputs_.data(), k);
       l.normalizer().normalize(inputs_.data(), inputs_.data(), k);
       const float* heads = l.encoder().infer(inputs_.data(), k);
       mean_.resize(k, d);
@@ -147,6 +150,8 @@ void LevelDistillation::collect_rollout() {
       split_gaussian_head(spec, heads, k, mean_.data(), log_std_.data());
       nn::Random stream(config_.seed, nn::stream_key(kLatentNoise, static_cast<uint64_t>(iteration_),
                                                  static_cast<uint64_t>(t)));
+      // one stream over the step's blocks of every rank: this rank's after those of the ranks before
+      stream.discard_normals(static_cast<uint64_t>(offset) * static_cast<uint64_t>(d));
       nn::fill_standard_normal(noise_.data(), static_cast<int64_t>(k) * d, stream);
       const nn::DiagGaussian<float> posterior{mean_.data(), log_std_.data(), false, k, d};
       nn::gaussian_sample(posterior, noise_.data(), mean_.data());
@@ -229,8 +234,13 @@ void LevelDistillation::collect_rollout() {
     }
     runtime_->begin_episodes(mask_.data());
   }
-  rollout_.children = static_cast<int64_t>(child_block_.size());
-  rollout_.blocks = static_cast<int64_t>(blocks_.size());
+  double sums[4] = {rollout_.reward_sum, rollout_.target_error_sum,
+                    static_cast<double>(child_block_.size()), static_cast<double>(blocks_.size())};
+  reducer_.sum(std::span<double>(sums));
+  rollout_.reward_sum = sums[0];
+  rollout_.target_error_sum = sums[1];
+  rollout_.children = static_cast<int64_t>(sums[2]);
+  rollout_.blocks = static_cast<int64_t>(sums[3]);
 }
 
 DistillUpdateStats LevelDistillation::update() {
@@ -258,8 +268,8 @@ DistillUpdateStats LevelDistillation::update() {
       mb_children.clear();
       mb_child_block_.clear();
       mb_phase.clear();
-      for (int k = first; k < last; ++k)
-        for (const int b : env_blocks_[static_cast<size_t>(env_order_[static_cast<size_t>(k)])]) {
+      for (const int e : local_envs(first, last))  // this rank's envs of the minibatch, in order
+        for (const int b : env_blocks_[static_cast<size_t>(e)]) {
           for (const int c : block_children[static_cast<size_t>(b)]) {
             mb_children.push_back(c);
             mb_child_block_.push_back(static_cast<int>(mb_blocks.size()));
@@ -269,7 +279,8 @@ DistillUpdateStats LevelDistillation::update() {
         }
       const int rows = static_cast<int>(mb_blocks.size());
       const int children = static_cast<int>(mb_children.size());
-      if (rows == 0) continue;
+      // a minibatch without blocks on any rank is skipped by every rank
+      if (reducer_.distributed() ? nn::total_count(reducer_.counts(rows)) == 0 : rows == 0) continue;
       mb_inputs_.resize(rows, in_width);
       mb_noise_.resize(rows, d);
       mb_proprio_.resize(children, p);

@@ -36,13 +36,15 @@ class LevelDistillation final : public DistillationLearner {
   // lower: the frozen levels 1 .. L-1 (L = config.level); task: the env's tracking task (the
   // future reference frames of the goals).
   // teacher: the tracking teacher, needed only for the action term (config.action_weight > 0).
+  // communicator: the ranks of a data-parallel run (pyramid/distillation_learner.hpp).
   LevelDistillation(rl::HumanoidEnv& env, rl::TrackingTask& task, PyramidModel lower,
-                    DistillConfig config, rl::GaussianPolicy* teacher = nullptr);
+                    DistillConfig config, rl::GaussianPolicy* teacher = nullptr,
+                    nn::Communicator& communicator = nn::single_process());
 
   void collect_rollout() override;
   DistillUpdateStats update() override;
 
-  struct RolloutStats {
+  struct RolloutStats {  // the sums over every rank's envs
     double reward_sum = 0.0;
     double target_error_sum = 0.0;  // sum over children of ||z-hat - z-bar||_2
     int64_t children = 0, blocks = 0;

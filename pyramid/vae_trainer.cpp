@@ -19,14 +19,54 @@ nn::Adam<float> adam_for(const nn::Mlp<float>& network) {
 
 }  // namespace
 
-VaeTrainer::VaeTrainer(LatentLevel& level, LatentLevel* below)
+VaeTrainer::VaeTrainer(LatentLevel& level, LatentLevel* below, nn::Communicator& communicator)
     : level_(level),
       below_(below),
+      reducer_(communicator),
       encoder_adam_(adam_for(level.encoder())),
       prior_adam_(adam_for(level.prior())),
       decoder_adam_(adam_for(level.decoder())) {}
 
 VaeStepTerms VaeTrainer::step(const VaeMinibatch& batch, const VaeWeights& weights) {
+  nn::Mlp<float>& encoder = level_.encoder();
+  nn::Mlp<float>& prior = level_.prior();
+  nn::Mlp<float>& decoder = level_.decoder();
+  const int rows = batch.blocks, children = batch.children;
+  const bool local_rows = rows > 0 && children > 0;
+  // the whole minibatch's blocks, children and AR(1) pairs (this rank's alone with one rank)
+  int all_blocks = rows, all_children = children, all_pairs = 0;
+  if (reducer_.distributed()) {
+    double counts[3] = {static_cast<double>(rows), static_cast<double>(children),
+                        static_cast<double>(ar1_pairs(batch.continues, rows))};
+    reducer_.sum(std::span<double>(counts));
+    all_blocks = static_cast<int>(counts[0]);
+    all_children = static_cast<int>(counts[1]);
+    all_pairs = static_cast<int>(counts[2]);
+  }
+  if (all_blocks == 0 || all_children == 0) return {};
+  VaeStepTerms terms;
+  if (local_rows) {
+    terms = gradients(batch, weights, all_blocks, all_children, all_pairs);
+  } else {  // none of the minibatch's rows are this rank's: it adds zero gradients
+    for (nn::Mlp<float>* network : {&encoder, &prior, &decoder})
+      std::ranges::fill(network->gradients(), 0.0f);
+  }
+  if (reducer_.distributed()) {
+    reducer_.sum({encoder.gradients(), prior.gradients(), decoder.gradients()});
+    double values[4] = {terms.reconstruction, terms.kl, terms.ar1, terms.action};
+    reducer_.sum(std::span<double>(values));
+    terms = {values[0], values[1], values[2], 0.0, values[3]};
+  }
+  terms.grad_norm = nn::clip_grad_norm<float>(
+      {encoder.gradients(), prior.gradients(), decoder.gradients()}, weights.max_grad_norm);
+  encoder_adam_.step(encoder.parameters(), encoder.gradients(), weights.lr);
+  prior_adam_.step(prior.parameters(), prior.gradients(), weights.lr);
+  decoder_adam_.step(decoder.parameters(), decoder.gradients(), weights.lr);
+  return terms;
+}
+
+VaeStepTerms VaeTrainer::gradients(const VaeMinibatch& batch, const VaeWeights& weights, int all_blocks,
+                                   int all_children, int all_pairs) {
   const LevelSpec& spec = level_.spec();
   nn::Mlp<float>& encoder = level_.encoder();
   nn::Mlp<float>& prior = level_.prior();
@@ -35,7 +75,6 @@ VaeStepTerms VaeTrainer::step(const VaeMinibatch& batch, const VaeWeights& weigh
   const int p = spec.proprio_dim, in_width = spec.encoder_input(), dec_width = spec.decoder_input();
   const int out = spec.output_dim;
   VaeStepTerms terms;
-  if (rows == 0 || children == 0) return terms;
   for (nn::Tensor<float>* t : {&mean_q_, &log_std_q_, &mean_p_, &log_std_p_, &z_, &d_z_, &d_mean_q_,
                                &d_log_std_q_, &d_mean_p_, &d_log_std_p_})
     t->resize(rows, d);
@@ -46,7 +85,7 @@ VaeStepTerms VaeTrainer::step(const VaeMinibatch& batch, const VaeWeights& weigh
   d_decoder_in_.resize(children, dec_width);
   d_out_.resize(children, out);
   kl_.assign(static_cast<size_t>(rows), 0.0f);
-  d_kl_.assign(static_cast<size_t>(rows), static_cast<float>(weights.kl / rows));
+  d_kl_.assign(static_cast<size_t>(rows), static_cast<float>(weights.kl / all_blocks));
 
   // forward: posterior, prior (on the block's s^p), reparameterised latent, decoded children
   for (int r = 0; r < rows; ++r)
@@ -76,8 +115,8 @@ VaeStepTerms VaeTrainer::step(const VaeMinibatch& batch, const VaeWeights& weigh
 
   // losses and their gradients
   std::fill(d_out_.data(), d_out_.data() + static_cast<size_t>(children) * out, 0.0f);
-  terms.reconstruction =
-      reconstruction_l2<float>(decoded, batch.targets, children, out, d_out_.data());
+  terms.reconstruction = reconstruction_l2<float>(decoded, batch.targets, children, out,
+                                                  d_out_.data(), 1.0f, all_children);
   if (batch.action_proprio != nullptr && weights.action > 0.0) {
     if (below_ == nullptr)
       throw std::logic_error("VaeTrainer: an action term without the level below");
@@ -96,7 +135,8 @@ VaeStepTerms VaeTrainer::step(const VaeMinibatch& batch, const VaeWeights& weigh
               0.0f);
     terms.action =
         reconstruction_l2<float>(action, batch.action_targets, children, actions,
-                                 d_below_out_.data(), static_cast<float>(weights.action));
+                                 d_below_out_.data(), static_cast<float>(weights.action),
+                                 all_children);
     d1.backward(d_below_out_.data(), d_below_in_.data(), false);
     for (int c = 0; c < children; ++c) {
       float* d = d_out_.row(c);
@@ -117,23 +157,18 @@ VaeStepTerms VaeTrainer::step(const VaeMinibatch& batch, const VaeWeights& weigh
                                {d_mean_q_.data(), d_log_std_q_.data()});
   nn::gaussian_kl(q, pr, kl_.data());
   for (int r = 0; r < rows; ++r) terms.kl += kl_[static_cast<size_t>(r)];
-  terms.kl /= rows;
+  terms.kl /= all_blocks;
   nn::gaussian_kl_backward(q, pr, d_kl_.data(), {d_mean_q_.data(), d_log_std_q_.data()},
                            {d_mean_p_.data(), d_log_std_p_.data()});
   terms.ar1 = ar1_masked_l2<float>(mean_q_.data(), batch.continues, rows, d,
                                    static_cast<float>(weights.ar1_phi), d_mean_q_.data(),
-                                   static_cast<float>(weights.ar1));
+                                   static_cast<float>(weights.ar1), all_pairs);
   split_gaussian_head_backward(spec, heads_q, rows, d_mean_q_.data(), d_log_std_q_.data(),
                                d_heads_q_.data());
   split_gaussian_head_backward(spec, heads_p, rows, d_mean_p_.data(), d_log_std_p_.data(),
                                d_heads_p_.data());
   encoder.backward(d_heads_q_.data(), nullptr, false);
   prior.backward(d_heads_p_.data(), nullptr, false);
-  terms.grad_norm = nn::clip_grad_norm<float>(
-      {encoder.gradients(), prior.gradients(), decoder.gradients()}, weights.max_grad_norm);
-  encoder_adam_.step(encoder.parameters(), encoder.gradients(), weights.lr);
-  prior_adam_.step(prior.parameters(), prior.gradients(), weights.lr);
-  decoder_adam_.step(decoder.parameters(), decoder.gradients(), weights.lr);
   return terms;
 }
 

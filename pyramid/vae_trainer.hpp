@@ -16,6 +16,8 @@
 
 #include "nn/adam.hpp"
 #include "nn/checkpoint.hpp"
+#include "nn/communicator.hpp"
+#include "nn/rank_reduce.hpp"
 #include "nn/tensor.hpp"
 #include "pyramid/latent_level.hpp"
 
@@ -54,7 +56,12 @@ class VaeTrainer {
  public:
   // below: the frozen level whose decoder maps the trained level's output to actions, for the
   // action term (level 1 under a trained level 2); null without it.
-  explicit VaeTrainer(LatentLevel& level, LatentLevel* below = nullptr);
+  // communicator: the ranks of a data-parallel run (docs/mpi.md). Each rank's step() gets its own
+  // rows of one minibatch (possibly none); the means divide by the whole minibatch's blocks,
+  // children and pairs, and the gradients and terms are summed over ranks in rank order before
+  // clipping and Adam, so the level stays the same on every rank. Every rank calls step().
+  explicit VaeTrainer(LatentLevel& level, LatentLevel* below = nullptr,
+                      nn::Communicator& communicator = nn::single_process());
   VaeStepTerms step(const VaeMinibatch& batch, const VaeWeights& weights);
 
   // Adam moments as <prefix>.encoder_adam, .prior_adam, .decoder_adam.
@@ -62,8 +69,14 @@ class VaeTrainer {
   void load(const nn::Checkpoint& checkpoint, const std::string& prefix);
 
  private:
+  // The loss terms and gradients of this rank's rows, the means over all_* rows (encoder.
+  // prior and decoder gradients overwritten).
+  VaeStepTerms gradients(const VaeMinibatch& batch, const VaeWeights& weights, int all_blocks,
+                         int all_children, int all_pairs);
+
   LatentLevel& level_;
   LatentLevel* below_;
+  nn::RankReducer reducer_;
   nn::Adam<float> encoder_adam_, prior_adam_, decoder_adam_;
   nn::Tensor<float> prior_in_, mean_q_, log_std_q_, mean_p_, log_std_p_, z_, decoder_in_, d_out_,
       d_decoder_in_, below_in_, d_below_out_, d_below_in_, d_z_, d_mean_q_, d_log_std_q_, d_mean_p_,

@@ -83,7 +83,8 @@ void DownstreamTask::redraw(std::span<const int> envs, const int32_t* episode_st
   const Schedule s = schedule();
   for (const int e : envs) {
     const size_t i = static_cast<size_t>(e);
-    const GoalDraw draw{config_.seed, static_cast<uint64_t>(e), static_cast<uint64_t>(episode_[i]),
+    const GoalDraw draw{config_.seed, static_cast<uint64_t>(e) + config_.first_env,
+                        static_cast<uint64_t>(episode_[i]),
                         static_cast<uint64_t>(draws_[i])};
     pending_.push_back(draw);
     // the last uniform of the draw sets how long the goal holds
@@ -112,7 +113,9 @@ void DownstreamTask::begin_episodes(const uint8_t* start, const int64_t* episode
   if (envs_.empty()) return;
   std::vector<int> clips(envs_.size());
   std::vector<double> times(envs_.size());
-  motions_->sample_starts(config_.seed, envs_, episodes, clips, times);
+  std::vector<int> stream_envs(envs_);  // the envs' global indices key their starts
+  for (int& e : stream_envs) e += static_cast<int>(config_.first_env);
+  motions_->sample_starts(config_.seed, stream_envs, episodes, clips, times);
   if (initial_.num_envs != n) initial_.resize(n);
   std::vector<int> entries(envs_.size());
   std::iota(entries.begin(), entries.end(), 0);
@@ -124,7 +127,7 @@ void DownstreamTask::begin_episodes(const uint8_t* start, const int64_t* episode
   const std::vector<int> started = envs_;
   pending_.clear();
   for (const int e : started)  // the placement's draws: draw index kPlacementDraw of the episode
-    pending_.push_back({config_.seed, static_cast<uint64_t>(e),
+    pending_.push_back({config_.seed, static_cast<uint64_t>(e) + config_.first_env,
                         static_cast<uint64_t>(episode_[static_cast<size_t>(e)]), kPlacementDraw});
   place_objects(started, pending_, humanoid_, state);
   if (!started.empty()) humanoid::body_state_from_engine(model_, layout_, state, humanoid_, start);

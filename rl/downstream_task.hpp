@@ -26,6 +26,9 @@ namespace mpyr::rl {
 
 struct DownstreamTaskConfig {
   uint64_t seed = 1;
+  // The run-wide index of env 0 in a data-parallel run (rl/tracking_task.hpp): every draw is keyed
+  // by the global env index.
+  uint64_t first_env = 0;
   double control_dt = 1.0 / 30.0;   // s per control step
   double fall_height = 0.15;        // m: a non-foot body below this, while one touches, is a fall
   double fall_contact_force = 0.1;  // N

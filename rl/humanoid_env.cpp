@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstring>
 
+#include "nn/rank_reduce.hpp"
 #include "rl/stopwatch.hpp"
 
 namespace mpyr::rl {
@@ -216,6 +217,23 @@ void HumanoidEnv::load(const nn::Checkpoint& c, const std::string& prefix) {
   task_->load(c, prefix + ".task");
   interface_->load(c, prefix + ".interface");
   update_decision_columns();  // a function of the loaded interface state and decision mask
+}
+
+HumanoidEnv::EpisodeStats episodes_over_ranks(const HumanoidEnv::EpisodeStats& local,
+                                              nn::Communicator& communicator) {
+  if (communicator.size() == 1) return local;
+  double values[6] = {static_cast<double>(local.episodes), static_cast<double>(local.terminated),
+                      static_cast<double>(local.truncated), static_cast<double>(local.flagged),
+                      local.length_sum, local.return_sum};
+  nn::RankReducer(communicator).sum(std::span<double>(values));
+  HumanoidEnv::EpisodeStats total;
+  total.episodes = static_cast<int64_t>(values[0]);
+  total.terminated = static_cast<int64_t>(values[1]);
+  total.truncated = static_cast<int64_t>(values[2]);
+  total.flagged = static_cast<int64_t>(values[3]);
+  total.length_sum = values[4];
+  total.return_sum = values[5];
+  return total;
 }
 
 }  // namespace mpyr::rl

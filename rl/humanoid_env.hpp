@@ -14,6 +14,7 @@
 #include "engine/step.hpp"
 #include "engine/trajectory.hpp"
 #include "nn/checkpoint.hpp"
+#include "nn/communicator.hpp"
 #include "rl/action_interface.hpp"
 #include "rl/pd_action.hpp"
 #include "rl/vec_env.hpp"
@@ -119,5 +120,10 @@ class HumanoidEnv final : public VecEnv {
   double physics_seconds_ = 0.0, task_seconds_ = 0.0;
   engine::TrajectoryRecorder* recorder_ = nullptr;
 };
+
+// The episode statistics of every rank's env of a data-parallel run, summed in rank order (a
+// collective); `local` itself with one rank.
+HumanoidEnv::EpisodeStats episodes_over_ranks(const HumanoidEnv::EpisodeStats& local,
+                                              nn::Communicator& communicator);
 
 }  // namespace mpyr::rl

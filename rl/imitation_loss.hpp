@@ -8,14 +8,16 @@
 namespace mpyr::rl {
 
 struct ImitationTerms {
-  double loss = 0.0;       // L_I
-  double rms_error = 0.0;  // sqrt(mean over b, a of (mu - g)^2), in action units
+  double loss = 0.0;        // L_I
+  double rms_error = 0.0;   // sqrt(mean over b, a of (mu - g)^2), in action units
+  double mean_square = 0.0; // mean over b, a of (mu - g)^2 (what ranks sum before the root)
 };
 
 // mean, guide, d_mean: [batch, dim]; log_std: [dim]. Adds coef * dL_I/dmu into d_mean (when
-// coef != 0) and returns the unweighted terms.
+// coef != 0) and returns the unweighted terms. mean_over (0: batch) as in ppo_loss: the rows of
+// the minibatch the means run over, of which this call holds `batch`.
 template <class T>
 ImitationTerms imitation_loss(int batch, int dim, const T* mean, const T* log_std, const T* guide, double coef,
-                              T* d_mean);
+                              T* d_mean, int mean_over = 0);
 
 }  // namespace mpyr::rl

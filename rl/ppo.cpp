@@ -3,6 +3,7 @@
 #include "rl/ppo.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 
@@ -49,11 +50,13 @@ int64_t selector_size(GaussianPolicy& policy) {
 
 }  // namespace
 
-Ppo::Ppo(int obs_dim, int action_dim, int num_envs, PpoConfig config)
+Ppo::Ppo(int obs_dim, int action_dim, int num_envs, PpoConfig config, nn::Communicator& communicator)
     : config_(std::move(config)),
+      reducer_(communicator),
       obs_dim_(obs_dim),
       action_dim_(action_dim),
       num_envs_(num_envs),
+      global_envs_(static_cast<int>(nn::total_count(reducer_.counts(num_envs)))),
       policy_(make_policy(obs_dim, action_dim, config_)),
       gaussian_dim_(policy_.gaussian_dim()),
       choices_(policy_.choices()),
@@ -87,8 +90,12 @@ Ppo::Ppo(int obs_dim, int action_dim, int num_envs, PpoConfig config)
   batch_actions_ = nn::Tensor<float>(num_envs, action_dim);
   if (config_.uses_imitation()) batch_guides_ = nn::Tensor<float>(num_envs, action_dim);
   for (auto* v : {&batch_log_prob_, &batch_value_, &truncation_value_, &next_value_}) v->assign(static_cast<size_t>(num_envs), 0.0f);
-  order_.resize(static_cast<size_t>(max_decisions));
-  flat_advantage_.resize(static_cast<size_t>(max_decisions));
+  // the update's decision indices run over every rank's decisions
+  const int max_global_decisions = global_envs_ * storage_.slots_per_env();
+  order_.resize(static_cast<size_t>(max_global_decisions));
+  flat_advantage_.resize(static_cast<size_t>(max_global_decisions));
+  if (reducer_.distributed()) local_advantage_.resize(static_cast<size_t>(max_decisions));
+  mb_flat_.resize(static_cast<size_t>(max_minibatch));
   mb_obs_ = nn::Tensor<float>(max_minibatch, obs_dim);
   mb_actions_ = nn::Tensor<float>(max_minibatch, action_dim);
   mb_slots_.resize(static_cast<size_t>(max_minibatch));
@@ -109,7 +116,12 @@ void Ppo::gather_normalized(const float* batch_obs, const std::vector<int>& envs
   for (int i = 0; i < count; ++i)
     std::memcpy(gathered_raw_.row(i), batch_obs + static_cast<size_t>(envs[static_cast<size_t>(i)]) * obs_dim_,
                 sizeof(float) * obs_dim_);
-  if (update_stats && count > 0) policy_.normalizer().update(gathered_raw_.data(), count);
+  if (update_stats && reducer_.distributed()) {  // a collective: every rank, even without rows
+    const auto counts = reducer_.update(policy_.normalizer(), gathered_raw_.data(), count);
+    acting_offset_ = nn::offset_of_rank(counts, reducer_.rank());
+  } else if (update_stats && count > 0) {
+    policy_.normalizer().update(gathered_raw_.data(), count);
+  }
   policy_.normalizer().normalize(gathered_raw_.data(), gathered_obs_.data(), count);
 }
 
@@ -137,6 +149,8 @@ void Ppo::collect_rollout(VecEnv& env) {
       const float* mean = policy_.actor().forward(gathered_obs_.data(), acting);
       nn::Random noise_stream(config_.seed,
                               nn::stream_key(kActionNoise, static_cast<uint64_t>(iteration_), static_cast<uint64_t>(t)));
+      // the step's rows over every rank draw from one stream, this rank's after the ranks' before
+      noise_stream.discard_normals(static_cast<uint64_t>(acting_offset_) * static_cast<uint64_t>(gaussian_dim_));
       nn::fill_standard_normal(noise_.data(), static_cast<int64_t>(acting) * gaussian_dim_, noise_stream);
       const nn::DiagGaussian<float> policy{mean, policy_.log_std().data(), true, acting, gaussian_dim_};
       nn::gaussian_sample(policy, noise_.data(), sampled_.data());
@@ -145,6 +159,7 @@ void Ppo::collect_rollout(VecEnv& env) {
         logits = policy_.selector().forward(gathered_obs_.data(), acting);
         nn::Random choice_stream(config_.seed,
                                  nn::stream_key(kChoiceNoise, static_cast<uint64_t>(iteration_), static_cast<uint64_t>(t)));
+        choice_stream.discard(static_cast<uint64_t>(acting_offset_));
         nn::categorical_sample(logits, acting, choices_, choice_stream, gathered_choice_.data());
       }
       const float* scored = sampled_.data();
@@ -224,25 +239,41 @@ void Ppo::collect_rollout(VecEnv& env) {
 
 PpoUpdateStats Ppo::update() {
   PpoUpdateStats stats;
-  stats.env_steps = static_cast<int64_t>(config_.horizon) * num_envs_;
-  stats.mean_reward = rollout_reward_sum_ / static_cast<double>(stats.env_steps);
+  stats.env_steps = static_cast<int64_t>(config_.horizon) * global_envs_;
+  double reward_sum = rollout_reward_sum_;
+  reducer_.sum(std::span<double>(&reward_sum, 1));
+  stats.mean_reward = reward_sum / static_cast<double>(stats.env_steps);
   stats.option_cost = config_.option_cost * option_cost_ramp_;
   // the ramp opens after rollouts that earned more than the gate, for the next rollout on
   if (config_.option_cost > 0.0 && stats.mean_reward > config_.option_cost_gate)
     option_cost_ramp_ = std::min(1.0, option_cost_ramp_ + config_.option_cost_ramp);
   compute_advantages(storage_, config_.lambda);
   const auto completed = storage_.completed();
-  const int count = static_cast<int>(completed.size());
+  // Decision indices over every rank: rank order, env-major within a rank (as one process's env
+  // order), so this rank's decisions are [offset, offset + local_count).
+  const int local_count = static_cast<int>(completed.size());
+  const auto rank_counts = reducer_.counts(local_count);
+  const int offset = static_cast<int>(nn::offset_of_rank(rank_counts, reducer_.rank()));
+  const int count = static_cast<int>(nn::total_count(rank_counts));
   stats.decisions = count;
   if (choices_ > 0) {
-    stats.choice_counts.assign(static_cast<size_t>(choices_), 0);
-    for (const int32_t slot : completed) ++stats.choice_counts[static_cast<size_t>(storage_.action(slot)[gaussian_dim_])];
+    std::vector<double> choice_counts(static_cast<size_t>(choices_), 0.0);
+    for (const int32_t slot : completed) choice_counts[static_cast<size_t>(storage_.action(slot)[gaussian_dim_])] += 1.0;
+    reducer_.sum(std::span<double>(choice_counts));
+    stats.choice_counts.assign(choice_counts.begin(), choice_counts.end());
   }
   if (count == 0) {
     ++iteration_;
     return stats;
   }
-  for (int i = 0; i < count; ++i) flat_advantage_[static_cast<size_t>(i)] = storage_.advantages()[static_cast<size_t>(completed[static_cast<size_t>(i)])];
+  // every rank normalises the whole update's advantages, in one process's order
+  float* advantage = reducer_.distributed() ? local_advantage_.data() : flat_advantage_.data();
+  for (int i = 0; i < local_count; ++i) advantage[i] = storage_.advantages()[static_cast<size_t>(completed[static_cast<size_t>(i)])];
+  if (reducer_.distributed()) {
+    std::vector<int64_t> counts(rank_counts.begin(), rank_counts.end());
+    reducer_.communicator().all_gather_varying(std::span<const float>(advantage, static_cast<size_t>(local_count)),
+                                               counts, std::span<float>(flat_advantage_.data(), static_cast<size_t>(count)));
+  }
   if (config_.normalize_advantage) normalize_advantages(flat_advantage_.data(), count);
 
   const int minibatches = std::max(1, (count + config_.minibatch_size - 1) / config_.minibatch_size);
@@ -261,12 +292,18 @@ PpoUpdateStats Ppo::update() {
       // Minibatch sizes differ by at most one when count is not a multiple of their number.
       const int begin = static_cast<int>(static_cast<int64_t>(count) * mb / minibatches);
       const int end = static_cast<int>(static_cast<int64_t>(count) * (mb + 1) / minibatches);
-      const int batch = end - begin;
+      const int global_batch = end - begin;
+      // this rank's members of the minibatch, in the minibatch's order (all of it with one rank)
+      int batch = 0;
+      for (int i = begin; i < end; ++i) {
+        const int flat = order_[static_cast<size_t>(i)];
+        if (flat >= offset && flat < offset + local_count) mb_flat_[static_cast<size_t>(batch++)] = flat;
+      }
       // a gather of whole rows: threads split the rows, any split copies the same values
 #pragma omp parallel for schedule(static) if (static_cast<int64_t>(batch) * obs_dim_ > (1 << 18))
       for (int i = 0; i < batch; ++i) {
-        const int flat = order_[static_cast<size_t>(begin + i)];
-        const int slot = completed[static_cast<size_t>(flat)];
+        const int flat = mb_flat_[static_cast<size_t>(i)];
+        const int slot = completed[static_cast<size_t>(flat - offset)];
         const size_t s = static_cast<size_t>(slot), b = static_cast<size_t>(i);
         std::memcpy(mb_obs_.row(i), storage_.observation(slot), sizeof(float) * obs_dim_);
         std::memcpy(mb_actions_.row(i), storage_.action(slot), sizeof(float) * action_dim_);
@@ -278,55 +315,62 @@ PpoUpdateStats Ppo::update() {
         mb_advantage_[b] = flat_advantage_[static_cast<size_t>(flat)];
       }
       nn::Mlp<float>& actor = policy_.actor();
-      const float* mean = actor.forward(mb_obs_.data(), batch);
-      // the Gaussian part of the rows (the whole row without a selector)
-      float* gaussian_actions = mb_actions_.data();
-      if (choices_ > 0) {
-        for (int i = 0; i < batch; ++i) {
-          std::memcpy(mb_gaussian_.row(i), mb_actions_.row(i), sizeof(float) * gaussian_dim_);
-          mb_choice_[static_cast<size_t>(i)] = static_cast<int>(mb_actions_.row(i)[gaussian_dim_]);
-        }
-        gaussian_actions = mb_gaussian_.data();
-      }
-      for (int i = 0; i < batch; ++i)
-        if (const uint8_t* columns = storage_.columns(mb_slots_[static_cast<size_t>(i)]))
-          hold_inactive_columns(mean + static_cast<size_t>(i) * gaussian_dim_, columns, gaussian_dim_,
-                                gaussian_actions + static_cast<size_t>(i) * gaussian_dim_);
-      const nn::DiagGaussian<float> policy{mean, policy_.log_std().data(), true, batch, gaussian_dim_};
-      const float* logits = nullptr;
-      if (choices_ > 0) {  // the joint likelihood log p(g) + log N(block g) (rl/option_likelihood.hpp)
-        logits = policy_.selector().forward(mb_obs_.data(), batch);
-        option_log_prob(policy, gaussian_actions, logits, choices_, mb_choice_.data(), mb_log_prob_.data(),
-                        mb_entropy_.data());
-      } else {
-        nn::gaussian_log_prob(policy, gaussian_actions, mb_log_prob_.data());
-        nn::gaussian_entropy(policy, mb_entropy_.data());
-      }
-      const float* value = critic_.forward(mb_obs_.data(), batch);
-      const PpoLossTerms terms =
-          ppo_loss<float>(config_.loss, batch, mb_log_prob_.data(), mb_old_log_prob_.data(), mb_advantage_.data(),
-                          value, mb_old_value_.data(), mb_return_.data(), mb_entropy_.data(), d_log_prob_.data(),
-                          d_value_.data(), d_entropy_.data());
-      std::fill(d_mean_.data(), d_mean_.data() + static_cast<size_t>(batch) * gaussian_dim_, 0.0f);
-      if (choices_ > 0) {
-        std::fill(d_logits_.data(), d_logits_.data() + static_cast<size_t>(batch) * choices_, 0.0f);
-        option_log_prob_backward(policy, gaussian_actions, logits, choices_, mb_choice_.data(), d_log_prob_.data(),
-                                 d_entropy_.data(), d_mean_.data(), d_logits_.data());
-      } else {
-        nn::gaussian_log_prob_backward(policy, gaussian_actions, d_log_prob_.data(), {d_mean_.data(), nullptr});
-      }
+      PpoLossTerms terms;
       ImitationTerms imitation;
-      if (imitate)
-        imitation = imitation_loss<float>(batch, action_dim_, mean, policy_.log_std().data(), mb_guides_.data(), imitation_coef,
-                                          d_mean_.data());
-      // The Gaussian's entropy depends only on the fixed log-std, so d_entropy reaches only the
-      // selector.
-      actor.backward(d_mean_.data(), nullptr, false);
-      critic_.backward(d_value_.data(), nullptr, false);
+      if (batch > 0) {
+        const float* mean = actor.forward(mb_obs_.data(), batch);
+        // the Gaussian part of the rows (the whole row without a selector)
+        float* gaussian_actions = mb_actions_.data();
+        if (choices_ > 0) {
+          for (int i = 0; i < batch; ++i) {
+            std::memcpy(mb_gaussian_.row(i), mb_actions_.row(i), sizeof(float) * gaussian_dim_);
+            mb_choice_[static_cast<size_t>(i)] = static_cast<int>(mb_actions_.row(i)[gaussian_dim_]);
+          }
+          gaussian_actions = mb_gaussian_.data();
+        }
+        for (int i = 0; i < batch; ++i)
+          if (const uint8_t* columns = storage_.columns(mb_slots_[static_cast<size_t>(i)]))
+            hold_inactive_columns(mean + static_cast<size_t>(i) * gaussian_dim_, columns, gaussian_dim_,
+                                  gaussian_actions + static_cast<size_t>(i) * gaussian_dim_);
+        const nn::DiagGaussian<float> policy{mean, policy_.log_std().data(), true, batch, gaussian_dim_};
+        const float* logits = nullptr;
+        if (choices_ > 0) {  // the joint likelihood log p(g) + log N(block g) (rl/option_likelihood.hpp)
+          logits = policy_.selector().forward(mb_obs_.data(), batch);
+          option_log_prob(policy, gaussian_actions, logits, choices_, mb_choice_.data(), mb_log_prob_.data(),
+                          mb_entropy_.data());
+        } else {
+          nn::gaussian_log_prob(policy, gaussian_actions, mb_log_prob_.data());
+          nn::gaussian_entropy(policy, mb_entropy_.data());
+        }
+        const float* value = critic_.forward(mb_obs_.data(), batch);
+        terms = ppo_loss<float>(config_.loss, batch, mb_log_prob_.data(), mb_old_log_prob_.data(), mb_advantage_.data(),
+                                value, mb_old_value_.data(), mb_return_.data(), mb_entropy_.data(), d_log_prob_.data(),
+                                d_value_.data(), d_entropy_.data(), global_batch);
+        std::fill(d_mean_.data(), d_mean_.data() + static_cast<size_t>(batch) * gaussian_dim_, 0.0f);
+        if (choices_ > 0) {
+          std::fill(d_logits_.data(), d_logits_.data() + static_cast<size_t>(batch) * choices_, 0.0f);
+          option_log_prob_backward(policy, gaussian_actions, logits, choices_, mb_choice_.data(), d_log_prob_.data(),
+                                   d_entropy_.data(), d_mean_.data(), d_logits_.data());
+        } else {
+          nn::gaussian_log_prob_backward(policy, gaussian_actions, d_log_prob_.data(), {d_mean_.data(), nullptr});
+        }
+        if (imitate)
+          imitation = imitation_loss<float>(batch, action_dim_, mean, policy_.log_std().data(), mb_guides_.data(), imitation_coef,
+                                            d_mean_.data(), global_batch);
+        // The Gaussian's entropy depends only on the fixed log-std, so d_entropy reaches only the
+        // selector.
+        actor.backward(d_mean_.data(), nullptr, false);
+        critic_.backward(d_value_.data(), nullptr, false);
+        if (choices_ > 0) policy_.selector().backward(d_logits_.data(), nullptr, false);
+      } else {  // none of this minibatch's rows are this rank's: it adds zero gradients
+        std::ranges::fill(actor.gradients(), 0.0f);
+        std::ranges::fill(critic_.gradients(), 0.0f);
+        if (choices_ > 0) std::ranges::fill(policy_.selector().gradients(), 0.0f);
+      }
+      if (reducer_.distributed()) sum_over_ranks(terms, imitation);
       double norm = 0.0;
       if (choices_ > 0) {
         nn::Mlp<float>& selector = policy_.selector();
-        selector.backward(d_logits_.data(), nullptr, false);
         norm = nn::clip_grad_norm<float>({actor.gradients(), critic_.gradients(), selector.gradients()}, config_.max_grad_norm);
         selector_adam_.step(selector.parameters(), selector.gradients(), actor_lr * lr_factor_);
       } else {
@@ -356,6 +400,20 @@ PpoUpdateStats Ppo::update() {
   stats.lr_factor = lr_factor_;
   ++iteration_;
   return stats;
+}
+
+void Ppo::sum_over_ranks(PpoLossTerms& terms, ImitationTerms& imitation) {
+  nn::Mlp<float>& actor = policy_.actor();
+  if (choices_ > 0) reducer_.sum({actor.gradients(), critic_.gradients(), policy_.selector().gradients()});
+  else reducer_.sum({actor.gradients(), critic_.gradients()});
+  // each rank's terms are its rows' shares of the minibatch's means
+  double values[8] = {terms.policy,        terms.value,     terms.entropy,  terms.total,
+                      terms.clip_fraction, terms.approx_kl, imitation.loss, imitation.mean_square};
+  reducer_.sum(std::span<double>(values));
+  terms = {values[0], values[1], values[2], values[3], values[4], values[5]};
+  imitation.loss = values[6];
+  imitation.mean_square = values[7];
+  imitation.rms_error = std::sqrt(values[7]);
 }
 
 void Ppo::save_learner(nn::Checkpoint& checkpoint) const {

@@ -8,8 +8,10 @@
 
 #include "nn/adam.hpp"
 #include "nn/checkpoint.hpp"
+#include "nn/communicator.hpp"
 #include "nn/mlp.hpp"
 #include "nn/normalizer.hpp"
+#include "nn/rank_reduce.hpp"
 #include "nn/tensor.hpp"
 #include "rl/gaussian_policy.hpp"
 #include "rl/imitation_loss.hpp"
@@ -20,6 +22,7 @@
 
 namespace mpyr::rl {
 
+// With several ranks every figure is of the whole run (every rank's envs).
 struct PpoUpdateStats {
   int64_t env_steps = 0;       // control steps collected in this iteration, all envs
   int64_t decisions = 0;       // completed decisions trained on
@@ -47,9 +50,20 @@ struct PpoUpdateStats {
 // from the Gaussian, and its log-probability is log p(g) + log N(block g) (the other blocks held at
 // the mean, without effect); PPO's ratio, entropy (the selector's; the Gaussian's is constant)
 // and gradients follow from that joint likelihood.
+//
+// Data parallel (docs/mpi.md): with a communicator of N ranks, each rank steps its own envs
+// (num_envs of them: rank r's are the global envs after those of ranks 0..r-1) and the learner
+// behaves as one PPO over all of them. The observation statistics take every rank's rows; the
+// action noise of a step is the one stream of the whole batch, each rank drawing at its rows'
+// offset; the update shuffles the global decision indices (rank order, env-major) exactly as one
+// process would, each rank computes the gradient of its members of a minibatch with the
+// minibatch's global size in the means, and the gradients and loss terms are summed over ranks in
+// rank order (nn/rank_reduce.hpp) before clipping, Adam and the adaptive rate, so the networks
+// stay identical on every rank. Every rank calls collect_rollout and update together.
 class Ppo {
  public:
-  Ppo(int obs_dim, int action_dim, int num_envs, PpoConfig config);
+  Ppo(int obs_dim, int action_dim, int num_envs, PpoConfig config,
+      nn::Communicator& communicator = nn::single_process());
 
   // Resets env on the first call (with config.seed), then continues where the last rollout
   // stopped, running decisions included.
@@ -90,6 +104,9 @@ class Ppo {
   void start_from_policy(const nn::Checkpoint& checkpoint) { policy_.load_into(checkpoint); }
 
   const PpoConfig& config() const { return config_; }
+  nn::Communicator& communicator() const { return reducer_.communicator(); }
+  // The run's env count over every rank (num_envs with one rank).
+  int global_envs() const { return global_envs_; }
   double lr_factor() const { return lr_factor_; }
   int64_t iterations() const { return iteration_; }
   GaussianPolicy& policy() { return policy_; }
@@ -103,11 +120,17 @@ class Ppo {
 
  private:
   // Normalised observation rows of the listed envs from a [num_envs, obs_dim] batch, into
-  // gathered_obs_; optionally updates the statistics with the raw rows first.
+  // gathered_obs_; optionally updates the statistics with the raw rows first (every rank's, and
+  // then acting_offset_ is where this rank's rows start in the step's batch over ranks).
   void gather_normalized(const float* batch_obs, const std::vector<int>& envs, int count, bool update_stats);
+  // This minibatch's gradients and loss terms summed over ranks (in rank order).
+  void sum_over_ranks(PpoLossTerms& terms, ImitationTerms& imitation);
 
   PpoConfig config_;
+  nn::RankReducer reducer_;
   int obs_dim_, action_dim_, num_envs_;
+  int global_envs_;
+  int64_t acting_offset_ = 0;
   GaussianPolicy policy_;
   int gaussian_dim_, choices_;  // the policy's Gaussian width and selector choices (0: none)
   nn::Mlp<float> critic_;
@@ -136,6 +159,8 @@ class Ppo {
   nn::Tensor<float> mb_obs_, mb_actions_, mb_gaussian_, mb_guides_, d_mean_, d_logits_;
   std::vector<int> mb_choice_;
   std::vector<int> mb_slots_;  // the minibatch rows' storage slots
+  std::vector<int> mb_flat_;   // the minibatch rows' global decision indices (this rank's)
+  std::vector<float> local_advantage_;  // this rank's advantages, before the gather over ranks
   std::vector<float> mb_old_log_prob_, mb_old_value_, mb_return_, mb_advantage_, mb_log_prob_, mb_entropy_,
       d_log_prob_, d_value_, d_entropy_;
 };

@@ -10,10 +10,12 @@
 #include "rl/stopwatch.hpp"
 
 namespace mpyr::rl {
+
 IterationResult PpoLearner::iterate(LogLine& log, bool last) {
   env_.clear_episode_stats();
   std::unique_ptr<engine::TrajectoryRecorder> recorder;
-  if (last && !record_path_.empty()) {
+  nn::Communicator& communicator = ppo_.communicator();
+  if (last && !record_path_.empty() && communicator.is_root()) {  // rank 0 holds envs 0, 1, ...
     recorder = std::make_unique<engine::TrajectoryRecorder>(
         env_.simulator().model(), std::min(record_envs_, env_.num_envs()),
         env_.config().control_dt());
@@ -34,7 +36,7 @@ IterationResult PpoLearner::iterate(LogLine& log, bool last) {
   const double update_seconds = seconds_since(t0);
   const double physics = env_.physics_seconds() - physics_before,
                task = env_.task_seconds() - task_before;
-  const auto& episodes = env_.episode_stats();
+  const HumanoidEnv::EpisodeStats episodes = episodes_over_ranks(env_.episode_stats(), communicator);
   const double per_episode = episodes.episodes ? 1.0 / static_cast<double>(episodes.episodes) : 0.0;
   log.add("simulation_s", physics, "%.4f")
       .add("task_s", task, "%.4f")

@@ -1,7 +1,8 @@
 // PPO on a HumanoidEnv as a learner of the run loop (rl/run_loop.hpp): one iteration is a rollout
 // and an update; the log line holds samples/s split into simulation, task, inference and update,
 // rewards, episode statistics and the losses. The checkpoint holds the learner and the env, so a
-// resumed run continues bit-exactly.
+// resumed run continues bit-exactly. With several ranks (rl/ppo.hpp) the rewards, episode
+// statistics and losses are the whole run's, the timings rank 0's, and rank 0 alone records.
 #pragma once
 
 #include <string>

@@ -9,10 +9,11 @@ namespace mpyr::rl {
 template <class T>
 PpoLossTerms ppo_loss(const PpoLossConfig& config, int batch, const T* new_log_prob, const T* old_log_prob,
                       const T* advantage, const T* new_value, const T* old_value, const T* returns,
-                      const T* entropy, T* d_new_log_prob, T* d_new_value, T* d_entropy) {
+                      const T* entropy, T* d_new_log_prob, T* d_new_value, T* d_entropy,
+                      int mean_over) {
   PpoLossTerms terms;
   if (batch <= 0) return terms;
-  const double inv_batch = 1.0 / batch;
+  const double inv_batch = 1.0 / (mean_over > 0 ? mean_over : batch);
   const double eps = config.clip_ratio;
   for (int i = 0; i < batch; ++i) {
     const double log_ratio = static_cast<double>(new_log_prob[i]) - old_log_prob[i];
@@ -63,9 +64,9 @@ void normalize_advantages(float* advantage, int64_t count) {
 
 template PpoLossTerms ppo_loss<float>(const PpoLossConfig&, int, const float*, const float*, const float*,
                                       const float*, const float*, const float*, const float*, float*, float*,
-                                      float*);
+                                      float*, int);
 template PpoLossTerms ppo_loss<double>(const PpoLossConfig&, int, const double*, const double*, const double*,
                                        const double*, const double*, const double*, const double*, double*,
-                                       double*, double*);
+                                       double*, double*, int);
 
 }  // namespace mpyr::rl

@@ -31,10 +31,13 @@ struct PpoLossTerms {
 // All arrays [batch]. Advantages are used as given (normalise them beforehand). Writes (does not
 // add) dL/d(new_log_prob), dL/d(new_value) and dL/d(entropy); entropy and d_entropy may be null
 // (no entropy term). At a kink (ρ exactly at 1±ε) the unclipped branch's gradient is taken.
+// mean_over (0: batch) is the minibatch the means run over: a rank of a data-parallel run holds
+// `batch` of its mean_over rows, and the ranks' terms and gradients sum to the whole minibatch's.
 template <class T>
 PpoLossTerms ppo_loss(const PpoLossConfig& config, int batch, const T* new_log_prob, const T* old_log_prob,
                       const T* advantage, const T* new_value, const T* old_value, const T* returns,
-                      const T* entropy, T* d_new_log_prob, T* d_new_value, T* d_entropy);
+                      const T* entropy, T* d_new_log_prob, T* d_new_value, T* d_entropy,
+                      int mean_over = 0);
 
 // In place: (A - mean) / (std + 1e-8) with the population std, as rl_games does over the whole
 // batch of a PPO update before the epochs.

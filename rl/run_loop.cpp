@@ -9,8 +9,10 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
+#include "nn/rank_checkpoint.hpp"
 #include "rl/progress_bar.hpp"
 #include "rl/stopwatch.hpp"
 
@@ -23,13 +25,45 @@ namespace {
 volatile std::sig_atomic_t g_interrupted = 0;
 void on_interrupt(int) { g_interrupted = 1; }
 
+// Every rank calls it; rank 0 writes every rank's state into one file.
 void save_checkpoint(const fs::path& directory, const Learner& learner, const RunTotals& totals,
-                     const char* name = "checkpoint.ckpt") {
+                     nn::Communicator& communicator, const char* name = "checkpoint.ckpt") {
   nn::Checkpoint checkpoint;
   learner.save(checkpoint);
-  const double values[2] = {totals.wall_s, totals.env_steps};
-  checkpoint.put("run.totals", {2}, std::span<const double>(values, 2));
-  checkpoint.save(directory / name);  // atomic: temp file, fsync, rename
+  nn::Checkpoint merged = nn::gather_rank_checkpoints(communicator, checkpoint);
+  if (!communicator.is_root()) return;
+  const double values[2] = {totals.wall_s, totals.env_steps};  // rank 0's, which it logs
+  merged.put("run.totals", {2}, std::span<const double>(values, 2));
+  merged.save(directory / name);  // atomic: temp file, fsync, rename
+}
+
+// This rank's part of <dir>/checkpoint.ckpt, which rank 0 reads and sends to every rank.
+nn::Checkpoint load_checkpoint(const fs::path& path, nn::Communicator& communicator) {
+  if (communicator.size() == 1) return nn::rank_checkpoint(nn::Checkpoint::load(path), 0, 1);
+  std::vector<std::byte> bytes;
+  if (communicator.is_root()) bytes = nn::Checkpoint::load(path).to_bytes();
+  communicator.broadcast(bytes, 0);
+  return nn::rank_checkpoint(nn::Checkpoint::from_bytes(bytes, path.string()), communicator.rank(),
+                             communicator.size());
+}
+
+// Rank 0's `value` on every rank (decisions that lead to collectives must agree).
+bool root_decides(bool value, nn::Communicator& communicator) {
+  if (communicator.size() == 1) return value;
+  std::vector<std::byte> byte = {std::byte{value ? uint8_t{1} : uint8_t{0}}};
+  communicator.broadcast(byte, 0);
+  return byte.at(0) != std::byte{0};
+}
+
+// Whether any rank was interrupted.
+bool any_interrupted(nn::Communicator& communicator) {
+  if (communicator.size() == 1) return g_interrupted != 0;
+  const double local = g_interrupted ? 1.0 : 0.0;
+  std::vector<double> all(static_cast<size_t>(communicator.size()));
+  communicator.all_gather(std::span<const double>(&local, 1), all);
+  for (const double flag : all)
+    if (flag != 0.0) return true;
+  return false;
 }
 
 // The score of the run's best evaluation so far: the "score" member of <dir>/best.json.
@@ -82,27 +116,35 @@ RunTotals load_run_totals(const nn::Checkpoint& checkpoint) {
 }
 
 int64_t run_loop(Learner& learner, const RunLoopOptions& options) {
+  nn::Communicator& communicator =
+      options.communicator ? *options.communicator : nn::single_process();
+  const bool root = communicator.is_root(), parallel = communicator.size() > 1;
   const fs::path dir(options.directory);
   RunTotals totals;
   if (options.resume) {
-    const nn::Checkpoint checkpoint = nn::Checkpoint::load(dir / "checkpoint.ckpt");
+    const nn::Checkpoint checkpoint = load_checkpoint(dir / "checkpoint.ckpt", communicator);
     learner.load(checkpoint);
     totals = load_run_totals(checkpoint);
-    std::fprintf(stderr, "%s: resumed %s at iteration %lld\n", options.label.c_str(),
-                 options.directory.c_str(), static_cast<long long>(learner.iterations()));
+    if (root)
+      std::fprintf(stderr, "%s: resumed %s at iteration %lld\n", options.label.c_str(),
+                   options.directory.c_str(), static_cast<long long>(learner.iterations()));
   }
   g_interrupted = 0;
   auto previous_handler = std::signal(SIGINT, on_interrupt);
-  std::ofstream log = open_for_append(dir / "log.jsonl");
+  auto previous_usr1 = parallel ? std::signal(SIGUSR1, on_interrupt) : SIG_DFL;
+  std::ofstream log;
+  if (root) log = open_for_append(dir / "log.jsonl");
   const bool evaluating = options.evaluate_every > 0 && options.evaluate;
   std::ofstream eval_log;
-  double best_score = best_score_so_far(dir);
-  if (evaluating) eval_log = open_for_append(dir / "eval.jsonl");
+  double best_score = root ? best_score_so_far(dir) : 0.0;
+  if (evaluating && root) eval_log = open_for_append(dir / "eval.jsonl");
 
   const int64_t start_iteration = learner.iterations();
-  ProgressBar progress(options.label, static_cast<long>(options.iterations - start_iteration));
+  std::optional<ProgressBar> progress;
+  if (root) progress.emplace(options.label, static_cast<long>(options.iterations - start_iteration));
   int64_t done = 0;
-  while (learner.iterations() < options.iterations && !g_interrupted) {
+  bool interrupted = false;
+  while (learner.iterations() < options.iterations && !interrupted) {
     const bool last = learner.iterations() + 1 == options.iterations;
     LogLine values;
     const IterationResult result = learner.iterate(values, last);
@@ -114,9 +156,9 @@ int64_t run_loop(Learner& learner, const RunLoopOptions& options) {
         .add("wall_s", totals.wall_s, "%.1f")
         .add("env_steps", static_cast<double>(result.env_steps), "%.0f")
         .add("samples_per_s", result.seconds > 0 ? result.env_steps / result.seconds : 0.0, "%.1f");
-    log << "{" << line.members() << ", " << values.members() << "}\n" << std::flush;
+    if (root) log << "{" << line.members() << ", " << values.members() << "}\n" << std::flush;
     ++done;
-    progress.update(static_cast<long>(done));
+    if (root) progress->update(static_cast<long>(done));
     // evaluation first: it may change what the checkpoint holds (train teacher --focus-failures)
     if (evaluating && learner.iterations() % options.evaluate_every == 0) {
       const auto t0 = std::chrono::steady_clock::now();
@@ -130,23 +172,28 @@ int64_t run_loop(Learner& learner, const RunLoopOptions& options) {
           static_cast<long long>(learner.iterations()), totals.env_steps, totals.wall_s,
           seconds_since(t0));
       const std::string eval_line = head + evaluation.json_members + "}";
-      eval_log << eval_line << "\n" << std::flush;
-      if (evaluation.score > best_score) {
+      if (root) eval_log << eval_line << "\n" << std::flush;
+      if (root_decides(evaluation.score > best_score, communicator)) {
         best_score = evaluation.score;
-        save_checkpoint(dir, learner, totals, "best.ckpt");
-        char score[64];
-        std::snprintf(score, sizeof(score), ", \"score\": %.17g}", evaluation.score);
-        std::ofstream(dir / "best.json.tmp")
-            << eval_line.substr(0, eval_line.size() - 1) << score << "\n";
-        fs::rename(dir / "best.json.tmp", dir / "best.json");
+        save_checkpoint(dir, learner, totals, communicator, "best.ckpt");
+        if (root) {
+          char score[64];
+          std::snprintf(score, sizeof(score), ", \"score\": %.17g}", evaluation.score);
+          std::ofstream(dir / "best.json.tmp")
+              << eval_line.substr(0, eval_line.size() - 1) << score << "\n";
+          fs::rename(dir / "best.json.tmp", dir / "best.json");
+        }
       }
     }
-    if (learner.iterations() % options.checkpoint_every == 0) save_checkpoint(dir, learner, totals);
+    if (learner.iterations() % options.checkpoint_every == 0)
+      save_checkpoint(dir, learner, totals, communicator);
+    interrupted = any_interrupted(communicator);
   }
-  save_checkpoint(dir, learner, totals);
-  progress.finish();
+  save_checkpoint(dir, learner, totals, communicator);
+  if (root) progress->finish();
   std::signal(SIGINT, previous_handler);
-  if (g_interrupted) {
+  if (parallel) std::signal(SIGUSR1, previous_usr1);
+  if (interrupted && root) {
     std::fprintf(stderr,
                  "%s: interrupted at iteration %lld; checkpoint written, continue with --resume\n",
                  options.label.c_str(), static_cast<long long>(learner.iterations()));

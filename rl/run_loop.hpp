@@ -4,6 +4,12 @@
 // iteration, checkpoint, stop), and periodic evaluation into <dir>/eval.jsonl with the best
 // evaluation's checkpoint kept as <dir>/best.ckpt and its line as <dir>/best.json.
 // The loop knows nothing of what a learner does: it calls iterate, save and load.
+// Data parallel (docs/mpi.md): every rank runs the loop over its own learner (whose collectives
+// make the ranks one run); rank 0 alone writes the log, the evaluations, the progress line and
+// the checkpoints, which hold every rank's state (nn/rank_checkpoint.hpp) and resume only with the
+// same number of ranks. The evaluation runs on every rank (its side effects, e.g. clip weights,
+// reach every rank's env; rank 0's score decides). An interrupt on any rank (SIGINT, or SIGUSR1,
+// which mpirun forwards to every rank) stops every rank after the same iteration.
 #pragma once
 
 #include <cstdint>
@@ -12,6 +18,7 @@
 #include <string_view>
 
 #include "nn/checkpoint.hpp"
+#include "nn/communicator.hpp"
 
 namespace mpyr::rl {
 
@@ -76,6 +83,8 @@ struct RunLoopOptions {
   };
   int64_t evaluate_every = 0;
   std::function<Evaluation(const nn::Checkpoint& policy)> evaluate;
+  // The ranks of a data-parallel run; null: one process.
+  nn::Communicator* communicator = nullptr;
 };
 
 // Runs until `iterations` are done (or SIGINT, after which the current iteration finishes and a

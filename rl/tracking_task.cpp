@@ -102,7 +102,8 @@ void TrackingTask::start_segments(int env, uint64_t episode) {
   episode_[e] = episode;
   switch_draws_[e] = 0;
   switching_[e] = matcher_ && config_.fixed_clips.empty() &&
-                  engine::random_uniform(config_.seed ^ kSwitchPurpose, e, episode, 0) < config_.switches.share;
+                  engine::random_uniform(config_.seed ^ kSwitchPurpose, e + config_.first_env, episode, 0) <
+                      config_.switches.share;
   schedule_switch(env);
 }
 
@@ -114,7 +115,7 @@ void TrackingTask::schedule_switch(int env) {
   const uint64_t draw = 1 + 2 * static_cast<uint64_t>(switch_draws_[e]++);
   const int span = w.latest_step - w.earliest_step + 1;
   const int step = segment_step_[e] + w.earliest_step +
-                   std::min(span - 1, static_cast<int>(engine::random_uniform(seed, e, episode_[e], draw) * span));
+                   std::min(span - 1, static_cast<int>(engine::random_uniform(seed, e + config_.first_env, episode_[e], draw) * span));
   // the current segment's reference at the switch, anchored
   humanoid::MotionFrameBatch at_switch;
   at_switch.resize(1);
@@ -134,7 +135,7 @@ void TrackingTask::schedule_switch(int env) {
   }
   const int count = static_cast<int>(feasible.size());
   const FeasibleSwitch& target = feasible[static_cast<size_t>(
-      std::min(count - 1, static_cast<int>(engine::random_uniform(seed, e, episode_[e], draw + 1) * count)))];
+      std::min(count - 1, static_cast<int>(engine::random_uniform(seed, e + config_.first_env, episode_[e], draw + 1) * count)))];
   pending_[e] = plan_switch(*motions_, target, step, at_switch, 0);
 }
 
@@ -211,10 +212,12 @@ void TrackingTask::begin_episodes(const uint8_t* start, const int64_t* episode_i
   if (envs.empty()) return;
   std::vector<int> clips(envs.size());
   std::vector<double> times(envs.size());
+  std::vector<int> stream_envs(envs);  // the envs' global indices key their starts
+  for (int& e : stream_envs) e += static_cast<int>(config_.first_env);
   if (config_.fixed_clips.empty() && start_weights_) {
-    motions_->sample_starts(config_.seed, envs, episodes, *start_weights_, clips, times);
+    motions_->sample_starts(config_.seed, stream_envs, episodes, *start_weights_, clips, times);
   } else if (config_.fixed_clips.empty()) {
-    motions_->sample_starts(config_.seed, envs, episodes, clips, times);
+    motions_->sample_starts(config_.seed, stream_envs, episodes, clips, times);
   } else {
     for (size_t i = 0; i < envs.size(); ++i) {
       clips[i] = config_.fixed_clips[static_cast<size_t>(envs[i]) % config_.fixed_clips.size()];
@@ -247,7 +250,7 @@ void TrackingTask::perturb_starts(std::span<const int> envs, std::span<const uin
   const uint64_t seed = config_.seed ^ kPurpose;
   for (size_t i = 0; i < envs.size(); ++i) {
     const int e = envs[i];
-    const uint64_t env = static_cast<uint64_t>(e), episode = episodes[i];
+    const uint64_t env = static_cast<uint64_t>(e) + config_.first_env, episode = episodes[i];
     if (engine::random_uniform(seed, env, episode, 0) >= p.share) continue;
     const double heading = 6.283185307179586 * engine::random_uniform(seed, env, episode, 1);
     const double speed = p.push_speed * engine::random_uniform(seed, env, episode, 2);

@@ -33,6 +33,10 @@ struct StartPerturbation {
 
 struct TrackingTaskConfig {
   uint64_t seed = 1;
+  // The run-wide index of env 0 (a rank of a data-parallel run steps envs first_env, ...): every
+  // random stream is keyed by that global index, so N ranks of E envs draw what one process of
+  // N E envs draws.
+  uint64_t first_env = 0;
   double control_dt = 1.0 / 30.0;  // s per control step (4 physics steps of 1/120 s)
   humanoid::TrackingRewardConfig reward;
   // Evaluation: env e tracks clip fixed_clips[e] from time 0 instead of a sampled start.
