@@ -1,6 +1,6 @@
 # apps/: the mpyr command-line program. Every file in commands/ registers one sub-command.
 file(GLOB MPYR_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
-add_executable(mpyr main.cpp cli.cpp engine_setup.cpp json_text.cpp provenance.cpp pyramid_setup.cpp task_setup.cpp teacher_setup.cpp tracking_eval.cpp training_run.cpp
+add_executable(mpyr main.cpp cli.cpp engine_setup.cpp json_text.cpp parallel.cpp provenance.cpp pyramid_setup.cpp task_setup.cpp teacher_setup.cpp tracking_eval.cpp training_run.cpp
                ${MPYR_COMMAND_SOURCES})
 set(MPYR_APP_LIBS mpyr_engine)
 foreach(lib mpyr_nn mpyr_humanoid mpyr_viz mpyr_rl mpyr_pyramid)
@@ -10,5 +10,9 @@ foreach(lib mpyr_nn mpyr_humanoid mpyr_viz mpyr_rl mpyr_pyramid)
 endforeach()
 find_package(PkgConfig)
 target_link_libraries(mpyr PRIVATE mpyr_options ${MPYR_APP_LIBS} mujoco)
+if(MPYR_MPI)
+  target_link_libraries(mpyr PRIVATE mpyr_mpi)
+  set_source_files_properties(parallel.cpp PROPERTIES COMPILE_DEFINITIONS MPYR_HAVE_MPI)
+endif()
 set_target_properties(mpyr PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_compile_definitions(mpyr PRIVATE MPYR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

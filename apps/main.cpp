@@ -3,8 +3,10 @@
 #include <exception>
 #include <iostream>
 #include <sstream>
+#include <string>
 
 #include "apps/cli.hpp"
+#include "apps/parallel.hpp"
 
 namespace {
 
@@ -14,6 +16,13 @@ void print_help(std::ostream& out) {
             [](const auto& a, const auto& b) { return a.name < b.name; });
   out << "usage: mpyr <command> [options]\n\ncommands:\n";
   for (const auto& c : commands) out << "  " << c.name << " " << c.usage << "\n      " << c.summary << "\n";
+}
+
+// "(rank r of N) " in a data-parallel run, where every rank may report its own error.
+std::string rank_label() {
+  if (!mpyr::apps::world_is_parallel()) return "";
+  const mpyr::nn::Communicator& world = mpyr::apps::world();
+  return "(rank " + std::to_string(world.rank()) + " of " + std::to_string(world.size()) + ") ";
 }
 
 }  // namespace
@@ -43,14 +52,18 @@ int main(int argc, char** argv) {
     print_help(std::cerr);
     return 2;
   }
+  int status = 0;
   try {
     mpyr::cli::Args args(chosen->name, std::vector<std::string>(words.begin() + chosen_words, words.end()));
-    return chosen->run(args);
+    status = chosen->run(args);
   } catch (const mpyr::cli::UsageError& e) {
-    std::cerr << "mpyr " << e.what() << "\nusage: mpyr " << chosen->name << " " << chosen->usage << "\n";
-    return 2;
+    std::cerr << "mpyr " << rank_label() << e.what() << "\nusage: mpyr " << chosen->name << " " << chosen->usage << "\n";
+    status = 2;
   } catch (const std::exception& e) {
-    std::cerr << "mpyr " << chosen->name << ": error: " << e.what() << "\n";
-    return 1;
+    std::cerr << "mpyr " << rank_label() << chosen->name << ": error: " << e.what() << "\n";
+    status = 1;
   }
+  if (status != 0) mpyr::apps::abort_world_after_error(status);  // returns with one rank
+  mpyr::apps::finish_world();
+  return status;
 }

@@ -58,9 +58,10 @@ TaskChoice load_task_choice(const std::string& path) {
 
 std::shared_ptr<rl::DownstreamTask> make_downstream_task(
     const std::string& name, const engine::Model& model, const engine::StepConfig& physics,
-    std::shared_ptr<const humanoid::MotionLibrary> motions, uint64_t seed) {
+    std::shared_ptr<const humanoid::MotionLibrary> motions, uint64_t seed, uint64_t first_env) {
   rl::DownstreamTaskConfig config;
   config.seed = seed;
+  config.first_env = first_env;
   if (name == "speed")
     return std::make_shared<rl::SpeedTask>(model, physics, std::move(motions), config);
   if (name == "reach")

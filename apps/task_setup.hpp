@@ -44,9 +44,10 @@ engine::Model load_task_model(const EngineOptions& options, const TaskChoice& ch
 // (engine::contact_slots_for: 32 with the strike target), for the task and its env alike.
 EngineOptions task_engine_options(EngineOptions options, const engine::Model& scene);
 
+// first_env: the run-wide index of the task's env 0 (a rank's first env in a data-parallel run).
 std::shared_ptr<rl::DownstreamTask> make_downstream_task(
     const std::string& name, const engine::Model& model, const engine::StepConfig& physics,
-    std::shared_ptr<const humanoid::MotionLibrary> motions, uint64_t seed);
+    std::shared_ptr<const humanoid::MotionLibrary> motions, uint64_t seed, uint64_t first_env = 0);
 
 // The interface of a choice: null for raw (the env's own RawPdInterface with the action scale of
 // task_env_config), else the pyramid level's LatentInterface over `pyramid` (which must outlive

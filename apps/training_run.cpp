@@ -2,26 +2,63 @@
 #include "apps/training_run.hpp"
 
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include "apps/provenance.hpp"
+#include "nn/rank_checkpoint.hpp"
 #include "rl/ppo_learner.hpp"
 
 namespace mpyr::apps {
 
 namespace fs = std::filesystem;
 
-int run_env_count(const std::string& directory) {
+RunShape run_shape(const std::string& directory) {
   const fs::path path = fs::path(directory) / "checkpoint.ckpt";
-  if (!fs::exists(path)) return 0;
+  if (!fs::exists(path)) return {};
   const nn::Checkpoint checkpoint = nn::Checkpoint::load(path);
-  return checkpoint.contains("env.episode_step") ? static_cast<int>(checkpoint.at("env.episode_step").shape.at(0)) : 0;
+  RunShape shape;
+  shape.ranks = nn::checkpoint_ranks(checkpoint);
+  const std::string name = "env.episode_step";
+  if (!checkpoint.contains(name)) return shape;
+  for (int r = 0; r < shape.ranks; ++r) {  // a rank's copy only where it differs from rank 0's
+    const std::string own = nn::rank_tensor_name(r, name);
+    shape.envs += static_cast<int>(checkpoint.at(checkpoint.contains(own) ? own : name).shape.at(0));
+  }
+  return shape;
 }
 
-std::string prepare_run_directory(const TrainingRunOptions& options, const std::string& config_text) {
+int run_env_count(const std::string& directory) { return run_shape(directory).envs; }
+
+namespace {
+
+// `make` on rank 0; its result, or its error as a std::runtime_error, on every rank.
+std::string on_root(nn::Communicator* communicator, const std::function<std::string()>& make) {
+  if (!communicator || communicator->size() == 1) return make();
+  std::string text;
+  bool failed = false;
+  if (communicator->is_root()) {
+    try {
+      text = make();
+    } catch (const std::exception& error) {
+      text = error.what();
+      failed = true;
+    }
+  }
+  std::vector<std::byte> bytes(1 + text.size());
+  bytes[0] = std::byte{failed ? uint8_t{1} : uint8_t{0}};
+  std::memcpy(bytes.data() + 1, text.data(), text.size());
+  communicator->broadcast(bytes, 0);
+  text.assign(reinterpret_cast<const char*>(bytes.data()) + 1, bytes.size() - 1);
+  if (bytes[0] != std::byte{0}) throw std::runtime_error(text);
+  return text;
+}
+
+// What rank 0 does: the directory's config.txt and invocations.tsv.
+std::string prepare_run_directory_here(const TrainingRunOptions& options, const std::string& config_text) {
   const fs::path dir(options.directory);
   const fs::path config_path = dir / "config.txt";
   if (options.resume) {
@@ -41,6 +78,12 @@ std::string prepare_run_directory(const TrainingRunOptions& options, const std::
   std::ofstream(config_path) << config_text;
   append_invocation(options.directory, options.command_line);
   return config_text;
+}
+
+}  // namespace
+
+std::string prepare_run_directory(const TrainingRunOptions& options, const std::string& config_text) {
+  return on_root(options.communicator, [&] { return prepare_run_directory_here(options, config_text); });
 }
 
 rl::PpoConfig prepare_run_directory(const TrainingRunOptions& options, const rl::PpoConfig& config) {
@@ -63,7 +106,15 @@ TrainingRunOptions parse_run_options(cli::Args& args, const std::string& label, 
 }
 
 TeacherOptions parse_run_env_options(cli::Args& args, const TrainingRunOptions& run, int default_envs) {
-  const int run_envs = run.resume ? run_env_count(run.directory) : 0;
+  const RunShape shape = run.resume ? run_shape(run.directory) : RunShape{};
+  const int run_envs = shape.envs;
+  const int ranks = run.communicator ? run.communicator->size() : 1;
+  if (shape.ranks > 0 && shape.ranks != ranks)
+    throw cli::UsageError(run.label + ": " + run.directory + " was trained by " + std::to_string(shape.ranks) +
+                          " rank(s); resume it with " +
+                          (shape.ranks == 1 ? std::string("one process (no mpirun, or mpirun -np 1)")
+                                            : "mpirun -np " + std::to_string(shape.ranks)) +
+                          ", not " + std::to_string(ranks));
   const bool envs_given = args.get_optional("envs").has_value();
   TeacherOptions options = parse_teacher_options(args, run_envs > 0 ? run_envs : default_envs);
   if (envs_given && run_envs > 0 && options.envs != run_envs)
@@ -98,6 +149,7 @@ rl::RunLoopOptions run_loop_options(const TrainingRunOptions& options) {
   loop.label = options.label;
   loop.evaluate_every = options.evaluate_every;
   loop.evaluate = options.evaluate;
+  loop.communicator = options.communicator;
   return loop;
 }
 

@@ -37,11 +37,19 @@ struct TrainingRunOptions {
   using Evaluation = rl::RunLoopOptions::Evaluation;
   long evaluate_every = 0;
   std::function<Evaluation(const nn::Checkpoint& policy)> evaluate;
+  // The ranks of a data-parallel run (apps/parallel.hpp), set by the commands that support one;
+  // null: one process. Rank 0 alone writes into the run directory.
+  nn::Communicator* communicator = nullptr;
 };
 
 using rl::load_run_totals;
 using rl::RunTotals;
-// How many envs the run in `directory` steps (from its checkpoint); 0 when it has none yet.
+// How many envs the run in `directory` steps over all its ranks, and with how many ranks (from its
+// checkpoint); {0, 0} when it has none yet.
+struct RunShape {
+  int envs = 0, ranks = 0;
+};
+RunShape run_shape(const std::string& directory);
 int run_env_count(const std::string& directory);
 
 // Runs until `iterations` PPO iterations are done (or SIGINT, after which the current iteration
@@ -50,7 +58,8 @@ long run_training(rl::HumanoidEnv& env, rl::Ppo& ppo, const TrainingRunOptions& 
 
 // Prepares the directory: a new run writes config.txt (refusing to overwrite an existing run);
 // a resumed run reads the config back from it, so that both halves use the same settings. Either
-// way the invocation is appended to <dir>/invocations.tsv (apps/provenance.hpp).
+// way the invocation is appended to <dir>/invocations.tsv (apps/provenance.hpp). With several
+// ranks rank 0 does it and sends the config (or its error) to the others.
 rl::PpoConfig prepare_run_directory(const TrainingRunOptions& options, const rl::PpoConfig& config);
 // The same for any learner's config text: a new run writes `config_text` to <dir>/config.txt, a
 // resumed one returns the stored text.
@@ -59,7 +68,9 @@ std::string prepare_run_directory(const TrainingRunOptions& options, const std::
 // --checkpoint-every (10) into a run's options.
 TrainingRunOptions parse_run_options(cli::Args& args, const std::string& label, long iterations);
 // The tracking env options of a run (apps/teacher_setup.hpp): a resumed run steps its checkpoint's
-// env count unless --envs says otherwise, which is refused naming both counts.
+// env count unless --envs says otherwise, which is refused naming both counts, and resumes with
+// the ranks it was written by (refused naming both counts otherwise). --envs is the run's count
+// over every rank (rl/env_shard.hpp splits it).
 TeacherOptions parse_run_env_options(cli::Args& args, const TrainingRunOptions& run, int default_envs);
 // An export's copies of a run's log.jsonl and eval.jsonl, as <prefix>.log.jsonl and
 // <prefix>.evals.jsonl in `out_dir` (log.jsonl / evals.jsonl for an empty prefix), so that its

@@ -11,6 +11,7 @@ PACKAGES=(
   libopenblas-dev
   python3-torch python3-matplotlib libblis-dev libdnnl-dev
   python3-dev python3-pybind11 python3-pytest python3-numpy python3-onnx
+  libopenmpi-dev openmpi-bin
   chromium
 )
 

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "apps/cli.hpp"
+#include "apps/parallel.hpp"
 #include "apps/pyramid_setup.hpp"
 #include "apps/teacher_setup.hpp"
 #include "apps/tracking_eval.hpp"
@@ -18,6 +19,7 @@
 #include "pyramid/distill_config.hpp"
 #include "pyramid/level1_distillation.hpp"
 #include "pyramid/level_distillation.hpp"
+#include "rl/env_shard.hpp"
 #include "rl/tracking_task.hpp"
 
 namespace mpyr::apps {
@@ -44,6 +46,8 @@ rl::RunLoopOptions::Evaluation evaluate_level(const nn::Checkpoint& saved,
 
 int train_pyramid(cli::Args& args) {
   TrainingRunOptions run = parse_run_options(args, "train pyramid", 1000);
+  nn::Communicator& ranks = world();
+  run.communicator = &ranks;
   const auto level_given = args.get_optional("level");
   int level = static_cast<int>(args.get_int("level", 1, 1, 3));
   const std::string teacher_path = args.get_string("teacher", default_teacher_path());
@@ -92,34 +96,39 @@ int train_pyramid(cli::Args& args) {
 
   const engine::Model model = load_model(options.engine);
   auto motions = load_motions(options.motions, model);
+  const rl::EnvShard shard = rl::env_shard(options.envs, ranks.rank(), ranks.size());
   rl::TrackingTaskConfig task_config;
   task_config.seed = config.seed;
+  task_config.first_env = static_cast<uint64_t>(shard.first);
   task_config.held_out_clips = held_out_clips(options, *motions);  // a resumed run: its checkpoint's
   task_config.switches = switches;                                  // likewise
   auto task = std::make_shared<rl::TrackingTask>(model, motions, task_config);
-  rl::HumanoidEnv env(model, tracking_env_config(options, options.envs), task);
+  rl::HumanoidEnv env(model, tracking_env_config(options, shard.count), task);
   std::unique_ptr<rl::Learner> learner;
   std::optional<rl::GaussianPolicy> teacher;
   if (level == 1) {
     teacher.emplace(load_teacher(teacher_path));
-    learner = std::make_unique<pyramid::Level1Distillation>(env, *teacher, config);
+    learner = std::make_unique<pyramid::Level1Distillation>(env, *teacher, config, ranks);
   } else {
     if (config.action_weight > 0.0)
       teacher.emplace(load_teacher(teacher_path));  // the action term's labels
     learner = std::make_unique<pyramid::LevelDistillation>(env, *task, std::move(*lower), config,
-                                                           teacher ? &*teacher : nullptr);
+                                                           teacher ? &*teacher : nullptr, ranks);
   }
   const rl::TrackingEvaluator evaluator = make_tracking_evaluator(options, config.seed, motions);
   run.evaluate = [&](const nn::Checkpoint& saved) {
     return evaluate_level(saved, evaluator, level, task->config().held_out_clips);
   };
-  std::fprintf(stderr,
+  print_ranks("train pyramid", ranks, options.envs);
+  if (ranks.is_root())
+    std::fprintf(stderr,
                "train pyramid: level %d (%s profile), %s %s, %d envs, %d clips (%zu held out), %d threads\n",
                level, config.profile.c_str(), level == 1 ? "teacher" : "frozen levels from",
                (level == 1 ? teacher_path : pyramid_path).c_str(), options.envs,
                motions->clip_count(), task_config.held_out_clips.size(), options.engine.threads);
   rl::run_loop(*learner, run_loop_options(run));
-  std::printf("run %s: %lld iterations; log %s/log.jsonl; checkpoint %s/checkpoint.ckpt\n",
+  if (ranks.is_root())
+    std::printf("run %s: %lld iterations; log %s/log.jsonl; checkpoint %s/checkpoint.ckpt\n",
               run.directory.c_str(), static_cast<long long>(learner->iterations()),
               run.directory.c_str(), run.directory.c_str());
   return 0;

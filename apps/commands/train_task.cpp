@@ -13,8 +13,10 @@
 #include <string>
 
 #include "apps/cli.hpp"
+#include "apps/parallel.hpp"
 #include "apps/task_setup.hpp"
 #include "apps/training_run.hpp"
+#include "rl/env_shard.hpp"
 #include "rl/task_evaluator.hpp"
 
 namespace mpyr::apps {
@@ -41,8 +43,10 @@ rl::PpoConfig downstream_defaults(const TaskChoice& choice) {
 TaskChoice run_task_choice(const TrainingRunOptions& run, const TaskChoice& requested, bool given) {
   const fs::path path = fs::path(run.directory) / "task.txt";
   if (!run.resume) {
-    fs::create_directories(run.directory);
-    std::ofstream(path) << to_string(requested);
+    if (world_root()) {  // rank 0 alone writes into the run directory
+      fs::create_directories(run.directory);
+      std::ofstream(path) << to_string(requested);
+    }
     return requested;
   }
   const TaskChoice stored = load_task_choice(path.string());
@@ -55,6 +59,8 @@ TaskChoice run_task_choice(const TrainingRunOptions& run, const TaskChoice& requ
 
 int train_task(cli::Args& args) {
   TrainingRunOptions run = parse_run_options(args, "train task", 500);
+  nn::Communicator& ranks = world();
+  run.communicator = &ranks;
   const auto config_file = args.get_optional("config");
   const bool choice_given =
       args.get_optional("task").has_value() || args.get_optional("interface").has_value();
@@ -85,11 +91,13 @@ int train_task(cli::Args& args) {
   options.engine = task_engine_options(options.engine, model);
   auto motions = load_motions(options.motions, load_model(options.engine));
   const std::unique_ptr<pyramid::PyramidModel> pyramid = load_task_pyramid(choice);
-  auto task = make_downstream_task(choice.task, model, options.engine.config, motions, config.seed);
+  const rl::EnvShard shard = rl::env_shard(options.envs, ranks.rank(), ranks.size());
+  auto task = make_downstream_task(choice.task, model, options.engine.config, motions, config.seed,
+                                   static_cast<uint64_t>(shard.first));
   rl::HumanoidEnv env(
-      model, task_env_config(options, choice, options.envs), task,
-      make_action_interface(choice, pyramid.get(), model, options.envs, task->obs_dim()));
-  rl::Ppo ppo(env.obs_dim(), env.action_dim(), options.envs, config);
+      model, task_env_config(options, choice, shard.count), task,
+      make_action_interface(choice, pyramid.get(), model, shard.count, task->obs_dim()));
+  rl::Ppo ppo(env.obs_dim(), env.action_dim(), shard.count, config, ranks);
   auto eval_task = make_downstream_task(choice.task, model, options.engine.config, motions,
                                         config.seed + kTaskEvaluationSeedOffset);
   rl::HumanoidEnv eval_env(
@@ -105,11 +113,14 @@ int train_task(cli::Args& args) {
     result.score = evaluation.mean_return;
     return result;
   };
-  std::fprintf(stderr, "train task: %s through %s, %d envs, obs %d, actions %d, %d threads\n",
-               choice.task.c_str(), choice.interface.c_str(), options.envs, env.obs_dim(),
-               env.action_dim(), options.engine.threads);
+  print_ranks("train task", ranks, options.envs);
+  if (ranks.is_root())
+    std::fprintf(stderr, "train task: %s through %s, %d envs, obs %d, actions %d, %d threads\n",
+                 choice.task.c_str(), choice.interface.c_str(), options.envs, env.obs_dim(),
+                 env.action_dim(), options.engine.threads);
   run_training(env, ppo, run);
-  std::printf("run %s: %lld iterations; log %s/log.jsonl; checkpoint %s/checkpoint.ckpt\n",
+  if (ranks.is_root())
+    std::printf("run %s: %lld iterations; log %s/log.jsonl; checkpoint %s/checkpoint.ckpt\n",
               run.directory.c_str(), static_cast<long long>(ppo.iterations()),
               run.directory.c_str(), run.directory.c_str());
   return 0;

@@ -10,9 +10,11 @@
 #include <vector>
 
 #include "apps/cli.hpp"
+#include "apps/parallel.hpp"
 #include "apps/teacher_setup.hpp"
 #include "apps/tracking_eval.hpp"
 #include "apps/training_run.hpp"
+#include "rl/env_shard.hpp"
 #include "rl/tracking_task.hpp"
 
 namespace mpyr::apps {
@@ -55,6 +57,8 @@ TrainingRunOptions::Evaluation evaluate_and_focus(const nn::Checkpoint& policy, 
 
 int train_teacher(cli::Args& args) {
   TrainingRunOptions run = parse_run_options(args, "train teacher", 1000);
+  nn::Communicator& ranks = world();
+  run.communicator = &ranks;
   const auto config_file = args.get_optional("config");
   run.record_path = args.get_string("record", "");
   run.record_envs = static_cast<int>(args.get_int("record-envs", 4, 1, 64));
@@ -84,14 +88,16 @@ int train_teacher(cli::Args& args) {
 
   const engine::Model model = load_model(options.engine);
   auto motions = load_motions(options.motions, model);
+  const rl::EnvShard shard = rl::env_shard(options.envs, ranks.rank(), ranks.size());
   rl::TrackingTaskConfig task_config;
   task_config.seed = config.seed;
+  task_config.first_env = static_cast<uint64_t>(shard.first);
   task_config.held_out_clips = held_out_clips(options, *motions);
   task_config.perturbation = perturbation;
   task_config.switches = switches;
   auto task = std::make_shared<rl::TrackingTask>(model, motions, task_config);
-  rl::HumanoidEnv env(model, tracking_env_config(options, options.envs), task);
-  rl::Ppo ppo(env.obs_dim(), env.action_dim(), options.envs, config);
+  rl::HumanoidEnv env(model, tracking_env_config(options, shard.count), task);
+  rl::Ppo ppo(env.obs_dim(), env.action_dim(), shard.count, config, ranks);
   if (init_policy) {
     try {
       ppo.start_from_policy(nn::Checkpoint::load(*init_policy));
@@ -104,18 +110,21 @@ int train_teacher(cli::Args& args) {
   run.evaluate = [&](const nn::Checkpoint& policy) {
     return evaluate_and_focus(policy, config, evaluator, *task, focus_failures);
   };
-  std::fprintf(stderr, "train teacher: %d envs, %d clips (%zu held out%s%s), obs %d, actions %d, gain scale %.2f, %d threads\n",
+  print_ranks("train teacher", ranks, options.envs);
+  if (ranks.is_root())
+    std::fprintf(stderr, "train teacher: %d envs, %d clips (%zu held out%s%s), obs %d, actions %d, gain scale %.2f, %d threads\n",
                options.envs, motions->clip_count(), task_config.held_out_clips.size(),
                options.held_out.empty() ? "" : ": ", options.held_out.c_str(), env.obs_dim(), env.action_dim(),
                options.engine.config.gain_scale, options.engine.threads);
-  if (switches.share > 0.0)
+  if (switches.share > 0.0 && ranks.is_root())
     std::fprintf(stderr, "train teacher: %.0f %% of episodes switch clip every %d-%d control steps\n", 100.0 * switches.share,
                  switches.earliest_step, switches.latest_step);
-  if (perturbation.share > 0.0)
+  if (perturbation.share > 0.0 && ranks.is_root())
     std::fprintf(stderr, "train teacher: %.0f %% of episodes start perturbed (hinges +N(0, %.2f rad), +N(0, %.2f rad/s), push <= %.2f m/s)\n",
                  100.0 * perturbation.share, perturbation.hinge_sigma, perturbation.hinge_velocity_sigma, perturbation.push_speed);
   run_training(env, ppo, run);
-  std::printf("run %s: %lld iterations; log %s/log.jsonl; checkpoint %s/checkpoint.ckpt\n", run.directory.c_str(),
+  if (ranks.is_root())
+    std::printf("run %s: %lld iterations; log %s/log.jsonl; checkpoint %s/checkpoint.ckpt\n", run.directory.c_str(),
               static_cast<long long>(ppo.iterations()), run.directory.c_str(), run.directory.c_str());
   return 0;
 }

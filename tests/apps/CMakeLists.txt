@@ -159,3 +159,24 @@ add_test(NAME motion_import_folder
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/motion_import_folder
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/motion_import_folder.cmake)
 set_tests_properties(motion_import_folder PROPERTIES LABELS unit TIMEOUT 120)
+
+# Data-parallel training over MPI (docs/mpi.md): 2 ranks against one process, reruns and resume
+# over 2 ranks, for each training command (mpi_train_check.cmake, through run_mpi_train_check.sh,
+# which skips with 77 when the build has no MPI or mpirun cannot start 2 ranks here).
+# checkpoint_compare compares the checkpoints' tensors.
+add_executable(checkpoint_compare checkpoint_compare.cpp)
+target_link_libraries(checkpoint_compare PRIVATE mpyr_options mpyr_nn)
+if(MPYR_MPI)
+  set(mpi_built ON)
+else()
+  set(mpi_built OFF)
+endif()
+foreach(kind teacher task pyramid)
+  add_test(NAME train_${kind}_over_two_ranks
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_mpi_train_check.sh ${mpi_built} "${MPIEXEC_EXECUTABLE}"
+                   ${CMAKE_COMMAND} -DMPYR=$<TARGET_FILE:mpyr> -DMPIRUN=${MPIEXEC_EXECUTABLE}
+                   -DCOMPARE=$<TARGET_FILE:checkpoint_compare> -DCONFIG=${CMAKE_CURRENT_SOURCE_DIR}/small_${kind}.cfg
+                   -DKIND=${kind} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/mpi_train_check_${kind}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/mpi_train_check.cmake)
+  set_tests_properties(train_${kind}_over_two_ranks PROPERTIES LABELS unit TIMEOUT 300 SKIP_RETURN_CODE 77)
+endforeach()
