@@ -176,7 +176,7 @@ foreach(kind teacher task pyramid)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_mpi_train_check.sh ${mpi_built} "${MPIEXEC_EXECUTABLE}"
                    ${CMAKE_COMMAND} -DMPYR=$<TARGET_FILE:mpyr> -DMPIRUN=${MPIEXEC_EXECUTABLE}
                    -DCOMPARE=$<TARGET_FILE:checkpoint_compare> -DCONFIG=${CMAKE_CURRENT_SOURCE_DIR}/small_${kind}.cfg
-                   -DKIND=${kind} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/mpi_train_check_${kind}
+                   -DKIND=${kind} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/mpi_train_check_${kind} -DPYRAMID3=${TASK_PYRAMID3}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/mpi_train_check.cmake)
   set_tests_properties(train_${kind}_over_two_ranks PROPERTIES LABELS unit TIMEOUT 300 SKIP_RETURN_CODE 77)
 endforeach()

@@ -9,7 +9,8 @@
 # process is refused, naming both rank counts. run_mpi_train_check.sh runs it, after checking that
 # the build has MPI and mpirun starts 2 ranks here (it skips the test otherwise).
 # cmake -DMPYR=<mpyr> -DMPIRUN=<mpirun> -DCOMPARE=<checkpoint_compare> -DCONFIG=<cfg> -DKIND=<kind>
-#       -DWORK=<scratch dir> -P mpi_train_check.cmake
+#       -DWORK=<scratch dir> [-DPYRAMID3=<pyramid with 3 levels>] -P mpi_train_check.cmake
+# (with PYRAMID3 the task check also compares Mixture of Interfaces over 2 ranks with one process)
 if(NOT MPIRUN OR NOT EXISTS "${MPIRUN}")
   message(FATAL_ERROR "no mpirun (MPIRUN='${MPIRUN}'): run this through run_mpi_train_check.sh, which skips then")
 endif()
@@ -67,6 +68,32 @@ run_two(${common} ${new_run} --out ${WORK}/halves --iterations ${split})
 compare(${WORK}/one/checkpoint.ckpt ${WORK}/halves/checkpoint.ckpt --rtol 1e-6 ${per_rank}
         --skip ppo.actor_adam --skip ppo.critic_adam --skip ppo.selector_adam --skip distill.)
 compare(${WORK}/one/checkpoint.ckpt ${WORK}/halves/checkpoint.ckpt --rtol 1e-4 ${moments})
+
+# Mixture of Interfaces (with the committed pyramid's three levels): the selector's gradients and
+# the choices' stream over ranks, options running across the rollout boundary on each rank; 2
+# iterations (8 optimiser steps), whose worst tensor differs by 2e-7
+if(KIND STREQUAL "task" AND PYRAMID3)
+  set(moi_run --task strike --interface moi --pyramid ${PYRAMID3} --config ${CONFIG} --envs 32 --eval-envs 8)
+  run(${common} ${moi_run} --out ${WORK}/moi_one --iterations 2)
+  run_two(${common} ${moi_run} --out ${WORK}/moi_halves --iterations 2)
+  compare(${WORK}/moi_one/checkpoint.ckpt ${WORK}/moi_halves/checkpoint.ckpt --rtol 1e-6 ${per_rank}
+          --skip ppo.actor_adam --skip ppo.critic_adam --skip ppo.selector_adam)
+  compare(${WORK}/moi_one/checkpoint.ckpt ${WORK}/moi_halves/checkpoint.ckpt --rtol 1e-4 ${moments})
+endif()
+
+# a temporal level (blocks, children and AR(1) pairs counted over ranks) over the level 1 of the
+# one-process run: 2 iterations, whose worst tensor differs by 3e-7
+if(KIND STREQUAL "pyramid")
+  run(export pyramid --run ${WORK}/one --out ${WORK}/level1 --threads 1)
+  get_filename_component(level2_config ${CONFIG} DIRECTORY)
+  set(level2 train pyramid --level 2 --pyramid ${WORK}/level1 --config ${level2_config}/small_pyramid_level2.cfg
+             --envs 48 --seed 5 --eval-every 0 --threads 1 --iterations 2)
+  run(${level2} --out ${WORK}/level2_one)
+  run_two(${level2} --out ${WORK}/level2_halves)
+  compare(${WORK}/level2_one/checkpoint.ckpt ${WORK}/level2_halves/checkpoint.ckpt --rtol 1e-6 ${per_rank}
+          --skip distill.)
+  compare(${WORK}/level2_one/checkpoint.ckpt ${WORK}/level2_halves/checkpoint.ckpt --rtol 1e-4 --prefix distill.)
+endif()
 
 run_two(${common} --resume ${WORK}/halves --iterations ${iterations})
 run_two(${common} ${new_run} --out ${WORK}/two --iterations ${iterations})
