@@ -4,8 +4,9 @@
 set(MPYR_NN_GEMM "onednn" CACHE STRING "GEMM backend of nn::gemm (eigen, openblas, blis, onednn)")
 
 add_library(mpyr_nn
-  activation.cpp adam.cpp categorical.cpp checkpoint.cpp gaussian.cpp gemm.cpp gemm_bf16.cpp gemm_eigen.cpp
-  grad_clip.cpp level_pass.cpp linear.cpp mlp.cpp mse.cpp normalizer.cpp schedule.cpp smoothness.cpp state_io.cpp
+  activation.cpp adam.cpp categorical.cpp checkpoint.cpp communicator.cpp gaussian.cpp gemm.cpp gemm_bf16.cpp
+  gemm_eigen.cpp grad_clip.cpp level_pass.cpp linear.cpp mlp.cpp mse.cpp normalizer.cpp rank_checkpoint.cpp
+  rank_reduce.cpp schedule.cpp smoothness.cpp state_io.cpp
   # export formats (docs/export.md): zip, .npz, PyTorch state dicts, protobuf, ONNX
   binary_file.cpp export_layers.cpp npz_writer.cpp onnx_model.cpp protobuf_writer.cpp torch_state_dict.cpp
   zip_writer.cpp
@@ -36,6 +37,13 @@ if(MPYR_DNNL_LIBRARY AND MPYR_DNNL_INCLUDE)
   target_sources(mpyr_nn PRIVATE gemm_onednn.cpp)
   target_link_libraries(mpyr_nn PRIVATE ${MPYR_DNNL_LIBRARY})
   target_compile_definitions(mpyr_nn PUBLIC MPYR_NN_HAVE_ONEDNN)
+endif()
+
+# The MPI communicator (nn/mpi_communicator.hpp) is a library of its own, linked by apps/ alone: the
+# learners see nn::Communicator and never MPI's headers.
+if(MPYR_MPI)
+  add_library(mpyr_mpi STATIC mpi_communicator.cpp)
+  target_link_libraries(mpyr_mpi PUBLIC mpyr_options mpyr_nn PRIVATE MPI::MPI_CXX)
 endif()
 
 # GCC 12 reports a false maybe-uninitialized inside its own AVX-512 intrinsics when inlining
