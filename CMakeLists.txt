@@ -18,7 +18,7 @@ include(cmake/MpyrCompileOptions.cmake)
 include(cmake/MpyrPython.cmake)
 
 find_package(OpenMP REQUIRED)
-# Data-parallel training (docs/mpi.md): on when an MPI is found (Debian: libopenmpi-dev); without it
+# Data-parallel training (docs/distributed.md): on when an MPI is found (Debian: libopenmpi-dev); without it
 # mpyr builds and runs as one process.
 find_package(MPI COMPONENTS CXX QUIET)
 option(MPYR_MPI "Data-parallel training over MPI (mpirun -np N mpyr train ...)" ${MPI_CXX_FOUND})

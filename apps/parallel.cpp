@@ -45,7 +45,7 @@ nn::Communicator& world() {
   if (ranks > 1)
     throw std::runtime_error("started by mpirun with " + std::to_string(ranks) +
                              " ranks, but this mpyr was built without MPI (CMake option "
-                             "MPYR_MPI; docs/mpi.md): every rank would train alone");
+                             "MPYR_MPI; docs/distributed.md): every rank would train alone");
 #endif
   g_world = &nn::single_process();
   return *g_world;

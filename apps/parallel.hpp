@@ -1,4 +1,4 @@
-// The ranks of this process's run (docs/mpi.md): MPI_COMM_WORLD when mpyr was started by mpirun
+// The ranks of this process's run (docs/distributed.md): MPI_COMM_WORLD when mpyr was started by mpirun
 // and built with MPI (CMake option MPYR_MPI), one process otherwise, so that `mpyr` without
 // mpirun runs exactly as a build without MPI does. Only the training commands ask for it, and MPI
 // is initialised on that first request.

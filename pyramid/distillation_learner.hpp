@@ -4,7 +4,7 @@
 // an iteration and its log line, the checkpoint (pyramid, Adam moments, iteration, env) and the
 // shuffled env order of the update's epochs. A level's learner adds its rollout and the gathering
 // of its minibatches (pyramid/level1_distillation.hpp, pyramid/level_distillation.hpp).
-// Data parallel (docs/mpi.md): with several ranks each steps its own envs (rank order is env
+// Data parallel (docs/distributed.md): with several ranks each steps its own envs (rank order is env
 // order), the env order of an epoch is shuffled over the run's envs as one process would, and a
 // minibatch's envs are trained by the ranks that hold them (pyramid/vae_trainer.hpp sums their
 // gradients); the rollout figures and episode statistics of the log are the whole run's.

@@ -76,6 +76,14 @@ std::vector<std::vector<double>> roll_out(
     label += std::to_string(config.level);
     label += " traversal";
     recorder.set_label(std::move(label));
+    std::vector<std::string> labels;  // "z<k> <offset>s": coordinate k moved by offset sigmas
+    char text[48];
+    for (int e = 0; e < envs; ++e) {
+      std::snprintf(text, sizeof(text), "z%d %+.3gs", cells.coordinate[static_cast<size_t>(e)],
+                    cells.offset[static_cast<size_t>(e)]);
+      labels.push_back(text);
+    }
+    recorder.set_env_labels(labels);
     recorder.capture(env.state());
   }
   for (int t = 0; t < steps; ++t) {

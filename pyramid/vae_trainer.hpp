@@ -56,7 +56,7 @@ class VaeTrainer {
  public:
   // below: the frozen level whose decoder maps the trained level's output to actions, for the
   // action term (level 1 under a trained level 2); null without it.
-  // communicator: the ranks of a data-parallel run (docs/mpi.md). Each rank's step() gets its own
+  // communicator: the ranks of a data-parallel run (docs/distributed.md). Each rank's step() gets its own
   // rows of one minibatch (possibly none); the means divide by the whole minibatch's blocks,
   // children and pairs, and the gradients and terms are summed over ranks in rank order before
   // clipping and Adam, so the level stays the same on every rank. Every rank calls step().

@@ -1,4 +1,4 @@
-// Which of a data-parallel run's envs a rank steps (docs/mpi.md): the run's `total` envs split
+// Which of a data-parallel run's envs a rank steps (docs/distributed.md): the run's `total` envs split
 // into contiguous ranges in rank order, as evenly as the count allows, so that rank order is env
 // order and N ranks of E envs are one process's N E envs.
 #pragma once

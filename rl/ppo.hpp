@@ -51,7 +51,7 @@ struct PpoUpdateStats {
 // the mean, without effect); PPO's ratio, entropy (the selector's; the Gaussian's is constant)
 // and gradients follow from that joint likelihood.
 //
-// Data parallel (docs/mpi.md): with a communicator of N ranks, each rank steps its own envs
+// Data parallel (docs/distributed.md): with a communicator of N ranks, each rank steps its own envs
 // (num_envs of them: rank r's are the global envs after those of ranks 0..r-1) and the learner
 // behaves as one PPO over all of them. The observation statistics take every rank's rows; the
 // action noise of a step is the one stream of the whole batch, each rank drawing at its rows'

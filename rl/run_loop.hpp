@@ -4,7 +4,7 @@
 // iteration, checkpoint, stop), and periodic evaluation into <dir>/eval.jsonl with the best
 // evaluation's checkpoint kept as <dir>/best.ckpt and its line as <dir>/best.json.
 // The loop knows nothing of what a learner does: it calls iterate, save and load.
-// Data parallel (docs/mpi.md): every rank runs the loop over its own learner (whose collectives
+// Data parallel (docs/distributed.md): every rank runs the loop over its own learner (whose collectives
 // make the ranks one run); rank 0 alone writes the log, the evaluations, the progress line and
 // the checkpoints, which hold every rank's state (nn/rank_checkpoint.hpp) and resume only with the
 // same number of ranks. The evaluation runs on every rank (its side effects, e.g. clip weights,

@@ -76,6 +76,7 @@ std::string default_viewer_js() {
 int view_main(cli::Args& args) {
   const auto out_option = args.get_optional("out");
   const std::string viewer_js = args.get_string("viewer-js", default_viewer_js());
+  const int columns = static_cast<int>(args.get_int("columns", 0, 0, 1000));
   args.finish(1, 64);
   const auto& inputs = args.positional();
   const std::string out =
@@ -85,7 +86,13 @@ int view_main(cli::Args& args) {
   std::string html;
   html.append("<!doctype html>\n<html><head><meta charset=\"utf-8\"><title>MotionPyramid viewer: ");
   html.append(html_escape(std::filesystem::path(inputs[0]).filename().string()));
-  html.append("</title></head>\n<body>\n");
+  html.append("</title>");
+  if (columns > 0) {  // the viewer's grid layout: rows of `columns` envs, in argument order
+    html.append("<meta name=\"mpyr-columns\" content=\"");
+    html.append(std::to_string(columns));
+    html.append("\">");
+  }
+  html.append("</head>\n<body>\n");
   for (const auto& path : inputs) {
     engine::read_trajectory(path);  // refuse damaged input here, with the reader's message
     html.append("<script type=\"application/x-mpyr-trajectory\" data-name=\"");
@@ -112,8 +119,9 @@ int view_main(cli::Args& args) {
   return 0;
 }
 
-const cli::Registrar registrar({"view", "TRAJECTORY... [--out FILE.html] [--viewer-js FILE]",
-                                "write a self-contained HTML viewer of trajectories (opens from disk, no server)",
+const cli::Registrar registrar({"view", "TRAJECTORY... [--out FILE.html] [--columns N] [--viewer-js FILE]",
+                                "write a self-contained HTML viewer of trajectories (opens from disk, no server); "
+                                "--columns N lays every env of them out in rows of N (grid)",
                                 view_main});
 
 }  // namespace

@@ -217,7 +217,7 @@ add_test(NAME export_pyramid_refuses_format_with_run
 set_tests_properties(export_pyramid_refuses_format_with_run PROPERTIES LABELS unit TIMEOUT 60
                      PASS_REGULAR_EXPRESSION "--format exports a pyramid \\(--pyramid DIR\\|FILE\\); --run")
 
-# Data-parallel training over MPI (docs/mpi.md): 2 ranks against one process, reruns and resume
+# Data-parallel training over MPI (docs/distributed.md): 2 ranks against one process, reruns and resume
 # over 2 ranks, for each training command (mpi_train_check.cmake, through run_mpi_train_check.sh,
 # which skips with 77 when the build has no MPI or mpirun cannot start 2 ranks here).
 # checkpoint_compare compares the checkpoints' tensors.

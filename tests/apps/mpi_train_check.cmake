@@ -1,9 +1,9 @@
-# Data-parallel training end to end (docs/mpi.md), for one training command (KIND: teacher, task or
+# Data-parallel training end to end (docs/distributed.md), for one training command (KIND: teacher, task or
 # pyramid): `mpirun -np 2 mpyr train ...` over E envs ends with the networks and observation
 # statistics of the one-process run over the same E envs to 1e-6 relative (||a - b|| / ||a|| per
 # tensor; same seed, same minibatches) after `split` iterations (18 optimiser steps for the
 # teacher, 12 for the task, 4 for the pyramid level, whose closed loop lets the summation order's
-# rounding grow fastest: docs/mpi.md), its Adam moments to 1e-4; two 4-iteration runs over 2 ranks
+# rounding grow fastest: docs/distributed.md), its Adam moments to 1e-4; two 4-iteration runs over 2 ranks
 # are bit-identical (checkpoint and log); a 2-rank run stopped after `split` iterations and
 # resumed over 2 ranks logs and saves exactly what the uninterrupted one did; resuming it in one
 # process is refused, naming both rank counts. run_mpi_train_check.sh runs it, after checking that

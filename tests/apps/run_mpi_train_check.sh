@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# CTest driver of the data-parallel training tests (mpi_train_check.cmake, docs/mpi.md). Exit 77
+# CTest driver of the data-parallel training tests (mpi_train_check.cmake, docs/distributed.md). Exit 77
 # (skipped, saying why) only when MPI is not available: this build has no MPI (CMake option
 # MPYR_MPI off), CMake found no mpirun, or that mpirun cannot start 2 processes on this machine.
 # Usage: run_mpi_train_check.sh MPYR_MPI MPIRUN CMAKE ARGS... (the cmake -P command line)

@@ -1,13 +1,14 @@
 // Browser test of the viewer: opens the HTML written by `mpyr view` in headless Debian Chromium
 // (playwright-core, no downloaded browser), checks the canvas is drawn, that moving the slider
 // changes pixels, and that malformed files give a readable error rather than a blank page.
-// Usage: node browser_test.mjs VIEW.html MALFORMED.traj TRUNCATED.traj VIEWER_DIR
+// A page written with --columns 3 lays its four envs out as a grid: a row of three, then one.
+// Usage: node browser_test.mjs VIEW.html MALFORMED.traj TRUNCATED.traj VIEWER_DIR GRID.html
 import { createRequire } from 'node:module';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 
-const [html, malformed, truncated, viewerDir] = process.argv.slice(2);
+const [html, malformed, truncated, viewerDir, gridHtml] = process.argv.slice(2);
 const require = createRequire(path.join(path.resolve(viewerDir), 'package.json'));
 const { chromium } = require('playwright-core');
 
@@ -99,6 +100,21 @@ try {
   await page.waitForFunction(() => window.__mpyr && window.__mpyr.status !== 'loading', null, { timeout: 30000 });
   const embeddedError = await page.textContent('#mpyr-error');
   check(/Cannot open trajectory: .*(magic|checksum)/.test(embeddedError), `damaged embedded data reported: ${embeddedError}`);
+
+  // The grid page: the layout starts as 'grid', envs fill rows of three in argument order, every
+  // actor stands at its cell's offset, and switching to 'side by side' puts them in one row.
+  await page.goto('file://' + path.resolve(gridHtml));
+  await page.waitForFunction(() => window.__mpyr && window.__mpyr.status !== 'loading', null, { timeout: 30000 });
+  check(await page.inputValue('#mpyr-layout') === 'grid', 'a --columns page opens in the grid layout');
+  const cells = await page.evaluate(() => JSON.stringify(window.__mpyr.cells));
+  check(cells === '[[0,0],[0,1],[0,2],[1,0]]', `four envs in rows of three: ${cells}`);
+  const shifts = await page.evaluate(() => window.__mpyr.actors.map((a) => [a.shift.x, a.shift.y]));
+  check(shifts[3][0] > 1 && shifts[3][1] === 0 && shifts[2][0] === 0 && shifts[2][1] < shifts[1][1],
+    `grid offsets by row and column: ${JSON.stringify(shifts)}`);
+  check((await sample()).notSky > first.total * 0.05, 'the grid is drawn');
+  await page.selectOption('#mpyr-layout', 'side');
+  const sideCells = await page.evaluate(() => JSON.stringify(window.__mpyr.cells));
+  check(sideCells === '[[0,0],[0,1],[0,2],[0,3]]', `side by side is one row: ${sideCells}`);
 } finally {
   await context.close();
   fs.rmSync(userDataDir, { recursive: true, force: true });

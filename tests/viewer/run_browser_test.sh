@@ -24,6 +24,7 @@ fi
 (cd "$work" && "$mpyr" sim --envs 2 --seconds 1 --threads 1 --record "$work/sim.traj" >/dev/null 2>&1)
 "$make_sample" "$work/sim.traj" "$work/sample_v2.traj"
 "$mpyr" view "$work/sample_v2.traj" "$work/sim.traj" --out "$work/view.html"
+"$mpyr" view "$work/sample_v2.traj" "$work/sim.traj" --columns 3 --out "$work/view_grid.html"
 printf 'this is not a trajectory file\n' > "$work/malformed.traj"
 head -c 3000 "$work/sim.traj" > "$work/truncated.traj"
-node "$here/browser_test.mjs" "$work/view.html" "$work/malformed.traj" "$work/truncated.traj" "$viewer"
+node "$here/browser_test.mjs" "$work/view.html" "$work/malformed.traj" "$work/truncated.traj" "$viewer" "$work/view_grid.html"

@@ -5,7 +5,16 @@ import { parseTrajectory } from './trajectory.js';
 import { Actor, makeStage } from './scene.js';
 import { ChannelPlot } from './plot.js';
 
-const SPACING = 1.5;  // m between side-by-side actors
+const SPACING = 1.5;  // m between side-by-side actors (and between the columns of a grid)
+const ROW_SPACING = 2.5;  // m between the rows of a grid
+
+// The grid's column count: `mpyr view --columns N` writes <meta name="mpyr-columns" content="N">;
+// without it every trajectory is a row of its envs.
+function pageColumns() {
+  const meta = document.querySelector('meta[name="mpyr-columns"]');
+  const n = meta ? Number(meta.getAttribute('content')) : 0;
+  return Number.isInteger(n) && n > 0 ? n : 0;
+}
 
 const css = `
 body { margin: 0; font: 13px system-ui, sans-serif; background: #f4f4f2; color: #222; }
@@ -17,6 +26,9 @@ body { margin: 0; font: 13px system-ui, sans-serif; background: #f4f4f2; color: 
 #mpyr-error { display: none; padding: 10px 14px; background: #fde8e8; color: #8a1010; border-bottom: 1px solid #e0a0a0; white-space: pre-wrap; font-family: monospace; }
 #mpyr-drop { position: fixed; inset: 0; display: none; align-items: center; justify-content: center; background: rgba(40,80,160,.25); font-size: 24px; pointer-events: none; }
 #mpyr-info { color: #555; }
+#mpyr-view { position: relative; flex: 1; min-height: 200px; display: flex; }
+#mpyr-labels { position: absolute; inset: 0; pointer-events: none; overflow: hidden; }
+.mpyr-label { position: absolute; transform: translate(-50%, -100%); font-size: 11px; background: rgba(255,255,255,.75); padding: 0 3px; border-radius: 2px; white-space: nowrap; }
 `;
 
 function element(tag, attributes = {}, text = '') {
@@ -38,7 +50,9 @@ function buildPage() {
   const speed = element('select', { id: 'mpyr-speed' });
   for (const s of ['0.25', '0.5', '1', '2', '4']) speed.appendChild(element('option', s === '1' ? { value: s, selected: '' } : { value: s }, `${s}x`));
   const layout = element('select', { id: 'mpyr-layout' });
-  layout.appendChild(element('option', { value: 'side' }, 'side by side'));
+  const grid = pageColumns() > 0;
+  layout.appendChild(element('option', grid ? { value: 'side' } : { value: 'side', selected: '' }, 'side by side'));
+  layout.appendChild(element('option', grid ? { value: 'grid', selected: '' } : { value: 'grid' }, 'grid'));
   layout.appendChild(element('option', { value: 'overlay' }, 'overlaid'));
   const followLabel = element('label', {}, ' follow root');
   const follow = element('input', { id: 'mpyr-follow', type: 'checkbox', checked: '' });
@@ -47,10 +61,13 @@ function buildPage() {
   const info = element('span', { id: 'mpyr-info' });
   controls.append(play, slider, time, speed, layout, followLabel, open, info);
   const plot = element('canvas', { id: 'mpyr-plot' });
-  main.append(error, canvas, controls, plot);
+  const view = element('div', { id: 'mpyr-view' });
+  const labels = element('div', { id: 'mpyr-labels' });
+  view.append(canvas, labels);
+  main.append(error, view, controls, plot);
   const drop = element('div', { id: 'mpyr-drop' }, 'Drop .traj files');
   document.body.append(main, drop);
-  return { error, canvas, play, slider, time, speed, layout, follow, open, info, plot, drop };
+  return { error, canvas, labels, play, slider, time, speed, layout, follow, open, info, plot, drop };
 }
 
 function base64Bytes(text) {
@@ -81,9 +98,27 @@ function start() {
   }
   const plot = new ChannelPlot(ui.plot);
 
+  // Actor i's place: a row along -y (side by side), rows of `columns` actors stacked along +x
+  // (grid: --columns, or each trajectory a row of its envs), or all at the origin (overlaid).
   const arrange = () => {
-    const side = ui.layout.value === 'side';
-    state.actors.forEach((a, i) => a.shift.set(0, side ? -i * SPACING : 0, 0));
+    const mode = ui.layout.value;
+    const columns = pageColumns();
+    let row = 0, column = 0, previous = null;
+    state.actors.forEach((a, i) => {
+      if (mode === 'grid') {
+        if (columns > 0) { row = Math.floor(i / columns); column = i % columns; }
+        else if (previous !== null && a.traj !== previous) { row += 1; column = 0; }
+        previous = a.traj;
+        a.shift.set(row * ROW_SPACING, -column * SPACING, 0);
+        a.gridCell = [row, column];
+        if (columns === 0) column += 1;
+      } else {
+        a.shift.set(0, mode === 'side' ? -i * SPACING : 0, 0);
+        a.gridCell = [0, mode === 'side' ? i : 0];
+      }
+    });
+    ui.labels.replaceChildren(...state.actors.map((a) => element('div', { class: 'mpyr-label' }, a.traj.envLabels[a.env] || '')));
+    state.cells = state.actors.map((a) => a.gridCell);
   };
 
   const setTrajectories = (trajectories) => {
@@ -128,14 +163,24 @@ function start() {
       state.actors.forEach((a) => center.add(a.rootPosition(ui.follow.checked ? state.time : 0)));
       center.divideScalar(state.actors.length);
       center.z = 0.85;
-      const spread = state.actors.length > 1 && ui.layout.value === 'side' ? SPACING * (state.actors.length - 1) : 0;
-      const distance = 3.6 + spread;
+      const rows = Math.max(...state.cells.map((c) => c[0])), columns = Math.max(...state.cells.map((c) => c[1]));
+      const distance = 3.6 + Math.max(SPACING * columns, ROW_SPACING * rows);
       stage.camera.position.set(center.x + 0.5 * distance, center.y - 0.866 * distance, 0.85 + 0.18 * distance);
       stage.camera.lookAt(center);
       stage.sun.target.position.copy(center);
       stage.sun.position.set(center.x + 3, center.y - 4, 8);
     }
     stage.renderer.render(stage.scene, stage.camera);
+    state.actors.forEach((a, i) => {
+      const label = ui.labels.children[i];
+      if (!label || !label.textContent) return;
+      const p = a.rootPosition(state.time);
+      p.z += 0.95;
+      p.project(stage.camera);
+      label.style.display = p.z < 1 ? 'block' : 'none';
+      label.style.left = `${((p.x + 1) / 2) * w}px`;
+      label.style.top = `${((1 - p.y) / 2) * h}px`;
+    });
     ui.time.textContent = `t = ${state.time.toFixed(2)} s  frame ${frame}`;
     plot.draw(state.time);
     state.frame = frame;
