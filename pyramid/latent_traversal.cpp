@@ -76,10 +76,10 @@ std::vector<std::vector<double>> roll_out(
     label += std::to_string(config.level);
     label += " traversal";
     recorder.set_label(std::move(label));
-    std::vector<std::string> labels;  // "z<k> <offset>s": coordinate k moved by offset sigmas
+    std::vector<std::string> labels;  // "z<k> <offset>σ": coordinate k moved by offset sigmas
     char text[48];
     for (int e = 0; e < envs; ++e) {
-      std::snprintf(text, sizeof(text), "z%d %+.3gs", cells.coordinate[static_cast<size_t>(e)],
+      std::snprintf(text, sizeof(text), "z%d %+.3g\u03c3", cells.coordinate[static_cast<size_t>(e)],
                     cells.offset[static_cast<size_t>(e)]);
       labels.push_back(text);
     }

@@ -109,7 +109,7 @@ try {
   const cells = await page.evaluate(() => JSON.stringify(window.__mpyr.cells));
   check(cells === '[[0,0],[0,1],[0,2],[1,0]]', `four envs in rows of three: ${cells}`);
   const shifts = await page.evaluate(() => window.__mpyr.actors.map((a) => [a.shift.x, a.shift.y]));
-  check(shifts[3][0] > 1 && shifts[3][1] === 0 && shifts[2][0] === 0 && shifts[2][1] < shifts[1][1],
+  check(shifts[3][1] > 1 && shifts[3][0] === 0 && shifts[2][1] === 0 && shifts[2][0] > shifts[1][0],
     `grid offsets by row and column: ${JSON.stringify(shifts)}`);
   check((await sample()).notSky > first.total * 0.05, 'the grid is drawn');
   await page.selectOption('#mpyr-layout', 'side');

@@ -98,8 +98,9 @@ function start() {
   }
   const plot = new ChannelPlot(ui.plot);
 
-  // Actor i's place: a row along -y (side by side), rows of `columns` actors stacked along +x
-  // (grid: --columns, or each trajectory a row of its envs), or all at the origin (overlaid).
+  // Actor i's place: a row along -y (side by side), rows of `columns` actors along +x stacked
+  // away from the camera along +y (grid: --columns, or each trajectory a row of its envs), or all
+  // at the origin (overlaid).
   const arrange = () => {
     const mode = ui.layout.value;
     const columns = pageColumns();
@@ -109,7 +110,7 @@ function start() {
         if (columns > 0) { row = Math.floor(i / columns); column = i % columns; }
         else if (previous !== null && a.traj !== previous) { row += 1; column = 0; }
         previous = a.traj;
-        a.shift.set(row * ROW_SPACING, -column * SPACING, 0);
+        a.shift.set(column * SPACING, row * ROW_SPACING, 0);
         a.gridCell = [row, column];
         if (columns === 0) column += 1;
       } else {
@@ -165,7 +166,10 @@ function start() {
       center.z = 0.85;
       const rows = Math.max(...state.cells.map((c) => c[0])), columns = Math.max(...state.cells.map((c) => c[1]));
       const distance = 3.6 + Math.max(SPACING * columns, ROW_SPACING * rows);
-      stage.camera.position.set(center.x + 0.5 * distance, center.y - 0.866 * distance, 0.85 + 0.18 * distance);
+      if (ui.layout.value === 'grid')  // from the front, high enough to see every row
+        stage.camera.position.set(center.x, center.y - 0.95 * distance, 0.85 + 0.5 * distance);
+      else
+        stage.camera.position.set(center.x + 0.5 * distance, center.y - 0.866 * distance, 0.85 + 0.18 * distance);
       stage.camera.lookAt(center);
       stage.sun.target.position.copy(center);
       stage.sun.position.set(center.x + 3, center.y - 4, 8);
