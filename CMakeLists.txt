@@ -28,6 +28,10 @@ endif()
 message(STATUS "MPYR_MPI: ${MPYR_MPI}")
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
+# Standard formats through Debian's libraries (scripts/setup.sh installs them): the .npz zip
+# container (libzip-dev; through pkg-config: Debian 12's libzip CMake config needs the zipcmp tools).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET GLOBAL libzip)
 
 enable_testing()
 include(CTest)

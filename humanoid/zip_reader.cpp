@@ -1,8 +1,12 @@
-// Zip reading: end-of-central-directory search, zip64 records, central directory, then per entry
-// the local header (whose sizes may be placeholders, as numpy's force_zip64 writes them) and data.
+// Zip reading on libzip over an in-memory buffer source. libzip finds the end record, follows the
+// zip64 records and the central directory, parses the local headers, inflates and checks CRC-32s;
+// this file turns its error codes into MotionFileErrors that say what was expected, and adds the
+// checks an untrusted .npz needs before allocating (entry count, entry size, deflate ratio).
 #include "humanoid/zip_reader.hpp"
 
-#include <zlib.h>
+#include <zip.h>
+
+#include <mutex>
 
 #include "humanoid/motion_file_error.hpp"
 
@@ -10,36 +14,7 @@ namespace mpyr::humanoid {
 
 namespace {
 
-constexpr std::uint32_t kLocalHeader = 0x04034b50, kCentralHeader = 0x02014b50, kEndRecord = 0x06054b50;
-constexpr std::uint32_t kZip64EndRecord = 0x06064b50, kZip64Locator = 0x07064b50;
-constexpr std::size_t kMaxEntries = 100'000;
-
-class Reader {
- public:
-  Reader(const std::vector<unsigned char>& bytes, const std::string& source) : bytes_(bytes), source_(source) {}
-
-  [[noreturn]] void fail(const std::string& detail) const { throw MotionFileError(source_, 0, detail); }
-
-  // Fails unless [offset, offset + size) lies inside the file.
-  void need(std::uint64_t offset, std::uint64_t size, const std::string& what) const {
-    if (size > bytes_.size() || offset > bytes_.size() - size)
-      fail("expected " + what + " (" + std::to_string(size) + " bytes at byte " + std::to_string(offset) +
-           "), found the file ending at byte " + std::to_string(bytes_.size()) + " (truncated or corrupt zip)");
-  }
-  std::uint64_t uint(std::uint64_t offset, int width) const {
-    std::uint64_t value = 0;
-    for (int i = width - 1; i >= 0; --i) value = (value << 8) | bytes_[static_cast<std::size_t>(offset) + i];
-    return value;
-  }
-  std::uint16_t u16(std::uint64_t offset) const { return static_cast<std::uint16_t>(uint(offset, 2)); }
-  std::uint32_t u32(std::uint64_t offset) const { return static_cast<std::uint32_t>(uint(offset, 4)); }
-  std::uint64_t u64(std::uint64_t offset) const { return uint(offset, 8); }
-  std::size_t size() const { return bytes_.size(); }
-
- private:
-  const std::vector<unsigned char>& bytes_;
-  const std::string& source_;
-};
+constexpr std::uint64_t kMaxEntries = 100'000;
 
 std::string hex(std::uint32_t value) {
   static const char kDigits[] = "0123456789abcdef";
@@ -48,84 +23,114 @@ std::string hex(std::uint32_t value) {
   return out;
 }
 
+// What a libzip error code means for an archive read from memory, phrased as expected/found.
+std::string describe(int code, const std::string& libzip_text) {
+  std::string what;
+  switch (code) {
+    case ZIP_ER_NOZIP:
+      what = "expected a zip end-of-central-directory record (is this an .npz file?), found none";
+      break;
+    case ZIP_ER_MULTIDISK:
+      what = "expected a single-disk zip archive, found a multi-disk one";
+      break;
+    case ZIP_ER_INCONS:
+    case ZIP_ER_EOF:
+    case ZIP_ER_SEEK:
+    case ZIP_ER_READ:
+      what = "expected a consistent zip archive, found headers or sizes pointing outside the file (truncated or corrupt zip)";
+      break;
+    case ZIP_ER_CRC:
+      what = "expected data matching its CRC-32, found a mismatch (corrupt data)";
+      break;
+    case ZIP_ER_COMPRESSED_DATA:
+    case ZIP_ER_ZLIB:
+      what = "expected a valid deflate stream, found corrupt or truncated data";
+      break;
+    case ZIP_ER_COMPNOTSUPP:
+      what = "expected compression method 0 (stored) or 8 (deflate), found another";
+      break;
+    case ZIP_ER_ENCRNOTSUPP:
+    case ZIP_ER_NOPASSWD:
+      what = "expected an unencrypted entry, found an encrypted one";
+      break;
+    case ZIP_ER_MEMORY:
+      what = "expected to allocate the zip structures, found memory exhausted";
+      break;
+    default:
+      what = "expected a readable zip archive, found an error";
+      break;
+  }
+  what += " (libzip: ";
+  what += libzip_text;
+  what += ")";
+  return what;
+}
+
+std::string describe(zip_error_t* error) { return describe(zip_error_code_zip(error), zip_error_strerror(error)); }
+
 }  // namespace
 
-ZipArchive::ZipArchive(std::vector<unsigned char> bytes, std::string source)
-    : bytes_(std::move(bytes)), source_(std::move(source)) {
-  const Reader in(bytes_, source_);
-  if (in.size() < 22) in.fail("expected a zip archive (an .npz file) of at least 22 bytes, found " + std::to_string(in.size()));
-  // The end record is the last thing in the file, followed only by its comment (<= 65535 bytes).
-  std::uint64_t end_record = 0;
-  bool found = false;
-  const std::uint64_t lowest = in.size() > 22 + 65535 ? in.size() - 22 - 65535 : 0;
-  for (std::uint64_t at = in.size() - 22 + 1; at-- > lowest;) {
-    if (in.u32(at) == kEndRecord && at + 22 + in.u16(at + 20) <= in.size()) {
-      end_record = at;
-      found = true;
-      break;
-    }
+struct ZipArchive::Handle {
+  std::vector<unsigned char> bytes;
+  zip_t* archive = nullptr;
+  std::mutex mutex;  // a zip_t is not safe for concurrent reads
+  ~Handle() {
+    if (archive != nullptr) zip_discard(archive);
   }
-  if (!found) in.fail("expected a zip end-of-central-directory record (is this an .npz file?), found none");
-  if (in.u16(end_record + 4) != 0 || in.u16(end_record + 6) != 0)
-    in.fail("expected a single-disk zip archive, found a multi-disk one");
-  std::uint64_t entry_count = in.u16(end_record + 10);
-  std::uint64_t directory_size = in.u32(end_record + 12);
-  std::uint64_t directory_offset = in.u32(end_record + 16);
-  if (entry_count == 0xFFFF || directory_size == 0xFFFFFFFF || directory_offset == 0xFFFFFFFF) {
-    if (end_record < 20 || in.u32(end_record - 20) != kZip64Locator)
-      in.fail("expected a zip64 end-of-central-directory locator before the end record at byte " + std::to_string(end_record));
-    const std::uint64_t record = in.u64(end_record - 20 + 8);
-    in.need(record, 56, "the zip64 end-of-central-directory record");
-    if (in.u32(record) != kZip64EndRecord)
-      in.fail("expected the zip64 end-of-central-directory signature at byte " + std::to_string(record) + ", found " + hex(in.u32(record)));
-    entry_count = in.u64(record + 32);
-    directory_size = in.u64(record + 40);
-    directory_offset = in.u64(record + 48);
-  }
-  in.need(directory_offset, directory_size, "the central directory");
-  if (entry_count > kMaxEntries || entry_count > directory_size / 46)
-    in.fail("expected at most " + std::to_string(std::min<std::uint64_t>(kMaxEntries, directory_size / 46)) +
-            " entries for a central directory of " + std::to_string(directory_size) + " bytes, found " +
-            std::to_string(entry_count) + " declared");
+};
 
-  std::uint64_t at = directory_offset;
-  const std::uint64_t directory_end = directory_offset + directory_size;
-  for (std::uint64_t i = 0; i < entry_count; ++i) {
-    const std::string which = "central directory entry " + std::to_string(i);
-    if (at + 46 > directory_end) in.fail("expected " + which + " inside the central directory, found its end");
-    if (in.u32(at) != kCentralHeader)
-      in.fail("expected the signature of " + which + " at byte " + std::to_string(at) + ", found " + hex(in.u32(at)));
+ZipArchive::ZipArchive(std::vector<unsigned char> bytes, std::string source)
+    : handle_(std::make_unique<Handle>()), source_(std::move(source)) {
+  const auto fail = [&](const std::string& detail) { throw MotionFileError(source_, 0, detail); };
+  handle_->bytes = std::move(bytes);
+  const std::vector<unsigned char>& data = handle_->bytes;
+  if (data.size() < 22) fail("expected a zip archive (an .npz file) of at least 22 bytes, found " + std::to_string(data.size()));
+
+  zip_error_t error;
+  zip_error_init(&error);
+  // freep 0: the source reads our buffer in place and never frees it.
+  zip_source_t* buffer = zip_source_buffer_create(data.data(), data.size(), 0, &error);
+  if (buffer == nullptr) {
+    const std::string detail = describe(&error);
+    zip_error_fini(&error);
+    fail(detail);
+  }
+  handle_->archive = zip_open_from_source(buffer, ZIP_RDONLY, &error);
+  if (handle_->archive == nullptr) {
+    zip_source_free(buffer);  // still ours when opening failed
+    const std::string detail = describe(&error);
+    zip_error_fini(&error);
+    fail(detail);
+  }
+  zip_error_fini(&error);
+
+  const zip_int64_t count = zip_get_num_entries(handle_->archive, 0);
+  if (count < 0 || static_cast<std::uint64_t>(count) > kMaxEntries)
+    fail("expected at most " + std::to_string(kMaxEntries) + " entries, found " + std::to_string(count) + " declared");
+  entries_.reserve(static_cast<std::size_t>(count));
+  for (zip_uint64_t i = 0; i < static_cast<zip_uint64_t>(count); ++i) {
+    zip_stat_t stat;
+    zip_stat_init(&stat);
+    if (zip_stat_index(handle_->archive, i, 0, &stat) != 0)
+      fail("central directory entry " + std::to_string(i) + ": " + describe(zip_get_error(handle_->archive)));
+    constexpr zip_uint64_t kNeeded = ZIP_STAT_NAME | ZIP_STAT_SIZE | ZIP_STAT_COMP_SIZE | ZIP_STAT_COMP_METHOD | ZIP_STAT_CRC;
+    if ((stat.valid & kNeeded) != kNeeded)
+      fail("expected a name, sizes, method and CRC-32 in central directory entry " + std::to_string(i) + ", found some missing");
     ZipEntry entry;
-    entry.flags = in.u16(at + 8);
-    entry.method = in.u16(at + 10);
-    entry.crc32 = in.u32(at + 16);
-    entry.compressed_size = in.u32(at + 20);
-    entry.uncompressed_size = in.u32(at + 24);
-    const std::uint64_t name_length = in.u16(at + 28), extra_length = in.u16(at + 30), comment_length = in.u16(at + 32);
-    entry.local_header_offset = in.u32(at + 42);
-    const std::uint64_t record_end = at + 46 + name_length + extra_length + comment_length;
-    if (record_end > directory_end) in.fail("expected " + which + " to fit in the central directory, found it running past");
-    entry.name.assign(bytes_.begin() + static_cast<long>(at + 46), bytes_.begin() + static_cast<long>(at + 46 + name_length));
-    // Zip64 extended information: 8-byte values for exactly the fields saturated above, in order.
-    for (std::uint64_t extra = at + 46 + name_length; extra + 4 <= at + 46 + name_length + extra_length;) {
-      const std::uint16_t id = in.u16(extra), length = in.u16(extra + 2);
-      const std::uint64_t data = extra + 4, data_end = data + length;
-      if (data_end > at + 46 + name_length + extra_length) in.fail("expected the extra fields of " + which + " to fit, found one running past");
-      if (id == 0x0001) {
-        std::uint64_t field = data;
-        for (std::uint64_t* value : {&entry.uncompressed_size, &entry.compressed_size, &entry.local_header_offset}) {
-          if (*value != 0xFFFFFFFF) continue;
-          if (field + 8 > data_end) in.fail("expected a zip64 size or offset in " + which + ", found a short zip64 field");
-          *value = in.u64(field);
-          field += 8;
-        }
-      }
-      extra = data_end;
-    }
+    entry.name = stat.name;
+    entry.index = i;
+    entry.method = static_cast<std::uint16_t>(stat.comp_method);
+    entry.encrypted = (stat.valid & ZIP_STAT_ENCRYPTION_METHOD) != 0 && stat.encryption_method != ZIP_EM_NONE;
+    entry.crc32 = stat.crc;
+    entry.compressed_size = stat.comp_size;
+    entry.uncompressed_size = stat.size;
     entries_.push_back(std::move(entry));
-    at = record_end;
   }
 }
+
+ZipArchive::~ZipArchive() = default;
+ZipArchive::ZipArchive(ZipArchive&&) noexcept = default;
+ZipArchive& ZipArchive::operator=(ZipArchive&&) noexcept = default;
 
 const ZipEntry* ZipArchive::find(std::string_view name) const {
   for (const ZipEntry& entry : entries_)
@@ -134,60 +139,54 @@ const ZipEntry* ZipArchive::find(std::string_view name) const {
 }
 
 std::vector<unsigned char> ZipArchive::extract(const ZipEntry& entry, std::uint64_t max_bytes) const {
-  const Reader in(bytes_, source_);
   const std::string which = "entry '" + entry.name + "'";
-  const auto fail = [&](const std::string& detail) { in.fail(which + ": " + detail); };
-  if (entry.flags & 0x1) fail("expected an unencrypted entry, found an encrypted one");
+  const auto fail = [&](const std::string& detail) { throw MotionFileError(source_, 0, which + ": " + detail); };
+  // Checked here, before libzip is asked: a bzip2/xz member (which this libzip could inflate) is
+  // not what numpy writes, and an encrypted one needs a password we never have.
+  if (entry.encrypted) fail("expected an unencrypted entry, found an encrypted one");
   if (entry.method != 0 && entry.method != 8)
     fail("expected compression method 0 (stored) or 8 (deflate), found " + std::to_string(entry.method));
   if (entry.uncompressed_size > max_bytes)
     fail("expected at most " + std::to_string(max_bytes) + " uncompressed bytes, found " + std::to_string(entry.uncompressed_size));
-  in.need(entry.local_header_offset, 30, "the local header of " + which);
-  if (in.u32(entry.local_header_offset) != kLocalHeader)
-    fail("expected a local header signature at byte " + std::to_string(entry.local_header_offset) + ", found " +
-         hex(in.u32(entry.local_header_offset)));
-  const std::uint64_t data = entry.local_header_offset + 30 + in.u16(entry.local_header_offset + 26) +
-                             in.u16(entry.local_header_offset + 28);
-  in.need(data, entry.compressed_size, "the compressed data of " + which);
-  // zlib counts in 32-bit units; .npz members of AMASS clips are megabytes, far below this.
-  if (entry.compressed_size >= 0xFFFFFFFFu || entry.uncompressed_size >= 0xFFFFFFFFu)
-    fail("expected an entry smaller than 4 GiB, found " + std::to_string(entry.uncompressed_size) + " bytes");
+  if (entry.method == 0 && entry.compressed_size != entry.uncompressed_size)
+    fail("expected equal stored and uncompressed sizes, found " + std::to_string(entry.compressed_size) + " and " +
+         std::to_string(entry.uncompressed_size));
+  // Deflate expands at most ~1032:1, so a larger declared size is corruption; refusing it here
+  // keeps a few flipped bits from making us allocate a gigabyte.
+  if (entry.method == 8 && entry.uncompressed_size > entry.compressed_size * 1032 + 64)
+    fail("expected at most " + std::to_string(entry.compressed_size * 1032 + 64) + " bytes from " +
+         std::to_string(entry.compressed_size) + " deflated bytes, found " + std::to_string(entry.uncompressed_size) +
+         " declared (corrupt sizes)");
+  if (entry.compressed_size > handle_->bytes.size())
+    fail("expected " + std::to_string(entry.compressed_size) + " compressed bytes inside the file, found the file ending at byte " +
+         std::to_string(handle_->bytes.size()) + " (truncated or corrupt zip)");
 
-  std::vector<unsigned char> out;
-  const unsigned char* source = bytes_.data() + data;
-  if (entry.method == 0) {
-    if (entry.compressed_size != entry.uncompressed_size)
-      fail("expected equal stored and uncompressed sizes, found " + std::to_string(entry.compressed_size) + " and " +
-           std::to_string(entry.uncompressed_size));
-    out.assign(source, source + entry.compressed_size);
-  } else {
-    // Deflate expands at most ~1032:1, so a larger declared size is corruption; refusing it here
-    // keeps a few flipped bits from making us allocate a gigabyte.
-    if (entry.uncompressed_size > entry.compressed_size * 1032 + 64)
-      fail("expected at most " + std::to_string(entry.compressed_size * 1032 + 64) + " bytes from " +
-           std::to_string(entry.compressed_size) + " deflated bytes, found " + std::to_string(entry.uncompressed_size) +
-           " declared (corrupt sizes)");
-    // One spare byte tells "exactly the declared size" from "more than declared".
-    out.resize(static_cast<std::size_t>(entry.uncompressed_size) + 1);
-    z_stream stream{};
-    if (inflateInit2(&stream, -MAX_WBITS) != Z_OK) fail("zlib could not start inflating");
-    stream.next_in = const_cast<Bytef*>(source);
-    stream.avail_in = static_cast<uInt>(entry.compressed_size);
-    stream.next_out = out.data();
-    stream.avail_out = static_cast<uInt>(out.size());
-    const int status = inflate(&stream, Z_FINISH);
-    const std::uint64_t produced = stream.total_out;
-    inflateEnd(&stream);
-    if (status != Z_STREAM_END) {
-      if (stream.avail_out == 0) fail("expected " + std::to_string(entry.uncompressed_size) + " bytes after inflating, found more");
-      fail("expected a valid deflate stream, found corrupt or truncated data (zlib status " + std::to_string(status) + ")");
+  const std::lock_guard<std::mutex> lock(handle_->mutex);
+  zip_file_t* file = zip_fopen_index(handle_->archive, entry.index, 0);
+  if (file == nullptr) fail(describe(zip_get_error(handle_->archive)));
+  // One spare byte tells "exactly the declared size" from "more than declared".
+  std::vector<unsigned char> out(static_cast<std::size_t>(entry.uncompressed_size) + 1);
+  std::uint64_t produced = 0;
+  int code = ZIP_ER_OK;
+  std::string problem;
+  while (produced < out.size()) {
+    const zip_int64_t got = zip_fread(file, out.data() + produced, out.size() - produced);
+    if (got < 0) {
+      code = zip_error_code_zip(zip_file_get_error(file));
+      problem = describe(zip_file_get_error(file));
+      break;
     }
-    if (produced != entry.uncompressed_size)
-      fail("expected " + std::to_string(entry.uncompressed_size) + " bytes after inflating, found " + std::to_string(produced));
-    out.resize(static_cast<std::size_t>(produced));
+    if (got == 0) break;
+    produced += static_cast<std::uint64_t>(got);
   }
-  const auto crc = static_cast<std::uint32_t>(::crc32(0L, out.data(), static_cast<uInt>(out.size())));
-  if (crc != entry.crc32) fail("expected CRC-32 " + hex(entry.crc32) + ", found " + hex(crc) + " (corrupt data)");
+  zip_fclose(file);
+  // libzip checks the CRC-32 when the data ends; say which value the directory promised.
+  if (code == ZIP_ER_CRC) fail("expected CRC-32 " + hex(entry.crc32) + ", found data that does not match it (corrupt data)");
+  if (!problem.empty()) fail(problem);
+  if (produced > entry.uncompressed_size) fail("expected " + std::to_string(entry.uncompressed_size) + " bytes after inflating, found more");
+  if (produced != entry.uncompressed_size)
+    fail("expected " + std::to_string(entry.uncompressed_size) + " bytes after inflating, found " + std::to_string(produced));
+  out.resize(static_cast<std::size_t>(produced));
   return out;
 }
 

@@ -4,6 +4,11 @@
 // does, so readers may map tensors in place). No zip64: an archive past 4 GiB or 65,535 entries
 // is refused with std::length_error. Timestamps are fixed (1980-01-01), so equal inputs give
 // equal bytes.
+//
+// Hand-written on purpose, while reading is libzip (humanoid/zip_reader.hpp): libzip 1.7 cannot
+// align entry data (it places each record when the archive is closed; a small state dict written
+// with it had its records' data at bytes 46, 390, 450, 502 and 551), and the alignment is what
+// PyTorch's reader needs. docs/export.md has the measurement.
 #pragma once
 
 #include <cstdint>

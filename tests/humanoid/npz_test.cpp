@@ -3,6 +3,7 @@
 // and mutated archives give MotionFileErrors that name the file and the entry.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <random>
@@ -164,6 +165,37 @@ TEST(AmassNpzErrors, ArchiveStructure) {
   for (std::size_t at = directory_offset; at + 28 < huge.size(); ++at)
     if (huge[at] == 0x50 && huge[at + 1] == 0x4b && huge[at + 2] == 1 && huge[at + 3] == 2) huge[at + 27] = 0x01;  // ~16 MiB: under the size cap, far over 1032x
   expect_error(huge, {"deflated bytes", "corrupt sizes"});
+}
+
+// The reader is libzip underneath; its failures must still read as "file: what was expected".
+TEST(AmassNpzErrors, TruncatedAndCorruptZipsNameWhatWasExpected) {
+  const Bytes archive = zip(amass_members(4, 156, "<f8", false, false));
+  // Cut in half: the end-of-central-directory record is gone.
+  expect_error(Bytes(archive.begin(), archive.begin() + static_cast<long>(archive.size() / 2)),
+               {"expected a zip end-of-central-directory record", "found none"});
+  // The end record's central-directory offset pointing past the end of the file.
+  Bytes moved = archive;
+  for (int i = 0; i < 4; ++i) moved[moved.size() - 6 + i] = 0x7f;
+  expect_error(moved, {"expected a consistent zip archive", "truncated or corrupt zip"});
+  // A flipped byte in the stored data of 'trans.npy': the CRC names the entry and the value the
+  // central directory promised.
+  Bytes flipped = archive;
+  const std::string marker = "trans.npy";
+  const auto name_at = std::search(flipped.begin(), flipped.end(), marker.begin(), marker.end());
+  ASSERT_NE(name_at, flipped.end());
+  flipped[static_cast<std::size_t>(name_at - flipped.begin()) + marker.size() + 100] ^= 0x01;
+  expect_error(flipped, {"entry 'trans.npy': expected CRC-32 0x", "(corrupt data)"});
+  // An entry declared larger than the limit is refused before anything is read.
+  NpzLimits small;
+  small.max_entry_bytes = 1000;
+  try {
+    parse_amass_npz(archive, "clip.npz", small);
+    ADD_FAILURE() << "no error";
+  } catch (const MotionFileError& error) {
+    EXPECT_NE(std::string(error.what()).find("entry 'poses.npy': expected at most 1000 uncompressed bytes, found 5120"),
+              std::string::npos)
+        << error.what();
+  }
 }
 
 TEST(AmassNpzErrors, EveryTruncationIsAClearError) {

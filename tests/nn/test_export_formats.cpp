@@ -34,14 +34,22 @@ std::string entry_text(const humanoid::ZipArchive& archive, const std::string& n
   return {data.begin(), data.end()};
 }
 
-// Where an entry's data starts: after the local header (30 bytes), the name and the extra field.
+// Where an entry's data starts: after its local header (30 bytes), the name and the extra field.
+// The reader (libzip) does not expose offsets, so the test finds the local header itself: the
+// signature PK\3\4 followed, at byte 30, by the entry's name.
 uint64_t data_offset(const std::string& zip, const humanoid::ZipEntry& entry) {
   const auto u16 = [&](uint64_t at) {
     return static_cast<uint64_t>(static_cast<unsigned char>(zip[at])) |
            static_cast<uint64_t>(static_cast<unsigned char>(zip[at + 1])) << 8;
   };
-  return entry.local_header_offset + 30 + u16(entry.local_header_offset + 26) +
-         u16(entry.local_header_offset + 28);
+  for (uint64_t at = 0; at + 30 + entry.name.size() <= zip.size(); ++at) {
+    if (zip.compare(at, 4, "PK\x03\x04") != 0 || u16(at + 26) != entry.name.size() ||
+        zip.compare(at + 30, entry.name.size(), entry.name) != 0)
+      continue;
+    return at + 30 + u16(at + 26) + u16(at + 28);
+  }
+  ADD_FAILURE() << "no local header for " << entry.name;
+  return 1;  // not a multiple of the alignment
 }
 
 TEST(ProtoWriter, EncodesTheWireFormat) {
