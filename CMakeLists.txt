@@ -32,6 +32,8 @@ find_package(Threads REQUIRED)
 # container (libzip-dev; through pkg-config: Debian 12's libzip CMake config needs the zipcmp tools).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET GLOBAL libzip)
+# The TOML configs (libtomlplusplus-dev; rl/config_text.cpp).
+find_package(tomlplusplus 3 REQUIRED CONFIG)
 
 enable_testing()
 include(CTest)

@@ -29,14 +29,17 @@ TaskChoice parse_task_choice(cli::Args& args) {
 }
 
 std::string to_string(const TaskChoice& choice) {
-  std::string text = "task = " + choice.task + "\ninterface = " + choice.interface + "\n";
-  if (!choice.pyramid.empty()) text += "pyramid = " + choice.pyramid + "\n";
+  namespace ct = rl::config_text;
+  std::string text = "task = ";
+  text += ct::quoted(choice.task) + "\ninterface = " + ct::quoted(choice.interface) + "\n";
+  if (!choice.pyramid.empty()) text += "pyramid = " + ct::quoted(choice.pyramid) + "\n";
   return text;
 }
 
 TaskChoice load_task_choice(const std::string& path) {
   namespace ct = rl::config_text;
-  const auto one_of = [](const std::string& value, std::initializer_list<const char*> names) {
+  const auto one_of = [](const ct::Value& v, std::initializer_list<const char*> names) {
+    const std::string& value = ct::parse_string(v);
     std::string known;
     for (const char* name : names) {
       if (value == name) return value;
@@ -45,13 +48,13 @@ TaskChoice load_task_choice(const std::string& path) {
     throw std::invalid_argument("expected one of " + known + ", got \"" + value + "\"");
   };
   ct::Setters<TaskChoice> setters;
-  setters["task"] = [&](TaskChoice& c, const std::string& v) {
+  setters["task"] = [&](TaskChoice& c, const ct::Value& v) {
     c.task = one_of(v, {"speed", "reach", "strike"});
   };
-  setters["interface"] = [&](TaskChoice& c, const std::string& v) {
+  setters["interface"] = [&](TaskChoice& c, const ct::Value& v) {
     c.interface = one_of(v, {"raw", "z1", "z2", "z3", "residual", "moi"});
   };
-  setters["pyramid"] = [](TaskChoice& c, const std::string& v) { c.pyramid = v; };
+  setters["pyramid"] = [](TaskChoice& c, const ct::Value& v) { c.pyramid = ct::parse_string(v); };
   return ct::parse<std::runtime_error>(ct::read_file<std::runtime_error>(path), path, setters,
                                        TaskChoice{});
 }

@@ -1,4 +1,4 @@
-// Reader and writer of the distillation config.
+// Reader and writer of the distillation config (TOML, rl/config_text.hpp).
 #include "pyramid/distill_config.hpp"
 
 #include "pyramid/level_spec.hpp"
@@ -9,76 +9,77 @@ namespace {
 
 using namespace rl::config_text;
 
-nn::MatmulPrecision parse_precision(const std::string& v) {
-  if (v == "f32") return nn::MatmulPrecision::F32;
-  if (v == "bf16") return nn::MatmulPrecision::BF16;
-  throw std::invalid_argument("expected f32 or bf16, got \"" + v + "\"");
+nn::MatmulPrecision parse_precision(const Value& v) {
+  const std::string& name = parse_string(v);
+  if (name == "f32") return nn::MatmulPrecision::F32;
+  if (name == "bf16") return nn::MatmulPrecision::BF16;
+  throw std::invalid_argument("expected f32 or bf16, got " + v.written);
 }
 
 const Setters<DistillConfig>& setters() {
   static const Setters<DistillConfig> table = {
       {"level",
-       [](DistillConfig& c, const std::string& v) {
+       [](DistillConfig& c, const Value& v) {
          c.level = static_cast<int>(in_range(parse_integer(v), 1, 3, "a level"));
        }},
       {"profile",
-       [](DistillConfig& c, const std::string& v) {
-         level_sizes(v, 1);  // throws for an unknown profile
-         c.profile = v;
+       [](DistillConfig& c, const Value& v) {
+         level_sizes(parse_string(v), 1);  // throws for an unknown profile
+         c.profile = parse_string(v);
        }},
       {"encoder_hidden",
-       [](DistillConfig& c, const std::string& v) { c.encoder_hidden = parse_sizes(v); }},
+       [](DistillConfig& c, const Value& v) { c.encoder_hidden = parse_sizes(v); }},
       {"prior_hidden",
-       [](DistillConfig& c, const std::string& v) { c.prior_hidden = parse_sizes(v); }},
+       [](DistillConfig& c, const Value& v) { c.prior_hidden = parse_sizes(v); }},
       {"decoder_hidden",
-       [](DistillConfig& c, const std::string& v) { c.decoder_hidden = parse_sizes(v); }},
+       [](DistillConfig& c, const Value& v) { c.decoder_hidden = parse_sizes(v); }},
       {"latent_dim",
-       [](DistillConfig& c, const std::string& v) { c.latent_dim = positive(parse_integer(v)); }},
+       [](DistillConfig& c, const Value& v) { c.latent_dim = positive(parse_integer(v)); }},
       {"horizon",
-       [](DistillConfig& c, const std::string& v) { c.horizon = positive(parse_integer(v)); }},
+       [](DistillConfig& c, const Value& v) { c.horizon = positive(parse_integer(v)); }},
       {"epochs",
-       [](DistillConfig& c, const std::string& v) { c.epochs = positive(parse_integer(v)); }},
+       [](DistillConfig& c, const Value& v) { c.epochs = positive(parse_integer(v)); }},
       {"minibatch_size",
-       [](DistillConfig& c, const std::string& v) {
+       [](DistillConfig& c, const Value& v) {
          c.minibatch_size = positive(parse_integer(v));
        }},
-      {"lr", [](DistillConfig& c, const std::string& v) { c.lr = nn::parse_schedule(v); }},
+      {"lr", [](DistillConfig& c, const Value& v) { c.lr = nn::parse_schedule(schedule_text(v)); }},
       {"kl_weight",
-       [](DistillConfig& c, const std::string& v) { c.kl_weight = nn::parse_schedule(v); }},
+       [](DistillConfig& c, const Value& v) { c.kl_weight = nn::parse_schedule(schedule_text(v)); }},
       {"goal_offsets",
-       [](DistillConfig& c, const std::string& v) { c.goal_offsets = parse_sizes(v); }},
+       [](DistillConfig& c, const Value& v) { c.goal_offsets = parse_sizes(v); }},
       {"action_weight",
-       [](DistillConfig& c, const std::string& v) {
+       [](DistillConfig& c, const Value& v) {
          c.action_weight = in_range(parse_double(v), 0, 1e6, "a weight");
        }},
       {"ar1_weight",
-       [](DistillConfig& c, const std::string& v) {
+       [](DistillConfig& c, const Value& v) {
          c.ar1_weight = in_range(parse_double(v), 0, 1e6, "a weight");
        }},
       {"ar1_phi",
-       [](DistillConfig& c, const std::string& v) {
+       [](DistillConfig& c, const Value& v) {
          c.ar1_phi = in_range(parse_double(v), -1, 1, "an AR(1) coefficient");
        }},
       {"max_grad_norm",
-       [](DistillConfig& c, const std::string& v) {
+       [](DistillConfig& c, const Value& v) {
          c.max_grad_norm = in_range(parse_double(v), 0, 1e30, "a norm");
        }},
       {"obs_clip",
-       [](DistillConfig& c, const std::string& v) {
+       [](DistillConfig& c, const Value& v) {
          c.obs_clip = static_cast<float>(in_range(parse_double(v), 0, 1e30, "a clip"));
        }},
       {"logvar_min",
-       [](DistillConfig& c, const std::string& v) {
+       [](DistillConfig& c, const Value& v) {
          c.logvar_min = in_range(parse_double(v), -30, 30, "a log-variance");
        }},
       {"logvar_max",
-       [](DistillConfig& c, const std::string& v) {
+       [](DistillConfig& c, const Value& v) {
          c.logvar_max = in_range(parse_double(v), -30, 30, "a log-variance");
        }},
       {"matmul_precision",
-       [](DistillConfig& c, const std::string& v) { c.matmul_precision = parse_precision(v); }},
+       [](DistillConfig& c, const Value& v) { c.matmul_precision = parse_precision(v); }},
       {"seed",
-       [](DistillConfig& c, const std::string& v) {
+       [](DistillConfig& c, const Value& v) {
          const int64_t seed = parse_integer(v);
          if (seed < 0) throw std::invalid_argument("expected a non-negative seed");
          c.seed = static_cast<uint64_t>(seed);
@@ -143,19 +144,20 @@ DistillConfig load_distill_config(const std::string& path, DistillConfig default
 std::string to_string(const DistillConfig& c) {
   std::ostringstream out;
   const LevelSizes sizes = resolved_sizes(c);  // written out, so a run's config.txt shows them
-  out << "level = " << c.level << "\nprofile = " << c.profile
-      << "\nencoder_hidden = " << join(sizes.encoder) << "\nprior_hidden = " << join(sizes.prior)
-      << "\ndecoder_hidden = " << join(sizes.decoder) << "\nlatent_dim = " << c.latent_dim
+  out << "level = " << c.level << "\nprofile = " << quoted(c.profile)
+      << "\nencoder_hidden = " << rl::config_text::sizes(sizes.encoder)
+      << "\nprior_hidden = " << rl::config_text::sizes(sizes.prior)
+      << "\ndecoder_hidden = " << rl::config_text::sizes(sizes.decoder) << "\nlatent_dim = " << c.latent_dim
       << "\nhorizon = " << c.horizon << "\nepochs = " << c.epochs
-      << "\nminibatch_size = " << c.minibatch_size << "\nlr = " << nn::to_string(c.lr)
-      << "\nkl_weight = " << nn::to_string(c.kl_weight)
-      << "\ngoal_offsets = " << join(c.goal_offsets)
+      << "\nminibatch_size = " << c.minibatch_size << "\nlr = " << schedule(nn::to_string(c.lr))
+      << "\nkl_weight = " << schedule(nn::to_string(c.kl_weight))
+      << "\ngoal_offsets = " << rl::config_text::sizes(c.goal_offsets)
       << "\naction_weight = " << number(c.action_weight)
       << "\nar1_weight = " << number(c.ar1_weight) << "\nar1_phi = " << number(c.ar1_phi)
       << "\nmax_grad_norm = " << number(c.max_grad_norm) << "\nobs_clip = " << number(c.obs_clip)
       << "\nlogvar_min = " << number(c.logvar_min) << "\nlogvar_max = " << number(c.logvar_max)
       << "\nmatmul_precision = "
-      << (c.matmul_precision == nn::MatmulPrecision::BF16 ? "bf16" : "f32") << "\nseed = " << c.seed
+      << (c.matmul_precision == nn::MatmulPrecision::BF16 ? "\"bf16\"" : "\"f32\"") << "\nseed = " << c.seed
       << "\n";
   return out.str();
 }

@@ -1,6 +1,6 @@
-// Settings of closed-loop distillation of a pyramid level, in the key = value config format
+// Settings of closed-loop distillation of a pyramid level, in the TOML config format
 // (rl/config_text.hpp). Defaults are the paper's appendix and PULSE's where the paper is silent;
-// our departures are set in configs/pyramid_level1.cfg and listed in docs/pyramid.md.
+// our departures are set in configs/pyramid_level1.toml and listed in docs/pyramid.md.
 #pragma once
 
 #include <cstdint>

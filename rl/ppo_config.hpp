@@ -1,5 +1,5 @@
 // PPO hyper-parameters with defaults from the paper's appendix and PHC's published setup, and a
-// key = value config file reader whose errors name the file, line and key.
+// TOML config file reader whose errors name the file, line and key.
 #pragma once
 
 #include <cstdint>
@@ -64,15 +64,16 @@ struct ConfigError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Lines "key = value"; '#' starts a comment; blank lines are skipped. Keys are the field names
+// TOML (rl/config_text.hpp): flat "key = value" lines, '#' comments. Keys are the field names
 // above (loss fields without the "loss." prefix: clip_ratio, clip_value, value_clip, value_coef,
-// entropy_coef); learning rates take nn::parse_schedule's syntax ("2e-5", "linear:3e-4:0:1000");
-// hidden sizes are comma-separated ("256,256"). Unset keys keep their defaults; unknown keys,
-// repeated keys and bad values are errors. Values are range-checked.
+// entropy_coef); learning rates and imitation_coef are numbers or nn::parse_schedule's syntax in
+// quotes ("linear:3e-4:0:1000"); hidden sizes are arrays ([256, 256]); matmul_precision is "f32"
+// or "bf16". Unset keys keep their defaults; unknown keys, repeated keys and bad values are
+// errors. Values are range-checked.
 PpoConfig parse_ppo_config(const std::string& text, const std::string& name_for_messages,
                            PpoConfig defaults = {});
 PpoConfig load_ppo_config(const std::string& path, PpoConfig defaults = {});
-// The config in the same syntax, every key written (round-trips through parse_ppo_config).
+// The config as TOML, every key written (round-trips through parse_ppo_config).
 std::string to_string(const PpoConfig& config);
 
 }  // namespace mpyr::rl

@@ -8,8 +8,8 @@
 #
 # usage: scripts/downstream_matrix.sh [--tasks speed,reach] [--interfaces raw,z1,z2,z3]
 #          [--seeds 1,2,3] [--iterations N] [--eval-every K] [--threads T] [--pyramid DIR] [--config FILE]
-# Without --config a cell takes configs/downstream_<interface>.cfg where there is one, else
-# configs/downstream.cfg.
+# Without --config a cell takes configs/downstream_<interface>.toml where there is one, else
+# configs/downstream.toml.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tasks=speed,reach,strike interfaces=raw,z1,z2,z3,moi,residual seeds=1,2,3 iterations=400 eval_every=20 threads=$(nproc)
@@ -36,8 +36,8 @@ for task in ${tasks//,/ }; do
       echo "== $cell"
       cell_config=$config
       if [ -z "$cell_config" ]; then
-        cell_config=configs/downstream.cfg
-        [ -f "configs/downstream_$interface.cfg" ] && cell_config=configs/downstream_$interface.cfg
+        cell_config=configs/downstream.toml
+        [ -f "configs/downstream_$interface.toml" ] && cell_config=configs/downstream_$interface.toml
       fi
       if [ -f "$run/checkpoint.ckpt" ]; then
         "$mpyr" train task --resume "$run" --iterations "$iterations" --eval-every "$eval_every" --threads "$threads"

@@ -137,8 +137,8 @@ int train_pyramid(cli::Args& args) {
 const cli::Registrar registrar(
     {"train pyramid",
      "--level 1|2|3 (--out DIR | --resume DIR) [--teacher DIR (level 1; assets/models/teacher)] "
-     "[--pyramid DIR (levels 2, 3: the frozen lower levels; assets/models/pyramid)] [--config "
-     "FILE] [--iterations N] "
+     "[--pyramid DIR (levels 2, 3: the frozen lower levels; assets/models/pyramid)] [--config FILE.toml] "
+     "[--iterations N] "
      "[--envs N (2048)] [--motions SET] [--held-out FILE|none] [--switches SHARE (0: episodes that switch clip)] [--checkpoint-every K] [--eval-every K (50; 0: off)] "
      "[--threads T] [--seed K]",
      "distil a pyramid level from the tracking teacher in closed loop (resumable run directory)",

@@ -43,7 +43,7 @@ int train_stand(cli::Args& args) {
 }
 
 const cli::Registrar registrar({"train stand",
-                                "--out DIR | --resume DIR [--iterations N] [--envs N] [--config FILE] "
+                                "--out DIR | --resume DIR [--iterations N] [--envs N] [--config FILE.toml] "
                                 "[--checkpoint-every K] [--record FILE [--record-envs E]] [--threads T] [--seed K]",
                                 "PPO on the stand-upright task (exercises the training machinery)", train_stand});
 

@@ -130,7 +130,7 @@ const cli::Registrar registrar(
     {"train task",
      "--out DIR | --resume DIR [--task speed|reach|strike] "
      "[--interface raw|z1|z2|z3|residual|moi] [--pyramid DIR] "
-     "[--config FILE] [--iterations N] [--envs N (512)] "
+     "[--config FILE.toml] [--iterations N] [--envs N (512)] "
      "[--checkpoint-every K] [--eval-every K (25; 0: off)] [--eval-envs "
      "N (64)] [--record FILE [--record-envs E]] "
      "[--motions SET] [--threads T] [--seed K] [--gain-scale G]",

@@ -131,7 +131,7 @@ int train_teacher(cli::Args& args) {
 
 const cli::Registrar registrar(
     {"train teacher",
-     "--out DIR | --resume DIR [--config FILE] [--iterations N] [--envs N] [--motions SET] [--episode-steps N] "
+     "--out DIR | --resume DIR [--config FILE.toml] [--iterations N] [--envs N] [--motions SET] [--episode-steps N] "
      "[--checkpoint-every K] [--held-out FILE|none (default: the set's .heldout)] [--perturbed-starts SHARE (0)] [--switches SHARE (0)] [--init-policy FILE] [--eval-every K (50; 0: off) [--focus-failures]] [--record FILE [--record-envs E]] [--threads T] [--seed K] [--gain-scale G]",
      "train the motion-tracking teacher with PPO (resumable run directory)", train_teacher});
 

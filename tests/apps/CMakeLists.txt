@@ -63,16 +63,33 @@ endif()
 # Training end to end: resume is bit-exact and periodic evaluation leaves training untouched, at
 # one thread against two (train_resume_check.cmake).
 add_test(NAME train_teacher_resume_and_eval
-         COMMAND ${CMAKE_COMMAND} -DMPYR=$<TARGET_FILE:mpyr> -DCONFIG=${CMAKE_CURRENT_SOURCE_DIR}/small_teacher.cfg
+         COMMAND ${CMAKE_COMMAND} -DMPYR=$<TARGET_FILE:mpyr> -DCONFIG=${CMAKE_CURRENT_SOURCE_DIR}/small_teacher.toml
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/train_resume_check
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/train_resume_check.cmake)
 set_tests_properties(train_teacher_resume_and_eval PROPERTIES LABELS unit TIMEOUT 600)
 
+# Configs are TOML (docs/configs.md): an old key = value .cfg passed to --config is refused before
+# anything is written, with the command that converts it; the conversion script's output of that
+# file is read back as the same settings.
+add_test(NAME train_refuses_an_old_cfg_config
+         COMMAND $<TARGET_FILE:mpyr> train teacher --out ${CMAKE_CURRENT_BINARY_DIR}/old_cfg_run
+                 --config ${CMAKE_CURRENT_SOURCE_DIR}/old_format.cfg --iterations 1)
+set_tests_properties(train_refuses_an_old_cfg_config PROPERTIES LABELS unit TIMEOUT 60
+                     PASS_REGULAR_EXPRESSION "old_format.cfg: an old key = value config \\(.cfg\\); configs are TOML files now: convert it with `python3 scripts/cfg_to_toml.py [^`]*old_format.cfg > [^`]*old_format.toml`")
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME cfg_to_toml_converts_an_old_config
+           COMMAND ${CMAKE_COMMAND} -DPYTHON=${Python3_EXECUTABLE} -DSCRIPT=${PROJECT_SOURCE_DIR}/scripts/cfg_to_toml.py
+                   -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/old_format.cfg
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cfg_to_toml_check.cmake)
+  set_tests_properties(cfg_to_toml_converts_an_old_config PROPERTIES LABELS unit TIMEOUT 60)
+endif()
+
 # Pyramid distillation end to end: resume is bit-exact, evaluation leaves training untouched, and
 # an export is read back by eval tracking --pyramid (pyramid_resume_check.cmake).
 add_test(NAME train_pyramid_resume_and_export
-         COMMAND ${CMAKE_COMMAND} -DMPYR=$<TARGET_FILE:mpyr> -DCONFIG=${CMAKE_CURRENT_SOURCE_DIR}/small_pyramid.cfg
-                 -DCONFIG2=${CMAKE_CURRENT_SOURCE_DIR}/small_pyramid_level2.cfg
+         COMMAND ${CMAKE_COMMAND} -DMPYR=$<TARGET_FILE:mpyr> -DCONFIG=${CMAKE_CURRENT_SOURCE_DIR}/small_pyramid.toml
+                 -DCONFIG2=${CMAKE_CURRENT_SOURCE_DIR}/small_pyramid_level2.toml
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/pyramid_resume_check
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/pyramid_resume_check.cmake)
 set_tests_properties(train_pyramid_resume_and_export PROPERTIES LABELS unit TIMEOUT 600)
@@ -89,7 +106,7 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/assets/models/pyramid/level3.manifest.json)
   set(TASK_PYRAMID3 ${PROJECT_SOURCE_DIR}/assets/models/pyramid)
 endif()
 add_test(NAME train_task_resume_and_eval
-         COMMAND ${CMAKE_COMMAND} -DMPYR=$<TARGET_FILE:mpyr> -DCONFIG=${CMAKE_CURRENT_SOURCE_DIR}/small_task.cfg
+         COMMAND ${CMAKE_COMMAND} -DMPYR=$<TARGET_FILE:mpyr> -DCONFIG=${CMAKE_CURRENT_SOURCE_DIR}/small_task.toml
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/task_resume_check -DPYRAMID=${TASK_PYRAMID}
                  -DPYRAMID3=${TASK_PYRAMID3}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/task_resume_check.cmake)
@@ -232,7 +249,7 @@ foreach(kind teacher task pyramid)
   add_test(NAME train_${kind}_over_two_ranks
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_mpi_train_check.sh ${mpi_built} "${MPIEXEC_EXECUTABLE}"
                    ${CMAKE_COMMAND} -DMPYR=$<TARGET_FILE:mpyr> -DMPIRUN=${MPIEXEC_EXECUTABLE}
-                   -DCOMPARE=$<TARGET_FILE:checkpoint_compare> -DCONFIG=${CMAKE_CURRENT_SOURCE_DIR}/small_${kind}.cfg
+                   -DCOMPARE=$<TARGET_FILE:checkpoint_compare> -DCONFIG=${CMAKE_CURRENT_SOURCE_DIR}/small_${kind}.toml
                    -DKIND=${kind} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/mpi_train_check_${kind} -DPYRAMID3=${TASK_PYRAMID3}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/mpi_train_check.cmake)
   set_tests_properties(train_${kind}_over_two_ranks PROPERTIES LABELS unit TIMEOUT 300 SKIP_RETURN_CODE 77)

@@ -86,7 +86,7 @@ endif()
 if(KIND STREQUAL "pyramid")
   run(export pyramid --run ${WORK}/one --out ${WORK}/level1 --threads 1)
   get_filename_component(level2_config ${CONFIG} DIRECTORY)
-  set(level2 train pyramid --level 2 --pyramid ${WORK}/level1 --config ${level2_config}/small_pyramid_level2.cfg
+  set(level2 train pyramid --level 2 --pyramid ${WORK}/level1 --config ${level2_config}/small_pyramid_level2.toml
              --envs 48 --seed 5 --eval-every 0 --threads 1 --iterations 2)
   run(${level2} --out ${WORK}/level2_one)
   run_two(${level2} --out ${WORK}/level2_halves)

@@ -3,7 +3,7 @@
 # uninterrupted 4-iteration run (2 threads, evaluating every 2 iterations) logs, timing fields
 # aside; the evaluating run keeps eval.jsonl and best.ckpt, and `export pyramid` writes a model
 # directory that `eval tracking --pyramid` reads (and that a level-2 resume no longer needs).
-# cmake -DMPYR=<mpyr> -DCONFIG=<small_pyramid.cfg> -DWORK=<scratch dir> -P pyramid_resume_check.cmake
+# cmake -DMPYR=<mpyr> -DCONFIG=<small_pyramid.toml> -DWORK=<scratch dir> -P pyramid_resume_check.cmake
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 set(common train pyramid --level 1 --checkpoint-every 2 --seed 5)

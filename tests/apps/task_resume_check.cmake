@@ -8,7 +8,7 @@
 # With PYRAMID3 (a pyramid of three levels), the same for reach through the Residual Interfaces,
 # speed through z2 (decisions carried across rollouts) and strike through Mixture of Interfaces
 # (whose log and evaluations report the selected levels).
-# cmake -DMPYR=<mpyr> -DCONFIG=<small_task.cfg> -DWORK=<scratch dir> [-DPYRAMID=<dir>] [-DPYRAMID3=<dir>] -P task_resume_check.cmake
+# cmake -DMPYR=<mpyr> -DCONFIG=<small_task.toml> -DWORK=<scratch dir> [-DPYRAMID=<dir>] [-DPYRAMID3=<dir>] -P task_resume_check.cmake
 include(${CMAKE_CURRENT_LIST_DIR}/resume_check_common.cmake)
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
@@ -62,7 +62,7 @@ check_eval_reproduces_best(${WORK}/whole)
 if(PYRAMID)
   resume_check(z1 2 --task speed --interface z1 --pyramid ${PYRAMID} --config ${CONFIG} --envs 32 --eval-envs 8)
   file(READ ${WORK}/z1_whole/task.txt choice)
-  if(NOT choice MATCHES "interface = z1\npyramid = ${PYRAMID}")
+  if(NOT choice MATCHES "interface = \"z1\"\npyramid = \"${PYRAMID}\"")  # TOML (docs/configs.md)
     message(FATAL_ERROR "task.txt does not record the z1 interface and its pyramid: ${choice}")
   endif()
 endif()

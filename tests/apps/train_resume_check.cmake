@@ -2,7 +2,7 @@
 # evaluation) logs exactly what an uninterrupted 4-iteration run (2 threads, evaluating every 2
 # iterations) logs, timing fields aside; the evaluating run writes one eval.jsonl line per
 # evaluation with both failure rules and keeps best.ckpt, which export teacher takes. The same for runs that focus on failed clips.
-# cmake -DMPYR=<mpyr> -DCONFIG=<small_teacher.cfg> -DWORK=<scratch dir> -P train_resume_check.cmake
+# cmake -DMPYR=<mpyr> -DCONFIG=<small_teacher.toml> -DWORK=<scratch dir> -P train_resume_check.cmake
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 set(common train teacher --checkpoint-every 2 --seed 5)

@@ -2,6 +2,7 @@
 # and pyramid checkpoints, and a small closed-loop distillation (learning, determinism).
 mpyr_add_test(pyramid_losses_test SOURCES distill_losses_test.cpp LIBS mpyr_pyramid)
 mpyr_add_test(pyramid_model_test SOURCES pyramid_model_test.cpp LIBS mpyr_pyramid)
+mpyr_add_test(pyramid_distill_config_test SOURCES distill_config_test.cpp LIBS mpyr_pyramid)
 mpyr_add_test(pyramid_distillation_test SOURCES level1_distillation_test.cpp LIBS mpyr_pyramid)
 mpyr_add_test(pyramid_runtime_test SOURCES pyramid_runtime_test.cpp LIBS mpyr_pyramid)
 mpyr_add_test(pyramid_level_distillation_test SOURCES level_distillation_test.cpp LIBS mpyr_pyramid)
