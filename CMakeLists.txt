@@ -34,6 +34,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET GLOBAL libzip)
 # The TOML configs (libtomlplusplus-dev; rl/config_text.cpp).
 find_package(tomlplusplus 3 REQUIRED CONFIG)
+# JSON (nlohmann-json3-dev, header-only): reading run files, quoting the commands' JSON strings.
+find_package(nlohmann_json 3 REQUIRED CONFIG)
 
 enable_testing()
 include(CTest)

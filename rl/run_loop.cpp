@@ -12,6 +12,8 @@
 #include <optional>
 #include <stdexcept>
 
+#include <nlohmann/json.hpp>
+
 #include "nn/rank_checkpoint.hpp"
 #include "rl/progress_bar.hpp"
 #include "rl/stopwatch.hpp"
@@ -66,15 +68,27 @@ bool any_interrupted(nn::Communicator& communicator) {
   return false;
 }
 
-// The score of the run's best evaluation so far: the "score" member of <dir>/best.json.
-double best_score_so_far(const fs::path& directory) {
-  std::ifstream in(directory / "best.json");
-  std::string line;
-  if (!std::getline(in, line)) return -std::numeric_limits<double>::infinity();
-  const size_t at = line.rfind("\"score\": ");
-  return at == std::string::npos ? -std::numeric_limits<double>::infinity()
-                                 : std::strtod(line.c_str() + at + 9, nullptr);
+}  // namespace
+
+double best_score_so_far(const std::string& directory) {
+  const fs::path path = fs::path(directory) / "best.json";
+  std::ifstream in(path);
+  if (!in) return -std::numeric_limits<double>::infinity();
+  nlohmann::json best;
+  try {
+    best = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& error) {
+    throw std::runtime_error(path.string() + ": expected the run's best evaluation as one JSON object, found text that is not JSON (" +
+                             error.what() + ")");
+  }
+  const auto score = best.find("score");
+  if (!best.is_object() || score == best.end()) return -std::numeric_limits<double>::infinity();
+  if (!score->is_number())
+    throw std::runtime_error(path.string() + ": expected \"score\" to be a number, found " + score->dump());
+  return score->get<double>();
 }
+
+namespace {
 
 std::ofstream open_for_append(const fs::path& path) {
   std::ofstream out(path, std::ios::app);
@@ -136,7 +150,7 @@ int64_t run_loop(Learner& learner, const RunLoopOptions& options) {
   if (root) log = open_for_append(dir / "log.jsonl");
   const bool evaluating = options.evaluate_every > 0 && options.evaluate;
   std::ofstream eval_log;
-  double best_score = root ? best_score_so_far(dir) : 0.0;
+  double best_score = root ? best_score_so_far(dir.string()) : 0.0;
   if (evaluating && root) eval_log = open_for_append(dir / "eval.jsonl");
 
   const int64_t start_iteration = learner.iterations();

@@ -22,7 +22,17 @@
 
 namespace mpyr::rl {
 
-// The named values of one log line, in the order added, written as one JSON object.
+// The score of a run's best evaluation so far: the "score" member of <directory>/best.json, read
+// with nlohmann::json; -inf without the file or without the member (a best.json from before it
+// held one). Text that is not JSON, or a score that is not a number, is a std::runtime_error
+// naming the file and what was expected.
+double best_score_so_far(const std::string& directory);
+
+// The named values of one log line, in the order added, written as one JSON object. Written with
+// snprintf, not nlohmann::json: each value keeps its printf precision ("%.4f" losses, "%.0f"
+// counts), which the plots, the docs' tables and the tests' regexes read, while nlohmann's dump
+// writes every double in its shortest round-trip form, never to a fixed number of decimals.
+// Reading log.jsonl, eval.jsonl and best.json is nlohmann's (best_score_so_far in run_loop.cpp).
 class LogLine {
  public:
   // value printed with printf's format (e.g. "%.4f"); non-finite values are written as null.

@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "apps/cli.hpp"
 #include "nn/gemm.hpp"
 #include "nn/mlp.hpp"
@@ -110,20 +112,13 @@ class TorchPeer {
   FILE* from_ = nullptr;
 };
 
-// Minimal field reader for the peer's flat JSON replies.
+// A member of the peer's JSON reply as text ("" when absent or when the reply is not JSON).
 std::string json_field(const std::string& json, const std::string& key) {
-  const std::string quoted = "\"" + key + "\":";
-  size_t at = json.find(quoted);
-  if (at == std::string::npos) return "";
-  at += quoted.size();
-  while (at < json.size() && json[at] == ' ') ++at;
-  if (at < json.size() && json[at] == '"') {
-    const size_t end = json.find('"', at + 1);
-    return json.substr(at + 1, end - at - 1);
-  }
-  size_t end = at;
-  while (end < json.size() && json[end] != ',' && json[end] != '}') ++end;
-  return json.substr(at, end - at);
+  const nlohmann::json reply = nlohmann::json::parse(json, nullptr, false);
+  if (!reply.is_object()) return "";
+  const auto member = reply.find(key);
+  if (member == reply.end() || member->is_null()) return "";
+  return member->is_string() ? member->get<std::string>() : member->dump();
 }
 
 std::string find_peer_script(const std::string& explicit_path) {
@@ -293,14 +288,12 @@ int run_bench_nn(mpyr::cli::Args& args) {
             c.ours_ms =
                 std::min(c.ours_ms, time_ms([&] { bench.ours(batch, backward); }, iterations));
             if (peer) {
-              std::ostringstream request;
-              request << "{\"sizes\": [";
-              for (size_t i = 0; i < network->sizes.size(); ++i)
-                request << (i ? ", " : "") << network->sizes[i];
-              request << "], \"mode\": \"" << (backward ? "forward_backward" : "forward")
-                      << "\", \"batch\": " << batch << ", \"threads\": " << thread_count
-                      << ", \"iterations\": " << iterations << "}";
-              const std::string reply = peer->ask(request.str());
+              const nlohmann::json request = {{"sizes", network->sizes},
+                                              {"mode", backward ? "forward_backward" : "forward"},
+                                              {"batch", batch},
+                                              {"threads", thread_count},
+                                              {"iterations", iterations}};
+              const std::string reply = peer->ask(request.dump());
               const std::string ms = json_field(reply, "ms");
               if (!ms.empty()) {
                 c.torch_ms = std::min(c.torch_ms, std::stod(ms));

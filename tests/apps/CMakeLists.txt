@@ -1,5 +1,7 @@
 # Command-line tests of the mpyr program.
 
+mpyr_add_test(apps_json_text_test SOURCES json_text_test.cpp LIBS mpyr_app)
+
 # The committed teachers must still track: the full tracking evaluation against the thresholds each
 # manifest derives from its evaluation at export time (about ten seconds), so an engine or task
 # change that breaks a teacher fails CI. The default teacher (assets/models/teacher/, the second)

@@ -4,6 +4,7 @@ mpyr_add_test(rl_rollout_test SOURCES rollout_storage_test.cpp gae_test.cpp LIBS
 mpyr_add_test(rl_ppo_loss_test SOURCES ppo_loss_test.cpp LIBS mpyr_rl)
 mpyr_add_test(rl_ppo_learning_test SOURCES ppo_learning_test.cpp LIBS mpyr_rl)
 mpyr_add_test(rl_ppo_config_test SOURCES ppo_config_test.cpp LIBS mpyr_rl)
+mpyr_add_test(rl_run_files_test SOURCES run_files_test.cpp LIBS mpyr_rl)
 mpyr_add_test(rl_env_shard_test SOURCES env_shard_test.cpp LIBS mpyr_rl)
 mpyr_add_test(rl_humanoid_env_test SOURCES humanoid_env_test.cpp LIBS mpyr_rl)
 mpyr_add_test(rl_tracking_task_test SOURCES tracking_task_test.cpp LIBS mpyr_rl)
