@@ -1,5 +1,5 @@
 // The export writers byte by byte where a format fixes the bytes (protobuf varints, the npy
-// header), and read back by the project's own zip and npy readers (humanoid/zip_reader.hpp,
+// header), and read back by the project's zip (libzip) and npy readers (humanoid/zip_reader.hpp,
 // humanoid/npz.hpp) where a reader exists: entries, CRCs, data alignment, values. PyTorch and
 // ONNX themselves read the files in tests/apps/export_formats_check.py.
 #include <gtest/gtest.h>
