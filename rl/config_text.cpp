@@ -116,6 +116,15 @@ std::string how_to_convert(const std::string& name) {
   return text;
 }
 
+// Quotes or brackets outside comments: old files never hold them, so a file with them is TOML
+// with a mistake rather than old text.
+bool has_toml_syntax(const std::string& text) {
+  std::istringstream stream(text);
+  for (std::string line; std::getline(stream, line);)
+    if (line.substr(0, line.find('#')).find_first_of("\"[") != std::string::npos) return true;
+  return false;
+}
+
 toml::table parse_toml(const std::string& text, const std::string& name) {
   try {
     return toml::parse(text, name);
@@ -134,7 +143,7 @@ toml::table parse_toml(const std::string& text, const std::string& name) {
     }
     if (reads_as_legacy && ends_with(name, ".txt"))
       return legacy;  // a stored copy from before TOML
-    if (reads_as_legacy) {
+    if (reads_as_legacy && !has_toml_syntax(text)) {
       message += " (if this is an old key = value config, not TOML: ";
       message += how_to_convert(name);
       message += ")";

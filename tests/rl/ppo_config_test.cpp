@@ -125,6 +125,9 @@ TEST(PpoConfig, ErrorsNameFileLineAndKey) {
   EXPECT_EQ(error_of("gamma = 0.9\nhorizon = 3x\n").rfind("bad.toml:2: Error while parsing decimal integer: expected digit, saw 'x' (", 0),
             0u);
   EXPECT_EQ(error_of("just words\n").rfind("bad.toml:1: ", 0), 0u);
+  // with TOML's quotes or brackets elsewhere it is a TOML file with a mistake: no conversion advice
+  EXPECT_EQ(error_of("matmul_precision = \"f32\"\nhorizon = 3x\n"),
+            "bad.toml:2: Error while parsing decimal integer: expected digit, saw 'x'");
   EXPECT_EQ(error_of("[ppo]\ngamma = 0.9\n"),
             "bad.toml:1: ppo: expected a number, a string, a boolean or an array, found a table (configs are flat: no "
             "[sections] or dotted keys)");
