@@ -9,6 +9,9 @@
 #include "nn/gemm_bf16.hpp"
 #include "pyramid/level_controller.hpp"
 #include "rl/ppo_config.hpp"
+#include "engine/trajectory.hpp"
+#include "viz/filmstrip.hpp"
+#include "viz/image.hpp"
 
 namespace mpyr::apps {
 
@@ -72,6 +75,30 @@ ProbeSetup load_probe_setup(const std::string& path, int level, const TeacherOpt
   auto motions = load_motions(options.motions, humanoid);
   return {std::move(pyramid), std::move(humanoid), std::move(motions),
           tracking_env_config(options, 1)};
+}
+
+ProbeOutputs parse_probe_outputs(cli::Args& args) {
+  ProbeOutputs outputs;
+  outputs.record = args.get_optional("record");
+  outputs.filmstrip = args.get_optional("filmstrip");
+  outputs.filmstrip_frames = static_cast<int>(args.get_int("filmstrip-frames", 6, 1, 64));
+  if (outputs.filmstrip && !outputs.record)
+    outputs.record = std::filesystem::path(*outputs.filmstrip).replace_extension(".traj").string();
+  return outputs;
+}
+
+void write_probe_filmstrip(const ProbeOutputs& outputs, const std::string& command) {
+  if (!outputs.filmstrip) return;
+  const engine::Trajectory trajectory = engine::read_trajectory(*outputs.record);
+  viz::FilmstripOptions options;
+  options.frames = viz::frames_evenly(trajectory.frame_count, outputs.filmstrip_frames);
+  options.cell_width = 192;
+  options.cell_height = 240;
+  std::vector<int> envs(static_cast<size_t>(trajectory.env_count));
+  for (int e = 0; e < trajectory.env_count; ++e) envs[static_cast<size_t>(e)] = e;
+  viz::write_png(viz::render_env_rows(trajectory, options, envs), *outputs.filmstrip);
+  std::fprintf(stderr, "%s: filmstrip %s (%d rows of %zu frames)\n", command.c_str(),
+               outputs.filmstrip->c_str(), trajectory.env_count, options.frames.size());
 }
 
 }  // namespace mpyr::apps

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -47,6 +48,17 @@ auto run_probe(const std::string& command, Probe&& probe) {
     throw cli::UsageError(command + ": " + e.what());
   }
 }
+
+// The probes' files: --record FILE.traj, --filmstrip FILE.png [--filmstrip-frames N (6)]; a
+// filmstrip without --record records beside it (FILE.traj).
+struct ProbeOutputs {
+  std::optional<std::string> record, filmstrip;
+  int filmstrip_frames = 6;
+};
+ProbeOutputs parse_probe_outputs(cli::Args& args);
+// After the probe wrote outputs.record: draws it as one filmstrip row per env (frames spread evenly
+// from the first to the last) into outputs.filmstrip, if set, and says so on stderr.
+void write_probe_filmstrip(const ProbeOutputs& outputs, const std::string& command);
 
 // Level `level` of a pyramid as the tracking controller (encoder mean, or a posterior sample).
 TrackingEvaluation evaluate_pyramid_level(

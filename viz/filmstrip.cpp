@@ -153,4 +153,20 @@ Image render_filmstrip(const engine::Trajectory& t, const FilmstripOptions& o) {
   return strip;
 }
 
+Image render_env_rows(const engine::Trajectory& t, FilmstripOptions o, const std::vector<int>& envs) {
+  if (envs.empty()) throw std::invalid_argument("filmstrip: no envs selected");
+  o.rows = 1;
+  o.cols = static_cast<int>(o.frames.size());
+  std::vector<Image> rows;
+  for (const int e : envs) {
+    o.env = e;
+    rows.push_back(render_filmstrip(t, o));  // checks the env and the frames
+  }
+  // each row carries the gap around it: overlap the gaps between neighbouring rows
+  const int row_height = rows[0].height - kCellGap;
+  Image figure(rows[0].width, kCellGap + row_height * static_cast<int>(rows.size()), kBackground);
+  for (size_t i = 0; i < rows.size(); ++i) figure.blit(rows[i], 0, static_cast<int>(i) * row_height);
+  return figure;
+}
+
 }  // namespace mpyr::viz

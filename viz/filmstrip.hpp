@@ -49,5 +49,10 @@ std::vector<std::string> cell_label_lines(const engine::Trajectory& trajectory, 
                                           int index);
 // Throws std::invalid_argument naming the option that does not fit the trajectory.
 Image render_filmstrip(const engine::Trajectory& trajectory, const FilmstripOptions& options);
+// One filmstrip row per env of `envs` (options.frames for each; options.env, rows and cols are
+// set per row), stacked top to bottom: the probes' figures, an env per alpha, cell or segment.
+// Throws std::invalid_argument for no envs or an env outside the trajectory.
+Image render_env_rows(const engine::Trajectory& trajectory, FilmstripOptions options,
+                      const std::vector<int>& envs);
 
 }  // namespace mpyr::viz

@@ -38,7 +38,8 @@ int probe_compose(cli::Args& args) {
   config.weights = args.get_doubles("weights", config.weights);
   config.steps = static_cast<int>(args.get_int("steps", config.steps, 1, 3000));
   const bool json = args.flag("json");
-  const auto record = args.get_optional("record");
+  const ProbeOutputs outputs = parse_probe_outputs(args);
+  const auto& record = outputs.record;
   const TeacherOptions options = parse_teacher_options(args, 0);
   args.finish();
   config.seed = options.engine.seed;
@@ -46,6 +47,7 @@ int probe_compose(cli::Args& args) {
   const pyramid::CompositionResult result = run_probe("probe compose", [&] {
     return pyramid::compose_latents(s.humanoid, s.motions, s.env, s.pyramid, config, record);
   });
+  write_probe_filmstrip(outputs, "probe compose");
   if (json) {
     std::printf("%s\n", pyramid::composition_json(result).c_str());
     return 0;
@@ -87,7 +89,7 @@ const cli::Registrar registrar(
     {"probe compose",
      "[--pyramid DIR (assets/models/pyramid)] [--context-level C (3)] [--edit-level M (1)] "
      "[--clips A,B (35_17,80_10)] [--weights 0,0.5,1] [--steps S (30)] [--json] "
-     "[--record FILE.traj] [--motions SET] [--seed K] [--threads T]",
+     "[--record FILE.traj] [--filmstrip FILE.png [--filmstrip-frames N (6)]] [--motions SET] [--seed K] [--threads T]",
      "latent composition: clip A's level-C context with clip B's level-M edits, decoded closed "
      "loop from clip A's start",
      probe_compose});

@@ -24,7 +24,8 @@ int probe_interpolate(cli::Args& args) {
   config.alphas = args.get_doubles("alphas", config.alphas);
   config.steps = static_cast<int>(args.get_int("steps", config.steps, 1, 3000));
   const bool json = args.flag("json");
-  const auto record = args.get_optional("record");
+  const ProbeOutputs outputs = parse_probe_outputs(args);
+  const auto& record = outputs.record;
   const TeacherOptions options = parse_teacher_options(args, 0);
   args.finish();
   config.seed = options.engine.seed;
@@ -32,6 +33,7 @@ int probe_interpolate(cli::Args& args) {
   const pyramid::InterpolationResult result = run_probe("probe interpolate", [&] {
     return pyramid::interpolate_latents(s.humanoid, s.motions, s.env, s.pyramid, config, record);
   });
+  write_probe_filmstrip(outputs, "probe interpolate");
   if (json) {
     std::printf("%s\n", pyramid::interpolation_json(result).c_str());
     return 0;
@@ -65,7 +67,7 @@ int probe_interpolate(cli::Args& args) {
 const cli::Registrar registrar(
     {"probe interpolate",
      "[--pyramid DIR (assets/models/pyramid)] [--level M (1)] [--clips A,B (35_17,80_10)] "
-     "[--alphas 0,0.25,0.5,0.75,1] [--steps S (30)] [--json] [--record FILE.traj] "
+     "[--alphas 0,0.25,0.5,0.75,1] [--steps S (30)] [--json] [--record FILE.traj] [--filmstrip FILE.png [--filmstrip-frames N (6)]] "
      "[--motions SET] [--seed K] [--threads T]",
      "latent interpolation between two clips' level-M latents, decoded closed loop from clip A's "
      "start",

@@ -23,7 +23,8 @@ int probe_transition(cli::Args& args) {
   config.segment_steps =
       static_cast<int>(args.get_int("segment-steps", config.segment_steps, 1, 3000));
   const bool json = args.flag("json");
-  const auto record = args.get_optional("record");
+  const ProbeOutputs outputs = parse_probe_outputs(args);
+  const auto& record = outputs.record;
   const TeacherOptions options = parse_teacher_options(args, 0);
   args.finish();
   config.seed = options.engine.seed;
@@ -31,6 +32,7 @@ int probe_transition(cli::Args& args) {
   const pyramid::TransitionResult result = run_probe("probe transition", [&] {
     return pyramid::transition_latents(s.humanoid, s.motions, s.env, s.pyramid, config, record);
   });
+  write_probe_filmstrip(outputs, "probe transition");
   if (json) {
     std::printf("%s\n", pyramid::transition_json(result).c_str());
     return 0;
@@ -60,7 +62,7 @@ int probe_transition(cli::Args& args) {
 const cli::Registrar registrar(
     {"probe transition",
      "[--pyramid DIR (assets/models/pyramid)] [--level M (1)] [--clips A,B,.. "
-     "(35_17,80_10,35_17,16_07,35_17)] [--segment-steps S (30)] [--json] [--record FILE.traj] "
+     "(35_17,80_10,35_17,16_07,35_17)] [--segment-steps S (30)] [--json] [--record FILE.traj] [--filmstrip FILE.png [--filmstrip-frames N (6)]] "
      "[--motions SET] [--seed K] [--threads T]",
      "one rollout tracking a sequence of clips through level-M latents, switching every S steps",
      probe_transition});

@@ -35,7 +35,8 @@ int probe_traverse(cli::Args& args) {
   config.steps = static_cast<int>(args.get_int("steps", 0, 0, 3000));
   const int top = static_cast<int>(args.get_int("top", 3, 1, 64));
   const bool json = args.flag("json");
-  const auto record = args.get_optional("record");
+  const ProbeOutputs outputs = parse_probe_outputs(args);
+  const auto& record = outputs.record;
   const TeacherOptions options = parse_teacher_options(args, 0);
   args.finish();
   config.seed = options.engine.seed;
@@ -43,6 +44,7 @@ int probe_traverse(cli::Args& args) {
   config.clip = clip_index(*s.motions, clip);
   const pyramid::TraversalResult result = pyramid::traverse_latents(
       s.humanoid, s.motions, s.env, s.pyramid, config, record, top);
+  write_probe_filmstrip(outputs, "probe traverse");
   if (json) {
     std::printf("%s\n", pyramid::traversal_json(result).c_str());
     return 0;
@@ -67,7 +69,7 @@ const cli::Registrar registrar(
     {"probe traverse",
      "[--pyramid DIR (assets/models/pyramid)] [--level L (3)] [--clip NAME|INDEX (0)] [--values N "
      "(5)] "
-     "[--range SIGMA (2)] [--steps S (H_l)] [--json] [--record FILE.traj [--top K (3)]] "
+     "[--range SIGMA (2)] [--steps S (H_l)] [--json] [--record FILE.traj [--top K (3)]] [--filmstrip FILE.png [--filmstrip-frames N (6)]] "
      "[--motions SET] [--seed K] [--threads T]",
      "latent traversal of a pyramid level: each coordinate over +-R prior sigma, ranked by its "
      "effect",

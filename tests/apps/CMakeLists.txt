@@ -178,6 +178,40 @@ foreach(level 1 2 3)
 endforeach()
 # the editing benchmark on the committed pyramid, briefly (its table: docs/probes.md): every level
 # reported; an empty edit leaves the motion as it was (locality 0, no distance at any step)
+# Level 1 redistilled from teacher v2 with clip switches (assets/models/pyramid_switches, issue
+# 12; levels 2 and 3 over it are the next runs): the manifest's per-row thresholds on the training
+# and held-out clips, and the transition sequence of docs/probes.md, which the committed z1
+# diverges on, held upright through every segment.
+set(PYRAMID_SWITCHES_DIR ${PROJECT_SOURCE_DIR}/assets/models/pyramid_switches)
+if(EXISTS ${PYRAMID_SWITCHES_DIR}/level1.manifest.json)
+  file(READ ${PYRAMID_SWITCHES_DIR}/level1.manifest.json switches_manifest)
+  foreach(row training held_out)
+    string(JSON min_success GET "${switches_manifest}" regression ${row} min_success_rate)
+    string(JSON max_g_mpjpe GET "${switches_manifest}" regression ${row} max_g_mpjpe_mm)
+    string(REPLACE "_" "-" row_clips ${row})
+    add_test(NAME pyramid_switches_level1_still_tracks_${row}
+             COMMAND $<TARGET_FILE:mpyr> eval tracking --pyramid ${PYRAMID_SWITCHES_DIR} --level 1 --threads 1
+                     --clips ${row_clips} --min-success ${min_success} --max-g-mpjpe ${max_g_mpjpe})
+    set_tests_properties(pyramid_switches_level1_still_tracks_${row} PROPERTIES LABELS unit TIMEOUT 300)
+  endforeach()
+  add_test(NAME pyramid_switches_level1_transition_stays_up
+           COMMAND $<TARGET_FILE:mpyr> probe transition --pyramid ${PYRAMID_SWITCHES_DIR} --level 1
+                   --clips 35_17,80_10,35_17,16_07,35_17 --json --threads 1)
+  set_tests_properties(pyramid_switches_level1_transition_stays_up PROPERTIES LABELS unit TIMEOUT 300
+                       PASS_REGULAR_EXPRESSION "\"stable\": true" FAIL_REGULAR_EXPRESSION "\"stable\": false")
+endif()
+
+# --filmstrip: a probe draws its recording, one row per env (here three alphas, four frames each),
+# and writes the trajectory beside it when --record is not given.
+if(EXISTS ${PYRAMID_DIR}/pyramid.ckpt)
+  add_test(NAME pyramid_probe_filmstrip
+           COMMAND $<TARGET_FILE:mpyr> probe interpolate --pyramid ${PYRAMID_DIR} --level 2 --clips 35_17,80_10
+                   --alphas 0,0.5,1 --steps 10 --threads 1 --filmstrip-frames 4
+                   --filmstrip ${CMAKE_CURRENT_BINARY_DIR}/pyramid_probe_filmstrip.png)
+  set_tests_properties(pyramid_probe_filmstrip PROPERTIES LABELS unit TIMEOUT 300
+                       PASS_REGULAR_EXPRESSION "trajectory .*pyramid_probe_filmstrip.traj.*filmstrip .*pyramid_probe_filmstrip.png \\(3 rows of 4 frames\\)")
+endif()
+
 add_test(NAME pyramid_editing_bench
          COMMAND $<TARGET_FILE:mpyr> probe bench --pyramid ${PYRAMID_DIR} --quick --json --threads 1)
 set_tests_properties(pyramid_editing_bench PROPERTIES LABELS unit TIMEOUT 300

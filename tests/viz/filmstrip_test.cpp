@@ -217,5 +217,43 @@ TEST(Filmstrip, TwoRendersGiveIdenticalPngBytes) {
   EXPECT_EQ(back.rgb, render_filmstrip(t, o).rgb);
 }
 
+// The probes' figure: one row per env, each row the env's own filmstrip, stacked with one gap
+// between rows; a second env in another pose draws a different row.
+TEST(Filmstrip, EnvRowsStackEachEnvsOwnStrip) {
+  Trajectory t = stick_figure(3);
+  t.env_count = 2;
+  std::vector<float> poses;
+  for (int f = 0; f < 3; ++f)
+    for (int e = 0; e < 2; ++e)
+      for (int b = 0; b < 3; ++b) {  // env 1's root (torso and head) 0.3 m lower than env 0's
+        const float* p = t.poses.data() + (static_cast<size_t>(f) * 3 + b) * 7;
+        for (int k = 0; k < 7; ++k) poses.push_back(p[k] - (e == 1 && k == 2 && b == 1 ? 0.3f : 0.0f));
+      }
+  t.poses = poses;
+  FilmstripOptions o = plain_options({0, 1, 2});
+  o.follow_root = false;
+  const Image rows = render_env_rows(t, o, {0, 1});
+  FilmstripOptions single = o;
+  single.env = 0;
+  const Image first = render_filmstrip(t, single);
+  single.env = 1;
+  const Image second = render_filmstrip(t, single);
+  ASSERT_EQ(rows.width, first.width);
+  ASSERT_EQ(rows.height, 2 * first.height - kCellGap);
+  const int row_height = first.height - kCellGap;
+  int differing = 0;
+  for (int y = 0; y < first.height; ++y)
+    for (int x = 0; x < first.width; ++x) {
+      EXPECT_EQ(rows.at(x, y + row_height), second.at(x, y)) << x << "," << y;
+      if (y + kCellGap < row_height) {
+        EXPECT_EQ(rows.at(x, y), first.at(x, y)) << x << "," << y;
+      }
+      differing += first.at(x, y) != second.at(x, y);
+    }
+  EXPECT_GT(differing, 1000);
+  EXPECT_THROW(render_env_rows(t, o, {}), std::invalid_argument);
+  EXPECT_THROW(render_env_rows(t, o, {0, 2}), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace mpyr::viz
