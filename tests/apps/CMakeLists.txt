@@ -179,20 +179,25 @@ endforeach()
 # the editing benchmark on the committed pyramid, briefly (its table: docs/probes.md): every level
 # reported; an empty edit leaves the motion as it was (locality 0, no distance at any step)
 # Level 1 redistilled from teacher v2 with clip switches (assets/models/pyramid_switches, issue
-# 12; levels 2 and 3 over it are the next runs): the manifest's per-row thresholds on the training
+# 12; its level 2 at update 900 of 1600, level 3 next): each level's manifest's per-row thresholds on the training
 # and held-out clips, and the transition sequence of docs/probes.md, which the committed z1
 # diverges on, held upright through every segment.
 set(PYRAMID_SWITCHES_DIR ${PROJECT_SOURCE_DIR}/assets/models/pyramid_switches)
 if(EXISTS ${PYRAMID_SWITCHES_DIR}/level1.manifest.json)
-  file(READ ${PYRAMID_SWITCHES_DIR}/level1.manifest.json switches_manifest)
-  foreach(row training held_out)
-    string(JSON min_success GET "${switches_manifest}" regression ${row} min_success_rate)
-    string(JSON max_g_mpjpe GET "${switches_manifest}" regression ${row} max_g_mpjpe_mm)
-    string(REPLACE "_" "-" row_clips ${row})
-    add_test(NAME pyramid_switches_level1_still_tracks_${row}
-             COMMAND $<TARGET_FILE:mpyr> eval tracking --pyramid ${PYRAMID_SWITCHES_DIR} --level 1 --threads 1
-                     --clips ${row_clips} --min-success ${min_success} --max-g-mpjpe ${max_g_mpjpe})
-    set_tests_properties(pyramid_switches_level1_still_tracks_${row} PROPERTIES LABELS unit TIMEOUT 300)
+  foreach(level 1 2 3)
+    if(NOT EXISTS ${PYRAMID_SWITCHES_DIR}/level${level}.manifest.json)
+      continue()
+    endif()
+    file(READ ${PYRAMID_SWITCHES_DIR}/level${level}.manifest.json switches_manifest)
+    foreach(row training held_out)
+      string(JSON min_success GET "${switches_manifest}" regression ${row} min_success_rate)
+      string(JSON max_g_mpjpe GET "${switches_manifest}" regression ${row} max_g_mpjpe_mm)
+      string(REPLACE "_" "-" row_clips ${row})
+      add_test(NAME pyramid_switches_level${level}_still_tracks_${row}
+               COMMAND $<TARGET_FILE:mpyr> eval tracking --pyramid ${PYRAMID_SWITCHES_DIR} --level ${level} --threads 1
+                       --clips ${row_clips} --min-success ${min_success} --max-g-mpjpe ${max_g_mpjpe})
+      set_tests_properties(pyramid_switches_level${level}_still_tracks_${row} PROPERTIES LABELS unit TIMEOUT 300)
+    endforeach()
   endforeach()
   add_test(NAME pyramid_switches_level1_transition_stays_up
            COMMAND $<TARGET_FILE:mpyr> probe transition --pyramid ${PYRAMID_SWITCHES_DIR} --level 1
