@@ -320,7 +320,7 @@ Model Reader::read(const tinyxml2::XMLDocument& doc) {
   static const std::set<std::string_view> supported_sections = {
       "compiler",  "option",  "size",     "default", "asset",
       "worldbody", "contact", "actuator", "sensor",  "visual"};
-  int top_level_defaults = 0;
+  int top_level_defaults = 0, worldbodies = 0;
   for (const XMLElement* c = root->FirstChildElement(); c; c = c->NextSiblingElement()) {
     if (!supported_sections.count(c->Name())) {
       fail(c,
@@ -329,6 +329,10 @@ Model Reader::read(const tinyxml2::XMLDocument& doc) {
     }
     if (std::string_view(c->Name()) == "default" && ++top_level_defaults > 1) {
       fail(c, "only one top-level <default> is supported; nest classes inside it");
+    }
+    // A second <worldbody> would interleave world geoms with the first one's bodies.
+    if (std::string_view(c->Name()) == "worldbody" && ++worldbodies > 1) {
+      fail(c, "only one <worldbody> is supported; put every body and world geom in it");
     }
   }
 
@@ -366,7 +370,16 @@ Model Reader::read(const tinyxml2::XMLDocument& doc) {
   check_unique_names(model_.geom_name, geom_line_, "geom");
   check_unique_names(model_.actuator_name, actuator_line_, "actuator");
 
-  model_.finalize();
+  // What the model's own checks refuse is still an error of this file.
+  try {
+    model_.finalize();
+  } catch (const MjcfError&) {
+    throw;
+  } catch (const std::runtime_error& error) {
+    std::string problem = error.what();  // "<file>: model: ..."
+    if (problem.rfind(file_ + ": ", 0) == 0) problem.erase(0, file_.size() + 2);
+    throw MjcfError(file_, 0, problem);
+  }
   check_moving_bodies_have_mass();
   return std::move(model_);
 }

@@ -78,6 +78,7 @@ class Reader {
     position_ += size;
   }
   size_t position() const { return position_; }
+  size_t remaining() const { return end_ - position_; }
   const std::byte* at(size_t offset) const { return data_.data() + offset; }
 
  private:
@@ -286,11 +287,22 @@ Checkpoint Checkpoint::from_bytes(const std::vector<std::byte>& data, const std:
       tensor.shape.push_back(dim);
     }
     const uint64_t byte_count = reader.value<uint64_t>(context);
-    if (byte_count != static_cast<uint64_t>(element_count(tensor.shape)) * dtype_size(tensor.dtype))
+    // The shape's byte size without overflow: a corrupt shape may multiply past 2^64.
+    uint64_t shape_bytes = dtype_size(tensor.dtype);
+    bool overflow = false;
+    for (const int64_t dim : tensor.shape)
+      overflow = overflow || __builtin_mul_overflow(shape_bytes, static_cast<uint64_t>(dim), &shape_bytes);
+    if (overflow || byte_count != shape_bytes)
       throw CheckpointError("checkpoint " + file + ": corrupt " + context + ": " +
                             std::to_string(byte_count) + " data bytes do not match shape " +
                             shape_string(tensor.shape));
     const uint64_t checksum = reader.value<uint64_t>(context);
+    // Checked before allocating, so a corrupt size cannot ask for more memory than the file has.
+    if (byte_count > reader.remaining())
+      throw CheckpointError("checkpoint " + file + ": truncated in the data of " + context + " (needs " +
+                            std::to_string(byte_count) + " bytes at offset " +
+                            std::to_string(reader.position()) + ", file has " +
+                            std::to_string(reader.remaining()) + " left)");
     tensor.bytes.resize(byte_count);
     reader.raw(tensor.bytes.data(), byte_count, "the data of " + context);
     if (fnv1a64(tensor.bytes.data(), tensor.bytes.size()) != checksum)

@@ -21,7 +21,7 @@ add_test(NAME layering_check
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering_check.cmake)
 set_tests_properties(layering_check PROPERTIES LABELS unit)
 
-foreach(suite engine nn humanoid viz viewer rl pyramid apps python)
+foreach(suite engine nn humanoid viz viewer rl pyramid apps python fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
     add_subdirectory(${suite})
   endif()

@@ -728,6 +728,15 @@ TEST(MjcfLoaderErrors, DefaultsAndClasses) {
   expect_error("<mujoco>\n<default>\n<site/>\n</default>\n</mujoco>", 3, {"<site>"});
 }
 
+// Found by the parser fuzzer (tests/fuzz): a second <worldbody> put world geoms after the first
+// one's bodies, which the model then refused with an error that was not an MjcfError.
+TEST(MjcfLoaderErrors, OneWorldbodyOnly) {
+  expect_error(
+      "<mujoco>\n<worldbody>\n<body><geom size=\"1\"/></body>\n</worldbody>\n<worldbody>\n"
+      "<geom type=\"plane\" size=\"1 1 1\"/>\n</worldbody>\n</mujoco>",
+      5, {"<worldbody>", "only one <worldbody>"});
+}
+
 // Every rejected model above that is valid MJCF for MuJoCo would be a gap in the subset; those
 // that MuJoCo itself rejects, it must reject too (so our rule is MuJoCo's, not a new one).
 TEST(MjcfLoaderErrors, MuJoCoRejectsTheSameModels) {

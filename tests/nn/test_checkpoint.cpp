@@ -2,6 +2,7 @@
 // missing tensors; errors must name the tensor.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -106,6 +107,29 @@ TEST_F(CheckpointTest, CorruptDataNamesTheTensor) {
   const std::string error = load_error(path);
   EXPECT_NE(error.find("corrupt"), std::string::npos) << error;
   EXPECT_NE(error.find("norm.mean"), std::string::npos) << error;
+}
+
+// Found by the parser fuzzer (tests/fuzz): a corrupt shape and byte count that agree with each
+// other must not make the reader allocate what the file does not hold, nor wrap around 2^64.
+TEST_F(CheckpointTest, HugeOrOverflowingSizesAreRefusedBeforeAllocating) {
+  const fs::path path = directory_ / "a.ckpt";
+  sample().save(path);
+  const std::vector<char> good = read(path);
+  // actor.w0's entry: dims at offsets 36 and 44, data byte count at 52 (see the truncation test).
+  auto patched = [&](int64_t dim0, int64_t dim1, uint64_t data_bytes) {
+    std::vector<char> bytes = good;
+    std::memcpy(bytes.data() + 36, &dim0, 8);
+    std::memcpy(bytes.data() + 44, &dim1, 8);
+    std::memcpy(bytes.data() + 52, &data_bytes, 8);
+    write(path, bytes);
+    return load_error(path);
+  };
+  const int64_t big = int64_t{1} << 40;
+  const std::string huge = patched(big, 3, static_cast<uint64_t>(big) * 3 * 4);  // 12 TiB claimed
+  EXPECT_NE(huge.find("truncated in the data of tensor 'actor.w0'"), std::string::npos) << huge;
+  // 2^40 x 2^40 floats is 2^82 bytes, which wraps to 0 in 64 bits.
+  const std::string wrapped = patched(big, big, 0);
+  EXPECT_NE(wrapped.find("0 data bytes do not match shape"), std::string::npos) << wrapped;
 }
 
 TEST_F(CheckpointTest, CorruptNameIsCaughtByTheFileChecksum) {
