@@ -36,6 +36,9 @@ pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET GLOBAL libzip)
 find_package(tomlplusplus 3 REQUIRED CONFIG)
 # JSON (nlohmann-json3-dev, header-only): reading run files, quoting the commands' JSON strings.
 find_package(nlohmann_json 3 REQUIRED CONFIG)
+# The command line (libcli11-dev, header-only): the commands' options and their --help
+# (apps/cli.cpp, apps/main.cpp; found here so that tests/apps sees the target too).
+find_package(CLI11 2 REQUIRED CONFIG)
 
 enable_testing()
 include(CTest)

@@ -27,19 +27,24 @@ std::string default_model_path() {
 #endif
 }
 
-EngineOptions parse_engine_options(cli::Args& args) {
-  EngineOptions o;
-  o.model_path = args.get_string("model", default_model_path());
-  o.precision = args.get_choice("precision", "float", {"float", "double"});
-  o.threads = static_cast<int>(args.get_int("threads", 1, 1, 1024));
-  o.seed = static_cast<std::uint64_t>(args.get_int("seed", 1, 0, 1L << 62));
-  o.config.gain_scale = args.get_double("gain-scale", 1.0, 0.0, 1e3);
-  o.config.timestep = args.get_double("dt", 1.0 / 120.0, 1e-5, 0.1);
-  if (args.flag("no-contacts")) o.config.contacts = false;
-  if (args.flag("no-self-collision")) o.config.self_collision = false;
-  set_thread_count(o.threads);
-  return o;
+void add_engine_options(CLI::App& app, EngineOptions& o) {
+  if (o.model_path.empty()) o.model_path = default_model_path();
+  cli::add_string(app, "model", o.model_path, "the humanoid (MJCF)", "FILE");
+  cli::add_choice(app, "precision", o.precision, {"float", "double"},
+                  "the simulation's floating-point type");
+  cli::add_int(app, "threads", o.threads, 1, 1024, "threads of the simulation and the networks");
+  cli::add_int(app, "seed", o.seed, 0, 1L << 62, "seed of the run's random draws");
+  cli::add_number(app, "gain-scale", o.config.gain_scale, 0.0, 1e3, "scale of the PD gains");
+  cli::add_number(app, "dt", o.config.timestep, 1e-5, 0.1, "physics timestep in seconds");
+  cli::add_flag(
+      app, "no-contacts", [&o] { o.config.contacts = false; },
+      "no contacts at all (ground included)");
+  cli::add_flag(
+      app, "no-self-collision", [&o] { o.config.self_collision = false; },
+      "no contacts between the humanoid's own bodies");
 }
+
+void finish_engine_options(const EngineOptions& options) { set_thread_count(options.threads); }
 
 void set_thread_count(int threads) {
   omp_set_num_threads(threads);

@@ -22,9 +22,11 @@ struct EngineOptions {
 // Path of the bundled Z-up SMPL humanoid (found relative to the executable or the source tree).
 std::string default_model_path();
 
-// Reads --model, --precision, --threads, --seed, --gain-scale, --dt, --no-contacts,
-// --no-self-collision, and sets the thread count (set_thread_count).
-EngineOptions parse_engine_options(cli::Args& args);
+// Declares --model, --precision, --threads, --seed, --gain-scale, --dt, --no-contacts and
+// --no-self-collision on `app`, bound to `options` (whose values are the defaults).
+void add_engine_options(CLI::App& app, EngineOptions& options);
+// After the parse: sets the options' thread count (set_thread_count).
+void finish_engine_options(const EngineOptions& options);
 
 // One thread count for everything: the engine's OpenMP blocks (for the calling thread), nn's
 // GEMM partitions and loops.

@@ -77,14 +77,20 @@ ProbeSetup load_probe_setup(const std::string& path, int level, const TeacherOpt
           tracking_env_config(options, 1)};
 }
 
-ProbeOutputs parse_probe_outputs(cli::Args& args) {
-  ProbeOutputs outputs;
-  outputs.record = args.get_optional("record");
-  outputs.filmstrip = args.get_optional("filmstrip");
-  outputs.filmstrip_frames = static_cast<int>(args.get_int("filmstrip-frames", 6, 1, 64));
+void add_probe_outputs(CLI::App& app, ProbeOutputs& outputs) {
+  cli::add_optional(app, "record", outputs.record, "record the probe's rollouts (a trajectory)",
+                    "FILE.traj");
+  cli::add_optional(app, "filmstrip", outputs.filmstrip,
+                    "draw the recording as one filmstrip row per env (recorded beside it "
+                    "without --record)",
+                    "FILE.png");
+  cli::add_int(app, "filmstrip-frames", outputs.filmstrip_frames, 1, 64,
+               "frames of each filmstrip row");
+}
+
+void finish_probe_outputs(ProbeOutputs& outputs) {
   if (outputs.filmstrip && !outputs.record)
     outputs.record = std::filesystem::path(*outputs.filmstrip).replace_extension(".traj").string();
-  return outputs;
 }
 
 void write_probe_filmstrip(const ProbeOutputs& outputs, const std::string& command) {

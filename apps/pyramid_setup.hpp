@@ -55,7 +55,9 @@ struct ProbeOutputs {
   std::optional<std::string> record, filmstrip;
   int filmstrip_frames = 6;
 };
-ProbeOutputs parse_probe_outputs(cli::Args& args);
+void add_probe_outputs(CLI::App& app, ProbeOutputs& outputs);
+// After the parse: a filmstrip without --record records beside it.
+void finish_probe_outputs(ProbeOutputs& outputs);
 // After the probe wrote outputs.record: draws it as one filmstrip row per env (frames spread evenly
 // from the first to the last) into outputs.filmstrip, if set, and says so on stderr.
 void write_probe_filmstrip(const ProbeOutputs& outputs, const std::string& command);

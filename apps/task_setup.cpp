@@ -18,14 +18,18 @@
 
 namespace mpyr::apps {
 
-TaskChoice parse_task_choice(cli::Args& args) {
-  TaskChoice choice;
-  choice.task = args.get_choice("task", choice.task, {"speed", "reach", "strike"});
-  choice.interface =
-      args.get_choice("interface", choice.interface, {"raw", "z1", "z2", "z3", "residual", "moi"});
-  const std::string pyramid = args.get_string("pyramid", default_pyramid_path());
-  if (choice.interface != "raw") choice.pyramid = pyramid;
-  return choice;
+void add_task_choice(CLI::App& app, TaskChoice& choice) {
+  choice.pyramid = default_pyramid_path();
+  cli::add_choice(app, "task", choice.task, {"speed", "reach", "strike"}, "the downstream task");
+  cli::add_choice(app, "interface", choice.interface, {"raw", "z1", "z2", "z3", "residual", "moi"},
+                  "the action interface: raw PD targets, a pyramid level's latent, the Residual "
+                  "Interfaces or the Mixture of Interfaces");
+  cli::add_string(app, "pyramid", choice.pyramid, "the frozen pyramid of the latent interfaces",
+                  "DIR");
+}
+
+void finish_task_choice(TaskChoice& choice) {
+  if (choice.interface == "raw") choice.pyramid.clear();
 }
 
 std::string to_string(const TaskChoice& choice) {

@@ -29,9 +29,11 @@ struct TaskChoice {
   }
 };
 
-// --task, --interface and --pyramid (default: the committed pyramid), checked against the tasks
-// and interfaces that exist.
-TaskChoice parse_task_choice(cli::Args& args);
+// Declares --task, --interface and --pyramid (default: the committed pyramid) on `app`, bound to
+// `choice`; the tasks and interfaces are those that exist.
+void add_task_choice(CLI::App& app, TaskChoice& choice);
+// After the parse: the raw interface has no pyramid.
+void finish_task_choice(TaskChoice& choice);
 // "task = speed\ninterface = z2\npyramid = DIR\n", and back (errors name the file and line).
 std::string to_string(const TaskChoice& choice);
 TaskChoice load_task_choice(const std::string& path);

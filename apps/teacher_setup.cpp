@@ -14,25 +14,31 @@ std::string default_motion_set_path() {
   return (model.parent_path().parent_path() / "data" / "motions" / "cmu.motionset").string();
 }
 
-TeacherOptions parse_teacher_options(cli::Args& args, int default_envs) {
-  TeacherOptions o;
-  o.motions = args.get_string("motions", default_motion_set_path());
-  const std::string held_out = args.get_string("held-out", "");
-  if (held_out == "none") {
+void add_teacher_options(CLI::App& app, TeacherOptions& o, int default_envs) {
+  o.motions = default_motion_set_path();
+  o.envs = default_envs;
+  o.engine.config.gain_scale = kTrackingGainScale;
+  cli::add_string(app, "motions", o.motions, "the motion set", "SET");
+  cli::default_text(cli::add_string(app, "held-out", o.held_out,
+                                    "the held-out clips (a clip list file), or none", "FILE|none"),
+                    "the motion set's sibling .heldout when there is one");
+  CLI::Option* envs = cli::add_int(app, "envs", o.envs, 1, 1 << 20, "envs stepped at once");
+  if (default_envs <= 0) cli::default_text(envs, "none: this command sizes its own envs");
+  cli::add_int(app, "episode-steps", o.max_episode_steps, 1, 1 << 24,
+               "the longest episode, in control steps");
+  add_engine_options(app, o.engine);
+}
+
+void finish_teacher_options(TeacherOptions& o) {
+  if (o.held_out == "none") {
     o.held_out.clear();
-  } else if (!held_out.empty()) {
-    o.held_out = held_out;
-  } else {
+  } else if (o.held_out.empty()) {
     std::filesystem::path split(o.motions);
     if (split.extension() == ".motionset") split.replace_extension(".heldout");
-    if (split != std::filesystem::path(o.motions) && std::filesystem::exists(split)) o.held_out = split.string();
+    if (split != std::filesystem::path(o.motions) && std::filesystem::exists(split))
+      o.held_out = split.string();
   }
-  o.envs = static_cast<int>(args.get_int("envs", default_envs, 1, 1 << 20));
-  o.max_episode_steps = static_cast<int>(args.get_int("episode-steps", 300, 1, 1 << 24));
-  const bool gain_given = args.get_optional("gain-scale").has_value();
-  o.engine = parse_engine_options(args);
-  if (!gain_given) o.engine.config.gain_scale = kTrackingGainScale;
-  return o;
+  finish_engine_options(o.engine);
 }
 
 std::shared_ptr<const humanoid::MotionLibrary> load_motions(const std::string& path, const engine::Model& model) {

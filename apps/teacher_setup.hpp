@@ -31,9 +31,13 @@ struct TeacherOptions {
   int max_episode_steps = 300;
 };
 
-// Reads --motions, --held-out FILE|none, --envs, --episode-steps and the engine options (gain scale
-// defaulting to kTrackingGainScale).
-TeacherOptions parse_teacher_options(cli::Args& args, int default_envs);
+// Declares --motions, --held-out FILE|none, --envs (default_envs; 0 for a command that sizes its
+// own envs and ignores it), --episode-steps and the engine options (gain scale defaulting to
+// kTrackingGainScale) on `app`, bound to `options`.
+void add_teacher_options(CLI::App& app, TeacherOptions& options, int default_envs);
+// After the parse: the held-out split (none, the file given, or by default the motion set's
+// sibling .heldout when there is one) and the thread count.
+void finish_teacher_options(TeacherOptions& options);
 
 std::shared_ptr<const humanoid::MotionLibrary> load_motions(const std::string& path, const engine::Model& model);
 // The held-out clips of options.held_out in `library` (none without a split).

@@ -92,20 +92,26 @@ rl::PpoConfig prepare_run_directory(const TrainingRunOptions& options, const rl:
   return rl::parse_ppo_config(text, (fs::path(options.directory) / "config.txt").string());
 }
 
-TrainingRunOptions parse_run_options(cli::Args& args, const std::string& label, long iterations) {
-  TrainingRunOptions run;
+void add_run_options(CLI::App& app, TrainingRunOptions& run, const std::string& label,
+                     long iterations) {
   run.label = label;
-  run.directory = args.get_string("out", "");
-  if (const auto resume_dir = args.get_optional("resume")) {
-    run.directory = *resume_dir;
-    run.resume = true;
-  }
-  run.iterations = args.get_int("iterations", iterations, 1, 100000000);
-  run.checkpoint_every = args.get_int("checkpoint-every", 10, 1, 100000000);
-  return run;
+  run.iterations = iterations;
+  cli::add_string(app, "out", run.directory, "the new run's directory", "DIR");
+  cli::add_text(
+      app, "resume",
+      [&run](const std::string& directory) {
+        run.directory = directory;
+        run.resume = true;
+      },
+      "continue the run in DIR (its settings are the stored ones)", "DIR");
+  cli::add_int(app, "iterations", run.iterations, 1, 100000000,
+               "iterations in all, those of a resumed run's earlier calls included");
+  cli::add_int(app, "checkpoint-every", run.checkpoint_every, 1, 100000000,
+               "iterations between checkpoints");
 }
 
-TeacherOptions parse_run_env_options(cli::Args& args, const TrainingRunOptions& run, int default_envs) {
+void finish_run_env_options(const cli::Invocation& call, const TrainingRunOptions& run,
+                            TeacherOptions& options) {
   const RunShape shape = run.resume ? run_shape(run.directory) : RunShape{};
   const int run_envs = shape.envs;
   const int ranks = run.communicator ? run.communicator->size() : 1;
@@ -115,12 +121,14 @@ TeacherOptions parse_run_env_options(cli::Args& args, const TrainingRunOptions& 
                           (shape.ranks == 1 ? std::string("one process (no mpirun, or mpirun -np 1)")
                                             : "mpirun -np " + std::to_string(shape.ranks)) +
                           ", not " + std::to_string(ranks));
-  const bool envs_given = args.get_optional("envs").has_value();
-  TeacherOptions options = parse_teacher_options(args, run_envs > 0 ? run_envs : default_envs);
-  if (envs_given && run_envs > 0 && options.envs != run_envs)
-    throw cli::UsageError(run.label + ": " + run.directory + " steps " + std::to_string(run_envs) +
-                          " envs; resume it without --envs or with --envs " + std::to_string(run_envs));
-  return options;
+  if (run_envs > 0) {
+    if (!call.given("envs")) options.envs = run_envs;
+    if (options.envs != run_envs)
+      throw cli::UsageError(
+          run.label + ": " + run.directory + " steps " + std::to_string(run_envs) +
+          " envs; resume it without --envs or with --envs " + std::to_string(run_envs));
+  }
+  finish_teacher_options(options);
 }
 
 std::vector<std::string> copy_run_logs(const std::string& run_dir, const std::string& out_dir, const std::string& prefix,

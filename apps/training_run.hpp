@@ -64,14 +64,17 @@ rl::PpoConfig prepare_run_directory(const TrainingRunOptions& options, const rl:
 // The same for any learner's config text: a new run writes `config_text` to <dir>/config.txt, a
 // resumed one returns the stored text.
 std::string prepare_run_directory(const TrainingRunOptions& options, const std::string& config_text);
-// Reads --out DIR (a new run) or --resume DIR, --iterations (default `iterations`) and
-// --checkpoint-every (10) into a run's options.
-TrainingRunOptions parse_run_options(cli::Args& args, const std::string& label, long iterations);
-// The tracking env options of a run (apps/teacher_setup.hpp): a resumed run steps its checkpoint's
+// Declares --out DIR (a new run) or --resume DIR, --iterations (default `iterations`) and
+// --checkpoint-every (10) on `app`, bound to a run's options labelled `label`.
+void add_run_options(CLI::App& app, TrainingRunOptions& run, const std::string& label,
+                     long iterations);
+// The tracking env options of a run (apps/teacher_setup.hpp: add_teacher_options with
+// `default_envs`, after the parse finish_run_env_options): a resumed run steps its checkpoint's
 // env count unless --envs says otherwise, which is refused naming both counts, and resumes with
 // the ranks it was written by (refused naming both counts otherwise). --envs is the run's count
 // over every rank (rl/env_shard.hpp splits it).
-TeacherOptions parse_run_env_options(cli::Args& args, const TrainingRunOptions& run, int default_envs);
+void finish_run_env_options(const cli::Invocation& call, const TrainingRunOptions& run,
+                            TeacherOptions& options);
 // An export's copies of a run's log.jsonl and eval.jsonl, as <prefix>.log.jsonl and
 // <prefix>.evals.jsonl in `out_dir` (log.jsonl / evals.jsonl for an empty prefix), so that its
 // curves can be plotted from the export; absent ones are skipped with a note naming `command`.

@@ -37,9 +37,10 @@ void bind_replay(py::module_& m) {
         if (steps < 0)
           throw py::value_error("replay_hash: steps expects an integer >= 0, got " +
                                 std::to_string(steps));
-        cli::Args args("replay_hash", option_words(options));
-        const apps::EngineOptions engine = apps::parse_engine_options(args);
-        args.finish();
+        apps::EngineOptions engine;
+        cli::parse_words("replay_hash", option_words(options),
+                         [&](CLI::App& app) { apps::add_engine_options(app, engine); });
+        apps::finish_engine_options(engine);
         apps::ReplayOptions replay;
         replay.envs = static_cast<int>(envs);
         replay.steps = steps;

@@ -18,12 +18,14 @@ TaskEnv::TaskEnv(const std::string& task, const std::vector<std::string>& option
                           task + "'");
   std::vector<std::string> words = options;
   if (task != "tracking") words.insert(words.end(), {"--task", task});
-  cli::Args args("VectorEnv", words);
+  cli::parse_words("VectorEnv", words, [&](CLI::App& app) {
+    apps::add_task_choice(app, choice_);
+    apps::add_teacher_options(app, options_, kDefaultEnvs);
+  });
+  apps::finish_task_choice(choice_);
   // tracking takes the interface and pyramid options of a downstream task, not its --task
-  choice_ = apps::parse_task_choice(args);
   if (task == "tracking") choice_.task = task;
-  options_ = apps::parse_teacher_options(args, kDefaultEnvs);
-  args.finish();
+  apps::finish_teacher_options(options_);
 
   const int envs = options_.envs;
   pyramid_ = apps::load_task_pyramid(choice_);

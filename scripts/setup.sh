@@ -8,7 +8,7 @@ PACKAGES=(
   libeigen3-dev libccd-dev libfcl-dev libtinyxml2-dev libmujoco-dev
   libbenchmark-dev libgtest-dev libgmock-dev
   libpng-dev zlib1g-dev libzip-dev
-  nlohmann-json3-dev libtomlplusplus-dev
+  nlohmann-json3-dev libtomlplusplus-dev libcli11-dev
   libopenblas-dev
   python3-torch python3-matplotlib libblis-dev libdnnl-dev
   python3-dev python3-pybind11 python3-pytest python3-numpy python3-onnx

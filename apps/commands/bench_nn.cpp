@@ -222,26 +222,30 @@ std::string case_name(const Case& c) {
          std::to_string(c.batch) + "/t" + std::to_string(c.threads);
 }
 
-int run_bench_nn(mpyr::cli::Args& args) {
-  const bool json = args.flag("json");
-  const std::vector<int> threads = split_ints("threads", args.get_string("threads", "1,2"), 1, 256);
-  const std::vector<int> batches =
-      split_ints("batches", args.get_string("batches", "512,1024,4096"), 1, 1 << 20);
-  const std::vector<std::string> nets = split(args.get_string("nets", "actor,decoder,compact"));
-  const std::string modes =
-      args.get_choice("modes", "both", {"forward", "forward_backward", "both"});
-  const int rounds = static_cast<int>(args.get_int("rounds", 3, 1, 100));
-  const double min_seconds = args.get_double("min-time", 0.2, 0.0, 60.0);
-  const bool use_torch = !args.flag("no-torch");
-  const std::string python = args.get_string("python", "/usr/bin/python3");
-  const std::string script = find_peer_script(args.get_string("torch-script", ""));
-  const std::string gemm = args.get_string("gemm", std::string(mpyr::nn::gemm_backend().name));
-  args.finish();
-  if (!mpyr::nn::set_gemm_backend(gemm)) {
-    std::string names;
-    for (const auto& backend : mpyr::nn::gemm_backends()) names += " " + std::string(backend.name);
-    throw mpyr::cli::UsageError("--gemm: unknown backend '" + gemm + "', this build has" + names);
-  }
+struct BenchOptions {
+  bool json = false;
+  std::string threads = "1,2", batches = "512,1024,4096", nets = "actor,decoder,compact";
+  std::string modes = "both";
+  int rounds = 3;
+  double min_seconds = 0.2;
+  bool no_torch = false;
+  std::string python = "/usr/bin/python3";
+  std::string torch_script;
+  std::string gemm = std::string(mpyr::nn::gemm_backend().name);
+};
+
+int run_bench_nn(const BenchOptions& o) {
+  const bool json = o.json;
+  const std::vector<int> threads = split_ints("threads", o.threads, 1, 256);
+  const std::vector<int> batches = split_ints("batches", o.batches, 1, 1 << 20);
+  const std::vector<std::string> nets = split(o.nets);
+  const std::string& modes = o.modes;
+  const int rounds = o.rounds;
+  const double min_seconds = o.min_seconds;
+  const bool use_torch = !o.no_torch;
+  const std::string& python = o.python;
+  const std::string script = find_peer_script(o.torch_script);
+  mpyr::nn::set_gemm_backend(o.gemm);
 
   std::vector<const Network*> networks;
   for (const std::string& name : nets) {
@@ -358,12 +362,31 @@ int run_bench_nn(mpyr::cli::Args& args) {
   return 0;
 }
 
+mpyr::cli::Run setup(CLI::App& app) {
+  namespace cli = mpyr::cli;
+  auto o = std::make_shared<BenchOptions>();
+  std::vector<std::string> backends;
+  for (const auto& backend : mpyr::nn::gemm_backends()) backends.emplace_back(backend.name);
+  cli::add_flag(app, "json", o->json, "print the results as one JSON object");
+  cli::add_string(app, "threads", o->threads, "thread counts, each in [1, 256]", "N,...");
+  cli::add_string(app, "batches", o->batches, "batch sizes, each in [1, 1048576]", "N,...");
+  cli::add_string(app, "nets", o->nets, "networks: actor, decoder, compact", "NAME,...");
+  cli::add_choice(app, "modes", o->modes, {"forward", "forward_backward", "both"},
+                  "the passes timed");
+  cli::add_int(app, "rounds", o->rounds, 1, 100, "interleaved rounds (the best counts)");
+  cli::add_number(app, "min-time", o->min_seconds, 0.0, 60.0,
+                  "seconds a measurement lasts at least");
+  cli::add_flag(app, "no-torch", o->no_torch, "time no PyTorch peer");
+  cli::add_string(app, "python", o->python, "the PyTorch peer's Python", "FILE");
+  cli::default_text(
+      cli::add_string(app, "torch-script", o->torch_script, "the peer script", "FILE"),
+      "bench/nn/torch_peer.py above the executable");
+  cli::add_choice(app, "gemm", o->gemm, backends, "the GEMM backend of our MLP");
+  return [o](const cli::Invocation&) { return run_bench_nn(*o); };
+}
+
 const mpyr::cli::Registrar registrar(
     {"bench nn",
-     "[--json] [--threads 1,2] [--batches 512,1024,4096] [--nets actor,decoder,compact] "
-     "[--modes forward|forward_backward|both] [--rounds 3] [--min-time 0.2] [--no-torch] "
-     "[--python /usr/bin/python3] [--torch-script PATH] [--gemm BACKEND]",
-     "time nn MLP forward/backward against the best raw GEMM and PyTorch in the same run",
-     run_bench_nn});
+     "time nn MLP forward/backward against the best raw GEMM and PyTorch in the same run", setup});
 
 }  // namespace

@@ -327,18 +327,27 @@ struct Results {
   std::vector<Round> rounds;
 };
 
+struct BenchOptions {
+  bool json = false;
+  int batch = 4096;
+  double seconds = 5.0;
+  int rounds = 5;
+  int mujoco_envs = 256;  // at most batch unless given
+  int probe_envs = 64;
+  double probe_seconds = 2.0;
+  double warmup = 0.0;
+};
+
 template <class Real>
-int run_bench(cli::Args& args, const EngineOptions& options) {
-  const bool json = args.flag("json");
-  const int batch = static_cast<int>(args.get_int("batch", 4096, 1, 1 << 20));
-  const double seconds = args.get_double("seconds", 5.0, 0.01, 1e5);
-  const int rounds = static_cast<int>(args.get_int("rounds", 5, 1, 1000));
-  const int mujoco_envs =
-      static_cast<int>(args.get_int("mujoco-envs", std::min(batch, 256), 1, 1 << 16));
-  const int probe_envs = static_cast<int>(args.get_int("probe-envs", 64, 1, 1 << 16));
-  const double probe_seconds = args.get_double("probe-seconds", 2.0, 0.0, 1e4);
-  const double warmup = args.get_double("warmup", 0.0, 0.0, 1e4);
-  args.finish();
+int run_bench(const BenchOptions& o, const EngineOptions& options) {
+  const bool json = o.json;
+  const int batch = o.batch;
+  const double seconds = o.seconds;
+  const int rounds = o.rounds;
+  const int mujoco_envs = o.mujoco_envs;
+  const int probe_envs = o.probe_envs;
+  const double probe_seconds = o.probe_seconds;
+  const double warmup = o.warmup;
   const int threads = options.threads;
   const double ours_dt = options.config.timestep;
   const Machine machine = read_machine();
@@ -637,22 +646,35 @@ int run_bench(cli::Args& args, const EngineOptions& options) {
 // directory; the bench reads the counters in mjData::warning instead and reports them itself.
 void ignore_mujoco_warning(const char*) {}
 
-int bench_physics_main(cli::Args& args) {
-  const EngineOptions options = parse_engine_options(args);
-  mju_user_warning = ignore_mujoco_warning;
-  return options.precision == "double" ? run_bench<double>(args, options)
-                                       : run_bench<float>(args, options);
+cli::Run setup(CLI::App& app) {
+  auto o = std::make_shared<BenchOptions>();
+  auto engine = std::make_shared<EngineOptions>();
+  cli::add_flag(app, "json", o->json, "print the results as one JSON object");
+  cli::add_int(app, "batch", o->batch, 1, 1 << 20, "envs of our engine, stepped at once");
+  cli::add_number(app, "seconds", o->seconds, 0.01, 1e5, "wall time per engine");
+  cli::add_int(app, "rounds", o->rounds, 1, 1000, "interleaved rounds the time is split into");
+  cli::add_number(app, "warmup", o->warmup, 0.0, 1e4,
+                  "simulated seconds both engines run untimed first");
+  cli::default_text(cli::add_int(app, "mujoco-envs", o->mujoco_envs, 1, 1 << 16, "MuJoCo's envs"),
+                    "the smaller of --batch and 256");
+  cli::add_int(app, "probe-envs", o->probe_envs, 1, 1 << 16, "envs of MuJoCo's dt search");
+  cli::add_number(app, "probe-seconds", o->probe_seconds, 0.0, 1e4,
+                  "simulated seconds of each dt the search tries");
+  add_engine_options(app, *engine);
+  return [o, engine](const cli::Invocation& call) {
+    if (!call.given("mujoco-envs")) o->mujoco_envs = std::min(o->batch, o->mujoco_envs);
+    finish_engine_options(*engine);
+    mju_user_warning = ignore_mujoco_warning;
+    return engine->precision == "double" ? run_bench<double>(*o, *engine)
+                                         : run_bench<float>(*o, *engine);
+  };
 }
 
 const cli::Registrar registrar(
     {"bench physics",
-     "[--json] [--batch B] [--threads T] [--seconds S] [--precision float|double] "
-     "[--rounds R] [--warmup SIM_S] [--mujoco-envs E] [--probe-envs N] [--probe-seconds S] [--seed "
-     "K] "
-     "[--model FILE] [--gain-scale G] [--dt H] [--no-contacts] [--no-self-collision]",
      "env-steps/s of our engine vs MuJoCo 2.2.2 on the random-PD-target scenario, "
      "in the same run",
-     bench_physics_main});
+     setup});
 
 }  // namespace
 }  // namespace mpyr::apps

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -106,10 +107,17 @@ Timing measure(pyramid::PyramidModel& model, int envs, int per_env_subset, int c
   return timing;
 }
 
-int bench_pyramid(cli::Args& args) {
-  const bool json = args.flag("json");
-  const int cycles = static_cast<int>(args.get_int("cycles", 2, 1, 1000));
-  const std::string env_list = args.get_string("envs", "512,2048,8192");
+struct BenchOptions {
+  bool json = false;
+  int cycles = 2;
+  std::string envs = "512,2048,8192";
+  EngineOptions engine;  // --threads
+};
+
+int bench_pyramid(const BenchOptions& o) {
+  const bool json = o.json;
+  const int cycles = o.cycles;
+  const std::string& env_list = o.envs;
   std::vector<int> env_counts;
   for (size_t start = 0; start < env_list.size();) {
     const size_t comma = std::min(env_list.find(',', start), env_list.size());
@@ -120,8 +128,8 @@ int bench_pyramid(cli::Args& args) {
     env_counts.push_back(static_cast<int>(count));
     start = comma + 1;
   }
-  const EngineOptions engine = parse_engine_options(args);  // --threads
-  args.finish();
+  const EngineOptions& engine = o.engine;
+  finish_engine_options(engine);
   const double peak = gemm_peak(2048);
   std::string out = "{\"threads\": " + std::to_string(engine.threads) +
                     ", \"sgemm_2048_gflops\": " + std::to_string(peak) + ", \"results\": [";
@@ -155,11 +163,20 @@ int bench_pyramid(cli::Args& args) {
   return 0;
 }
 
+cli::Run setup(CLI::App& app) {
+  auto o = std::make_shared<BenchOptions>();
+  cli::add_flag(app, "json", o->json, "print the results as one JSON object");
+  cli::add_string(app, "envs", o->envs, "env counts, each in [1, 1048576]", "N,...");
+  cli::add_int(app, "cycles", o->cycles, 1, 1000, "decision cycles timed");
+  add_engine_options(app, o->engine);
+  return [o](const cli::Invocation&) { return bench_pyramid(*o); };
+}
+
 const cli::Registrar registrar(
-    {"bench pyramid", "[--json] [--envs LIST (512,2048,8192)] [--cycles N (2)] [--threads T]",
+    {"bench pyramid",
      "decoder time per control step: fused pass vs per level vs per env, compact and paper "
      "profiles",
-     bench_pyramid});
+     setup});
 
 }  // namespace
 }  // namespace mpyr::apps

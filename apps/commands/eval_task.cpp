@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "apps/cli.hpp"
@@ -17,15 +18,23 @@ namespace {
 
 namespace fs = std::filesystem;
 
-int eval_task(cli::Args& args) {
-  const std::string run = args.get_string("run", "");
-  const std::string chosen = args.get_string("checkpoint", "");
-  const bool json = args.flag("json");
-  const auto record = args.get_optional("record");
-  const int record_envs = static_cast<int>(args.get_int("record-envs", 4, 1, 64));
-  const auto seed = args.get_optional("eval-seed");
-  TeacherOptions options = parse_teacher_options(args, 64);
-  args.finish();
+struct EvalOptions {
+  std::string run, checkpoint;
+  bool json = false;
+  std::optional<std::string> record;
+  int record_envs = 4;
+  uint64_t eval_seed = 0;
+  TeacherOptions teacher;
+};
+
+int eval_task(const EvalOptions& o, const cli::Invocation& call) {
+  const std::string& run = o.run;
+  const std::string& chosen = o.checkpoint;
+  const bool json = o.json;
+  const auto& record = o.record;
+  const int record_envs = o.record_envs;
+  TeacherOptions options = o.teacher;
+  finish_teacher_options(options);
   if (run.empty()) throw cli::UsageError("eval task: give --run DIR (a train task run)");
   const fs::path dir(run);
   const TaskChoice choice = load_task_choice((dir / "task.txt").string());
@@ -39,7 +48,8 @@ int eval_task(cli::Args& args) {
   const engine::Model model = load_task_model(options.engine, choice);
   options.engine = task_engine_options(options.engine, model);
   auto motions = load_motions(options.motions, load_model(options.engine));
-  const uint64_t eval_seed = seed ? std::stoull(*seed) : config.seed + kTaskEvaluationSeedOffset;
+  const uint64_t eval_seed =
+      call.given("eval-seed") ? o.eval_seed : config.seed + kTaskEvaluationSeedOffset;
   auto task = make_downstream_task(choice.task, model, options.engine.config, motions, eval_seed);
   const std::unique_ptr<pyramid::PyramidModel> pyramid = load_task_pyramid(choice);
   rl::HumanoidEnv env(
@@ -79,14 +89,25 @@ int eval_task(cli::Args& args) {
   return 0;
 }
 
+cli::Run setup(CLI::App& app) {
+  auto o = std::make_shared<EvalOptions>();
+  cli::add_string(app, "run", o->run, "the train task run", "DIR");
+  cli::default_text(cli::add_string(app, "checkpoint", o->checkpoint, "the policy", "FILE"),
+                    "DIR/best.ckpt, else DIR/checkpoint.ckpt");
+  cli::default_text(
+      cli::add_int(app, "eval-seed", o->eval_seed, 0, 1L << 62, "seed of the evaluation episodes"),
+      "the run's evaluation seed");
+  cli::add_flag(app, "json", o->json, "print the result as one JSON object");
+  cli::add_optional(app, "record", o->record, "record the first envs (a trajectory)", "FILE.traj");
+  cli::add_int(app, "record-envs", o->record_envs, 1, 64, "envs recorded");
+  add_teacher_options(app, o->teacher, 64);
+  return [o](const cli::Invocation& call) { return eval_task(*o, call); };
+}
+
 const cli::Registrar registrar(
     {"eval task",
-     "--run DIR [--checkpoint FILE (default DIR/best.ckpt, else DIR/checkpoint.ckpt)] [--envs N "
-     "(64)] "
-     "[--eval-seed K (the run's evaluation seed)] [--json] [--record FILE.traj [--record-envs E]] "
-     "[--threads T]",
      "a downstream task policy on fixed evaluation episodes (return, reward per step, falls)",
-     eval_task});
+     setup});
 
 }  // namespace
 }  // namespace mpyr::apps

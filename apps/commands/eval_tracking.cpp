@@ -4,6 +4,8 @@
 // status 1 when it misses), which the CI regression tests of the committed models use. With a
 // held-out split the table adds training and held-out rows.
 #include <cstdio>
+#include <memory>
+#include <optional>
 #include <string>
 
 #include "apps/cli.hpp"
@@ -13,24 +15,29 @@
 namespace mpyr::apps {
 namespace {
 
-int eval_tracking(cli::Args& args) {
+struct EvalOptions {
   TrackingEvalRequest request;
-  request.checkpoint = args.get_string("checkpoint", "");
-  const auto pyramid_path = args.get_optional("pyramid");
-  const int level = static_cast<int>(args.get_int("level", 1, 1, 3));
-  const std::string latent = args.get_choice("latent", "mean", {"mean", "sample"});
-  const bool json = args.flag("json");
-  const auto config_override = args.get_optional("config");
-  request.record_path = args.get_optional("record");
-  request.record_clips = static_cast<int>(args.get_int("record-clips", 4, 1, 1 << 16));
-  const double min_success = args.get_double("min-success", 0.0, 0.0, 1.0);
-  const double max_g_mpjpe = args.get_double("max-g-mpjpe", 1e30, 0.0, 1e30);
-  request.failure = args.get_choice("failure", "phc", {"phc", "strict"}) == "phc" ? FailureRule::Phc : FailureRule::Strict;
-  const std::string matmul = args.get_choice("matmul", "run", {"run", "f32", "bf16"});
-  if (matmul != "run") request.precision = matmul == "f32" ? nn::MatmulPrecision::F32 : nn::MatmulPrecision::BF16;
-  const std::string clips = args.get_string("clips", "all");
-  request.options = parse_teacher_options(args, 0);
-  args.finish();
+  std::optional<std::string> pyramid_path, config_override;
+  int level = 1;
+  std::string latent = "mean", failure = "phc", matmul = "run", clips = "all";
+  bool json = false;
+  double min_success = 0.0, max_g_mpjpe = 1e30;
+};
+
+int eval_tracking(EvalOptions& o) {
+  TrackingEvalRequest& request = o.request;
+  const auto& pyramid_path = o.pyramid_path;
+  const int level = o.level;
+  const std::string& latent = o.latent;
+  const bool json = o.json;
+  const auto& config_override = o.config_override;
+  const double min_success = o.min_success;
+  const double max_g_mpjpe = o.max_g_mpjpe;
+  request.failure = o.failure == "phc" ? FailureRule::Phc : FailureRule::Strict;
+  if (o.matmul != "run")
+    request.precision = o.matmul == "f32" ? nn::MatmulPrecision::F32 : nn::MatmulPrecision::BF16;
+  const std::string& clips = o.clips;
+  finish_teacher_options(request.options);
   if (request.checkpoint.empty() == !pyramid_path.has_value())
     throw cli::UsageError("eval tracking: give --checkpoint FILE (a policy) or --pyramid DIR --level L");
   // the clips shown and checked, resolved before the evaluation so that a wrong name fails at once
@@ -72,13 +79,41 @@ int eval_tracking(cli::Args& args) {
   return status;
 }
 
+cli::Run setup(CLI::App& app) {
+  auto o = std::make_shared<EvalOptions>();
+  TrackingEvalRequest& request = o->request;
+  cli::add_string(app, "checkpoint", request.checkpoint, "the policy to evaluate (a teacher)",
+                  "FILE");
+  cli::default_text(
+      cli::add_optional(app, "config", o->config_override, "the policy's run config", "FILE"),
+      "the config.txt beside the checkpoint");
+  cli::add_optional(app, "pyramid", o->pyramid_path, "evaluate a level of this pyramid instead",
+                    "DIR|FILE");
+  cli::add_int(app, "level", o->level, 1, 3, "the pyramid's level");
+  cli::add_choice(app, "latent", o->latent, {"mean", "sample"},
+                  "the level's latent: encoder mean or posterior sample");
+  cli::add_choice(app, "failure", o->failure, {"phc", "strict"},
+                  "the failure rule: mean body distance > 0.5 m, or any body > 0.25 m");
+  cli::add_string(app, "clips", o->clips,
+                  "the clips shown and checked: all, training, held-out or NAME,NAME...", "CLIPS");
+  cli::add_number(app, "min-success", o->min_success, 0.0, 1.0,
+                  "exit with status 1 when the success rate is below this");
+  cli::add_number(app, "max-g-mpjpe", o->max_g_mpjpe, 0.0, 1e30,
+                  "exit with status 1 when E_g-mpjpe (mm) is above this");
+  cli::add_choice(app, "matmul", o->matmul, {"run", "f32", "bf16"},
+                  "the policy's GEMM precision (run: its config's)");
+  cli::add_flag(app, "json", o->json, "print the table as one JSON object");
+  cli::add_optional(app, "record", request.record_path, "record the first clips (a trajectory)",
+                    "FILE.traj");
+  cli::add_int(app, "record-clips", request.record_clips, 1, 1 << 16, "clips recorded");
+  add_teacher_options(app, request.options, 0);
+  return [o](const cli::Invocation&) { return eval_tracking(*o); };
+}
+
 const cli::Registrar registrar(
     {"eval tracking",
-     "--checkpoint FILE [--config FILE] | --pyramid DIR [--level L (1)] [--latent mean|sample (encoder mean | posterior sample)] [--motions SET] [--json] [--record FILE.traj [--record-clips K]] "
-     "[--failure phc|strict (mean body distance > 0.5 m | any body > 0.25 m)] [--min-success R] "
-     "[--max-g-mpjpe MM] [--clips all|training|held-out|NAME,NAME... (the clips shown and checked; all)] [--held-out FILE|none] [--matmul run|f32|bf16 (the policy's GEMM precision; run: its config's)] "
-     "[--threads T] [--gain-scale G]",
-     "the paper's tracking table (Succ, E_g-mpjpe, E_g-rot, E_l-rot, J_norm) per clip and overall", eval_tracking});
+     "the paper's tracking table (Succ, E_g-mpjpe, E_g-rot, E_l-rot, J_norm) per clip and overall",
+     setup});
 
 }  // namespace
 }  // namespace mpyr::apps

@@ -12,7 +12,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
+#include <optional>
 #include <sstream>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -86,23 +89,41 @@ std::vector<int> parse_levels(const std::string& text, int num_levels) {
   return levels;
 }
 
+struct ExportOptions {
+  std::string run, out, checkpoint, teacher = default_teacher_path();
+  TeacherOptions options;  // its seed is also the format export's
+  std::optional<std::string> format;
+  std::string pyramid = default_pyramid_path(), levels;
+  int reference_rows = 64;
+};
+
+// The options of one export only, refused beside the other's.
+const std::vector<std::string> kRunExportOptions = {
+    "run",   "checkpoint", "teacher", "motions",    "held-out", "envs",        "episode-steps",
+    "model", "precision",  "threads", "gain-scale", "dt",       "no-contacts", "no-self-collision"};
+const std::vector<std::string> kFormatExportOptions = {"pyramid", "levels", "reference-rows"};
+
 // The format export of an exported pyramid (or a run's checkpoint): no evaluation, no manifest
 // of the training run, nothing written beside the pyramid itself.
-int export_formats(cli::Args& args, const std::string& formats) {
+int export_formats(const ExportOptions& o, const cli::Invocation& call) {
   PyramidFormatOptions options;
-  parse_formats(formats, options);
-  if (args.get_optional("run"))
-    throw cli::UsageError("export pyramid: --format exports a pyramid (--pyramid DIR|FILE); --run "
-                          "is the model-directory export of a training run");
-  const std::string path = args.get_string("pyramid", default_pyramid_path());
-  const std::string out = args.get_string("out", "");
-  const std::string levels = args.get_string("levels", "");
-  options.reference_rows = static_cast<int>(args.get_int("reference-rows", 64, 0, 1 << 16));
-  options.seed = static_cast<uint64_t>(args.get_int("seed", 1, 0, 1L << 62));
-  args.finish();
+  parse_formats(*o.format, options);
+  for (const std::string& name : kRunExportOptions) {
+    if (!call.given(name)) continue;
+    std::string message = "export pyramid: --format exports a pyramid (--pyramid DIR|FILE); --";
+    message += name;
+    message += name == "run" ? " is the model-directory export of a training run"
+                             : " belongs to the model-directory export of a training run (--run)";
+    throw cli::UsageError(message);
+  }
+  const std::string& path = o.pyramid;
+  const std::string& out = o.out;
+  const std::string& levels = o.levels;
+  options.reference_rows = o.reference_rows;
+  options.seed = o.options.engine.seed;
   if (out.empty()) throw cli::UsageError("export pyramid: give --out DIR");
   options.source = pyramid_checkpoint_path(path);
-  options.command_line = args.command_line();
+  options.command_line = call.command_line();
   pyramid::PyramidModel model = pyramid::PyramidModel::load(options.source);
   if (!levels.empty()) options.levels = parse_levels(levels, model.num_levels());
   const int networks = export_pyramid_formats(model, out, options);
@@ -112,14 +133,21 @@ int export_formats(cli::Args& args, const std::string& formats) {
   return 0;
 }
 
-int export_pyramid(cli::Args& args) {
-  if (const auto formats = args.get_optional("format")) return export_formats(args, *formats);
-  const std::string run = args.get_string("run", "");
-  const std::string out = args.get_string("out", "");
-  const std::string chosen = args.get_string("checkpoint", "");
-  const std::string teacher_path = args.get_string("teacher", default_teacher_path());
-  const TeacherOptions options = parse_teacher_options(args, 0);
-  args.finish();
+int export_pyramid(ExportOptions& o, const cli::Invocation& call) {
+  if (o.format) return export_formats(o, call);
+  for (const std::string& name : kFormatExportOptions) {
+    if (!call.given(name)) continue;
+    std::string message = "export pyramid: --";
+    message += name;
+    message += " belongs to the format export (--format)";
+    throw cli::UsageError(message);
+  }
+  const std::string& run = o.run;
+  const std::string& out = o.out;
+  const std::string& chosen = o.checkpoint;
+  const std::string& teacher_path = o.teacher;
+  TeacherOptions& options = o.options;
+  finish_teacher_options(options);
   if (run.empty() || out.empty())
     throw cli::UsageError("export pyramid: give --run DIR and --out DIR");
   const fs::path run_dir(run), out_dir(out);
@@ -180,7 +208,7 @@ int export_pyramid(cli::Args& args) {
            << ",\n  \"invocations\": ";
   manifest << invocations_json(run);
   manifest << ",\n  \"exported_by\": {\"commit\": " << json_string(exporting_commit)
-           << ", \"command\": " << json_string(args.command_line()) << "},\n"
+           << ", \"command\": " << json_string(call.command_line()) << "},\n"
            << "  \"seed\": " << config.seed
            << ",\n  \"iterations\": " << static_cast<long long>(iteration) << ",\n"
            << "  \"env_steps\": " << static_cast<long long>(totals.env_steps)
@@ -190,8 +218,10 @@ int export_pyramid(cli::Args& args) {
            << "  \"split\": " << split_json(options.held_out, held_out, *motions) << ",\n"
            << "  \"eval\": " << eval_json << ",\n"
            << "  \"eval_strict\": " << tracking_json(strict, split_rows(strict, held_out)) << ",\n"
-           << "  \"eval_posterior_sample\": " << tracking_json(sampled, split_rows(sampled, held_out)) << ",\n"
-           << "  \"teacher_eval\": " << tracking_json(teacher_eval, split_rows(teacher_eval, held_out)) << ",\n"
+           << "  \"eval_posterior_sample\": "
+           << tracking_json(sampled, split_rows(sampled, held_out)) << ",\n"
+           << "  \"teacher_eval\": "
+           << tracking_json(teacher_eval, split_rows(teacher_eval, held_out)) << ",\n"
            << "  \"orderings\": " << orderings << ",\n"
            << "  \"regression\": " << regression_json(phc, rows) << "\n}\n";
   std::ofstream(out_dir / (prefix + ".manifest.json")) << manifest.str();
@@ -208,16 +238,34 @@ int export_pyramid(cli::Args& args) {
   return 0;
 }
 
+cli::Run setup(CLI::App& app) {
+  auto o = std::make_shared<ExportOptions>();
+  cli::add_string(app, "run", o->run, "the distillation run (the model-directory export)", "DIR");
+  cli::default_text(
+      cli::add_string(app, "checkpoint", o->checkpoint, "the checkpoint exported", "FILE"),
+      "DIR/checkpoint.ckpt");
+  cli::add_string(app, "teacher", o->teacher, "the teacher evaluated beside the level", "DIR");
+  cli::add_string(app, "out", o->out, "the directory written", "DIR");
+  cli::add_optional(app, "format", o->format,
+                    "instead, write a pyramid's networks as PyTorch state dicts and/or ONNX "
+                    "models with a reference batch (docs/export.md)",
+                    "torch|onnx|torch,onnx");
+  cli::add_string(app, "pyramid", o->pyramid, "the pyramid of --format", "DIR|FILE");
+  cli::default_text(
+      cli::add_string(app, "levels", o->levels, "the levels --format writes", "L,..."),
+      "every level");
+  cli::add_int(app, "reference-rows", o->reference_rows, 0, 1 << 16,
+               "rows of the --format reference batch (0: none)");
+  add_teacher_options(app, o->options, 0);  // --seed: also the reference batch's
+  return [o](const cli::Invocation& call) { return export_pyramid(*o, call); };
+}
+
 const cli::Registrar registrar(
     {"export pyramid",
-     "--run DIR [--checkpoint FILE (default DIR/checkpoint.ckpt)] --out DIR [--teacher DIR] "
-     "[--motions SET] [--gain-scale G] [--threads T]  |  --format torch|onnx|torch,onnx "
-     "[--pyramid DIR|FILE (default assets/models/pyramid)] [--levels 1,2,3] "
-     "[--reference-rows N (64; 0: none)] [--seed S] --out DIR",
      "write a distillation run's pyramid, config, evaluation and manifest to a model directory; "
      "with --format, a pyramid's encoders, priors and decoders as PyTorch state dicts and ONNX "
      "models with a reference batch (docs/export.md)",
-     export_pyramid});
+     setup});
 
 }  // namespace
 }  // namespace mpyr::apps

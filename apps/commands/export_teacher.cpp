@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
@@ -26,13 +27,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
-int export_teacher(cli::Args& args) {
-  const std::string run = args.get_string("run", "");
-  const std::string out = args.get_string("out", "");
-  const std::string chosen = args.get_string("checkpoint", "");
+struct ExportOptions {
+  std::string run, out, checkpoint;
   TrackingEvalRequest request;
-  request.options = parse_teacher_options(args, 0);
-  args.finish();
+};
+
+int export_teacher(ExportOptions& o, const cli::Invocation& call) {
+  const std::string& run = o.run;
+  const std::string& out = o.out;
+  const std::string& chosen = o.checkpoint;
+  TrackingEvalRequest& request = o.request;
+  finish_teacher_options(request.options);
   if (run.empty() || out.empty()) throw cli::UsageError("export teacher: give --run DIR and --out DIR");
   const fs::path run_dir(run), out_dir(out);
   // before anything is written: replacing a committed export must not mark the tree dirty
@@ -79,9 +84,11 @@ int export_teacher(cli::Args& args) {
            << json_string(checkpoint_path.string()) << ",\n  \"invocations\": ";
   manifest << invocations_json(run);
   manifest << ",\n  \"exported_by\": {\"commit\": " << json_string(exporting_commit)
-           << ", \"command\": " << json_string(args.command_line()) << "},\n"
-           << "  \"seed\": " << config.seed << ",\n  \"iterations\": " << static_cast<long long>(iteration) << ",\n"
-           << "  \"env_steps\": " << static_cast<long long>(totals.env_steps) << ",\n  \"wall_s\": " << totals.wall_s << ",\n"
+           << ", \"command\": " << json_string(call.command_line()) << "},\n"
+           << "  \"seed\": " << config.seed
+           << ",\n  \"iterations\": " << static_cast<long long>(iteration) << ",\n"
+           << "  \"env_steps\": " << static_cast<long long>(totals.env_steps)
+           << ",\n  \"wall_s\": " << totals.wall_s << ",\n"
            << "  \"gain_scale\": " << request.options.engine.config.gain_scale << ",\n"
            << "  \"config\": " << json_string(rl::to_string(config)) << ",\n"
            << "  \"split\": " << split_json(request.options.held_out, held_out, *motions) << ",\n"
@@ -96,9 +103,20 @@ int export_teacher(cli::Args& args) {
   return 0;
 }
 
-const cli::Registrar registrar({"export teacher", "--run DIR [--checkpoint FILE (default DIR/checkpoint.ckpt)] --out DIR [--motions SET] [--held-out FILE|none] [--gain-scale G] [--threads T]",
-                                "write a teacher run's policy, config, evaluation and manifest to a model directory",
-                                export_teacher});
+cli::Run setup(CLI::App& app) {
+  auto o = std::make_shared<ExportOptions>();
+  cli::add_string(app, "run", o->run, "the train teacher run", "DIR");
+  cli::default_text(
+      cli::add_string(app, "checkpoint", o->checkpoint, "the checkpoint exported", "FILE"),
+      "DIR/checkpoint.ckpt");
+  cli::add_string(app, "out", o->out, "the model directory written", "DIR");
+  add_teacher_options(app, o->request.options, 0);
+  return [o](const cli::Invocation& call) { return export_teacher(*o, call); };
+}
+
+const cli::Registrar registrar(
+    {"export teacher",
+     "write a teacher run's policy, config, evaluation and manifest to a model directory", setup});
 
 }  // namespace
 }  // namespace mpyr::apps

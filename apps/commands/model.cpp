@@ -6,8 +6,10 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "apps/cli.hpp"
 #include "apps/json_text.hpp"
@@ -122,19 +124,27 @@ void print_table(const Model& m) {
               m.nbody(), m.njoint(), m.nq, m.nv, m.ngeom(), m.nu(), m.total_mass());
 }
 
+cli::Run setup(CLI::App& app) {
+  struct Options {
+    bool json = false;
+    std::vector<std::string> files;
+  };
+  auto o = std::make_shared<Options>();
+  cli::add_positionals(app, "FILE", o->files, 1, 1, "the MJCF file");
+  cli::add_flag(app, "json", o->json, "print the model as one JSON object");
+  return [o](const cli::Invocation&) {
+    const Model model = engine::load_mjcf(o->files[0]);
+    if (o->json) {
+      print_json(model);
+    } else {
+      print_table(model);
+    }
+    return 0;
+  };
+}
+
 const cli::Registrar registrar(
-    {"model", "<file.xml> [--json]",
-     "print the bodies, joints and totals the MJCF loader builds from a file", [](cli::Args& args) {
-       const bool json = args.flag("json");
-       args.finish(1, 1);
-       const Model model = engine::load_mjcf(args.positional()[0]);
-       if (json) {
-         print_json(model);
-       } else {
-         print_table(model);
-       }
-       return 0;
-     }});
+    {"model", "print the bodies, joints and totals the MJCF loader builds from a file", setup});
 
 }  // namespace
 }  // namespace mpyr::apps

@@ -8,7 +8,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
+#include <optional>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "apps/cli.hpp"
 #include "apps/engine_setup.hpp"
@@ -66,18 +70,26 @@ void report_skipped(const std::vector<humanoid::SkippedFile>& skipped, std::size
   if (!tsv.flush()) throw std::runtime_error("cannot write the skipped-file list " + tsv_path);
 }
 
-int motion_import_main(cli::Args& args) {
-  const std::string out = args.get_string("out", "");
-  const auto config_path = args.get_optional("config");
-  const double fps = args.get_double("fps", humanoid::kDefaultMotionFps, 1.0, 1000.0);
-  const std::string model_path = args.get_string("model", default_model_path());
-  const bool no_pin = args.flag("no-pin-feet");
-  const bool recursive = args.flag("recursive");
-  const int threads = static_cast<int>(args.get_int("threads", omp_get_num_procs(), 1, 1024));
-  args.finish(1, 1u << 20);
+struct ImportOptions {
+  std::vector<std::string> inputs;
+  std::string out;
+  std::optional<std::string> config;
+  double fps = humanoid::kDefaultMotionFps;
+  std::string model = default_model_path();
+  bool no_pin = false, recursive = false;
+  int threads = omp_get_num_procs();
+};
+
+int motion_import_main(const ImportOptions& o) {
+  const std::string& out = o.out;
+  const auto& config_path = o.config;
+  const double fps = o.fps;
+  const std::string& model_path = o.model;
+  const bool no_pin = o.no_pin;
+  const int threads = o.threads;
   if (out.empty())
     throw cli::UsageError("motion import: option --out expects the motion-set file to write");
-  const std::vector<humanoid::MotionInput> inputs = collect_inputs(args.positional(), recursive);
+  const std::vector<humanoid::MotionInput> inputs = collect_inputs(o.inputs, o.recursive);
 
   const engine::Model model = engine::load_mjcf(model_path);
   const humanoid::SmplSkeleton smpl = humanoid::smpl_skeleton_from_model(model);
@@ -111,13 +123,25 @@ int motion_import_main(cli::Args& args) {
   return 0;
 }
 
+cli::Run setup(CLI::App& app) {
+  auto o = std::make_shared<ImportOptions>();
+  cli::add_positionals(app, "INPUT", o->inputs, 1, 1u << 20,
+                       "BVH and AMASS .npz files, and folders of them with --recursive");
+  cli::add_string(app, "out", o->out, "the motion-set file written", "SET");
+  cli::add_flag(app, "recursive", o->recursive,
+                "import the .npz and .bvh files under folders given");
+  cli::add_int(app, "threads", o->threads, 1, 1024, "files imported at once");
+  cli::add_optional(app, "config", o->config, "the retargeting settings", "FILE");
+  cli::add_number(app, "fps", o->fps, 1.0, 1000.0, "the frame rate clips are resampled to");
+  cli::add_string(app, "model", o->model, "the humanoid retargeted onto (MJCF)", "FILE");
+  cli::add_flag(app, "no-pin-feet", o->no_pin, "leave stance feet where retargeting puts them");
+  return [o](const cli::Invocation&) { return motion_import_main(*o); };
+}
+
 const cli::Registrar registrar(
     {"motion import",
-     "<file.bvh|file.npz|DIR ...> --out SET [--recursive] [--threads T] [--config retarget.cfg] "
-     "[--fps 30] "
-     "[--model FILE] [--no-pin-feet]",
      "import BVH / AMASS clips (or folders of them) onto the SMPL humanoid into a motion-set file",
-     motion_import_main});
+     setup});
 
 }  // namespace
 }  // namespace mpyr::apps

@@ -2,12 +2,15 @@
 // 30 Hz), so that `mpyr render` and `mpyr view` can show reference motion like any rollout.
 #include <algorithm>
 #include <cstdio>
+#include <memory>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "apps/cli.hpp"
 #include "apps/teacher_setup.hpp"
-#include "engine/trajectory.hpp"
 #include "engine/step.hpp"
+#include "engine/trajectory.hpp"
 #include "humanoid/body_state.hpp"
 #include "humanoid/hinge_layout.hpp"
 #include "humanoid/root_assist.hpp"
@@ -16,15 +19,23 @@
 namespace mpyr::apps {
 namespace {
 
-int motion_record(cli::Args& args) {
-  const std::string out = args.get_string("out", "");
-  const std::string clip_list = args.get_string("clips", "");
-  const double max_seconds = args.get_double("seconds", 1e9, 0.0, 1e9);
-  const bool simulate = args.flag("simulate");
-  TeacherOptions options = parse_teacher_options(args, 1);
-  args.finish(0, 1);
+struct RecordOptions {
+  std::vector<std::string> set;
+  std::string out, clips;
+  double seconds = 1e9;
+  bool simulate = false;
+  TeacherOptions teacher;
+};
+
+int motion_record(const RecordOptions& o) {
+  const std::string& out = o.out;
+  const std::string& clip_list = o.clips;
+  const double max_seconds = o.seconds;
+  const bool simulate = o.simulate;
+  TeacherOptions options = o.teacher;
+  finish_teacher_options(options);
   if (out.empty()) throw cli::UsageError("motion record: give --out FILE.traj");
-  if (!args.positional().empty()) options.motions = args.positional()[0];
+  if (!o.set.empty()) options.motions = o.set[0];
 
   const engine::Model model = load_model(options.engine);
   auto motions = load_motions(options.motions, model);
@@ -111,10 +122,24 @@ int motion_record(cli::Args& args) {
   return 0;
 }
 
-const cli::Registrar registrar({"motion record",
-                                "[SET] --out FILE.traj [--clips NAME,NAME] [--seconds S] [--simulate [--gain-scale G]]",
-                                "write motion-set clips (or, with --simulate, PD-held rollouts of them) as a trajectory file",
-                                motion_record});
+cli::Run setup(CLI::App& app) {
+  auto o = std::make_shared<RecordOptions>();
+  cli::default_text(cli::add_positionals(app, "SET", o->set, 0, 1, "the motion set (as --motions)"),
+                    "--motions");
+  cli::add_string(app, "out", o->out, "the trajectory written", "FILE.traj");
+  cli::default_text(cli::add_string(app, "clips", o->clips, "the clips recorded", "NAME,..."),
+                    "every clip");
+  cli::add_number(app, "seconds", o->seconds, 0.0, 1e9, "the longest stretch of a clip");
+  cli::add_flag(app, "simulate", o->simulate,
+                "record PD-held rollouts of the clips (the clips ride along as ghosts)");
+  add_teacher_options(app, o->teacher, 1);
+  return [o](const cli::Invocation&) { return motion_record(*o); };
+}
+
+const cli::Registrar registrar(
+    {"motion record",
+     "write motion-set clips (or, with --simulate, PD-held rollouts of them) as a trajectory file",
+     setup});
 
 }  // namespace
 }  // namespace mpyr::apps

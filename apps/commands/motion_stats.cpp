@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <charconv>
 #include <cstdio>
+#include <memory>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "apps/cli.hpp"
 #include "apps/engine_setup.hpp"
@@ -36,11 +38,16 @@ std::string quoted(const std::string& text) {
   return out + "\"";
 }
 
-int motion_stats_main(cli::Args& args) {
-  const bool json = args.flag("json");
-  const std::string model_path = args.get_string("model", default_model_path());
-  args.finish(1, 1);
-  const std::string path = args.positional()[0];
+struct StatsOptions {
+  std::vector<std::string> set;
+  bool json = false;
+  std::string model = default_model_path();
+};
+
+int motion_stats_main(const StatsOptions& o) {
+  const bool json = o.json;
+  const std::string& model_path = o.model;
+  const std::string& path = o.set[0];
   const engine::Model model = engine::load_mjcf(model_path);
   const humanoid::MotionLibrary library(humanoid::load_motion_set(path), model);
   constexpr double deg = 180.0 / std::numbers::pi;
@@ -85,8 +92,16 @@ int motion_stats_main(cli::Args& args) {
   return 0;
 }
 
-const cli::Registrar registrar({"motion stats", "SET [--json] [--model FILE]",
-                                "clips of a motion-set file with their quality report", motion_stats_main});
+cli::Run setup(CLI::App& app) {
+  auto o = std::make_shared<StatsOptions>();
+  cli::add_positionals(app, "SET", o->set, 1, 1, "the motion-set file");
+  cli::add_flag(app, "json", o->json, "print the report as one JSON object");
+  cli::add_string(app, "model", o->model, "the humanoid the clips play on (MJCF)", "FILE");
+  return [o](const cli::Invocation&) { return motion_stats_main(*o); };
+}
+
+const cli::Registrar registrar({"motion stats",
+                                "clips of a motion-set file with their quality report", setup});
 
 }  // namespace
 }  // namespace mpyr::apps

@@ -5,6 +5,7 @@
 // ratio. Prints the table (or --json); --quick runs a small version (CI).
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -50,14 +51,20 @@ void print_table(const pyramid::EditingBenchmark& b, const pyramid::EditingBench
   }
 }
 
-int probe_bench(cli::Args& args) {
-  const std::string path = args.get_string("pyramid", default_pyramid_path());
-  const bool json = args.flag("json"), quick = args.flag("quick");
-  const std::string clips = args.get_string("clips", "training");
+struct BenchOptions {
+  std::string pyramid = default_pyramid_path(), clips = "training";
+  bool json = false, quick = false;
   pyramid::EditingBenchmarkConfig config;
-  config.edit_size = args.get_double("edit-size", config.edit_size, 0.0, 100.0);
-  const TeacherOptions options = parse_teacher_options(args, 0);
-  args.finish();
+  TeacherOptions teacher;
+};
+
+int probe_bench(BenchOptions& o) {
+  const std::string& path = o.pyramid;
+  const bool json = o.json, quick = o.quick;
+  const std::string& clips = o.clips;
+  pyramid::EditingBenchmarkConfig& config = o.config;
+  TeacherOptions& options = o.teacher;
+  finish_teacher_options(options);
   config.seed = options.engine.seed;
   if (quick) {
     config.interpolation_pairs.resize(1);
@@ -83,14 +90,24 @@ int probe_bench(cli::Args& args) {
   return 0;
 }
 
+cli::Run setup(CLI::App& app) {
+  auto o = std::make_shared<BenchOptions>();
+  cli::add_string(app, "pyramid", o->pyramid, "the pyramid (an export or a run)", "DIR|FILE");
+  cli::add_string(app, "clips", o->clips, "the transition clips: training, all or NAME,NAME...",
+                  "CLIPS");
+  cli::add_number(app, "edit-size", o->config.edit_size, 0.0, 100.0,
+                  "size of the edits, in prior sigmas");
+  cli::add_flag(app, "quick", o->quick, "one pair, one clip, four directions: a quick check");
+  cli::add_flag(app, "json", o->json, "print the results as one JSON object");
+  add_teacher_options(app, o->teacher, 0);
+  return [o](const cli::Invocation&) { return probe_bench(*o); };
+}
+
 const cli::Registrar registrar(
     {"probe bench",
-     "[--pyramid DIR (assets/models/pyramid)] [--clips training|all|NAMES (training)] "
-     "[--edit-size S (2)] [--quick] [--json] [--motions SET] [--held-out FILE|none] [--seed K] "
-     "[--threads T]",
      "the multi-level editing benchmark: interpolation, transition, edit locality and traversal "
      "per pyramid level",
-     probe_bench});
+     setup});
 
 }  // namespace
 }  // namespace mpyr::apps

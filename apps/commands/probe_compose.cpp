@@ -6,6 +6,7 @@
 // (env i = weight i) for `mpyr render` / `mpyr view`.
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -28,20 +29,23 @@ void print_row(const char* label, const pyramid::ComposedRollout& r) {
     std::printf("%s\n", r.features.fell() ? "fell" : "up");
 }
 
-int probe_compose(cli::Args& args) {
-  const std::string path = args.get_string("pyramid", default_pyramid_path());
+struct ComposeOptions {
+  std::string pyramid = default_pyramid_path();
   pyramid::CompositionConfig config;
-  config.context_level =
-      static_cast<int>(args.get_int("context-level", config.context_level, 2, 3));
-  config.edit_level = static_cast<int>(args.get_int("edit-level", config.edit_level, 1, 2));
-  config.clips = args.get_string("clips", config.clips);
-  config.weights = args.get_doubles("weights", config.weights);
-  config.steps = static_cast<int>(args.get_int("steps", config.steps, 1, 3000));
-  const bool json = args.flag("json");
-  const ProbeOutputs outputs = parse_probe_outputs(args);
+  bool json = false;
+  ProbeOutputs outputs;
+  TeacherOptions teacher;
+};
+
+int probe_compose(ComposeOptions& o) {
+  const std::string& path = o.pyramid;
+  pyramid::CompositionConfig& config = o.config;
+  const bool json = o.json;
+  ProbeOutputs& outputs = o.outputs;
+  finish_probe_outputs(outputs);
   const auto& record = outputs.record;
-  const TeacherOptions options = parse_teacher_options(args, 0);
-  args.finish();
+  TeacherOptions& options = o.teacher;
+  finish_teacher_options(options);
   config.seed = options.engine.seed;
   ProbeSetup s = load_probe_setup(path, config.context_level, options, "probe compose");
   const pyramid::CompositionResult result = run_probe("probe compose", [&] {
@@ -85,14 +89,26 @@ int probe_compose(cli::Args& args) {
   return 0;
 }
 
+cli::Run setup(CLI::App& app) {
+  auto o = std::make_shared<ComposeOptions>();
+  pyramid::CompositionConfig& config = o->config;
+  cli::add_string(app, "pyramid", o->pyramid, "the pyramid (an export or a run)", "DIR|FILE");
+  cli::add_int(app, "context-level", config.context_level, 2, 3, "the level of A's context");
+  cli::add_int(app, "edit-level", config.edit_level, 1, 2, "the level of B's edits");
+  cli::add_string(app, "clips", config.clips, "clips A and B", "A,B");
+  cli::add_numbers(app, "weights", config.weights, "weights of B's edits, one rollout each");
+  cli::add_int(app, "steps", config.steps, 1, 3000, "control steps of each rollout");
+  cli::add_flag(app, "json", o->json, "print the result as one JSON object");
+  add_probe_outputs(app, o->outputs);
+  add_teacher_options(app, o->teacher, 0);
+  return [o](const cli::Invocation&) { return probe_compose(*o); };
+}
+
 const cli::Registrar registrar(
     {"probe compose",
-     "[--pyramid DIR (assets/models/pyramid)] [--context-level C (3)] [--edit-level M (1)] "
-     "[--clips A,B (35_17,80_10)] [--weights 0,0.5,1] [--steps S (30)] [--json] "
-     "[--record FILE.traj] [--filmstrip FILE.png [--filmstrip-frames N (6)]] [--motions SET] [--seed K] [--threads T]",
      "latent composition: clip A's level-C context with clip B's level-M edits, decoded closed "
      "loop from clip A's start",
-     probe_compose});
+     setup});
 
 }  // namespace
 }  // namespace mpyr::apps

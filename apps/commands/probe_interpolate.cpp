@@ -5,6 +5,7 @@
 // its Spearman correlation with alpha and largest jump (or --json); --record writes the rollout
 // (env i = alpha i) for `mpyr render` / `mpyr view`.
 #include <cstdio>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -16,18 +17,23 @@
 namespace mpyr::apps {
 namespace {
 
-int probe_interpolate(cli::Args& args) {
-  const std::string path = args.get_string("pyramid", default_pyramid_path());
+struct InterpolateOptions {
+  std::string pyramid = default_pyramid_path();
   pyramid::InterpolationConfig config;
-  config.level = static_cast<int>(args.get_int("level", 1, 1, 3));
-  config.clips = args.get_string("clips", config.clips);
-  config.alphas = args.get_doubles("alphas", config.alphas);
-  config.steps = static_cast<int>(args.get_int("steps", config.steps, 1, 3000));
-  const bool json = args.flag("json");
-  const ProbeOutputs outputs = parse_probe_outputs(args);
+  bool json = false;
+  ProbeOutputs outputs;
+  TeacherOptions teacher;
+};
+
+int probe_interpolate(InterpolateOptions& o) {
+  const std::string& path = o.pyramid;
+  pyramid::InterpolationConfig& config = o.config;
+  const bool json = o.json;
+  ProbeOutputs& outputs = o.outputs;
+  finish_probe_outputs(outputs);
   const auto& record = outputs.record;
-  const TeacherOptions options = parse_teacher_options(args, 0);
-  args.finish();
+  TeacherOptions& options = o.teacher;
+  finish_teacher_options(options);
   config.seed = options.engine.seed;
   ProbeSetup s = load_probe_setup(path, config.level, options, "probe interpolate");
   const pyramid::InterpolationResult result = run_probe("probe interpolate", [&] {
@@ -64,14 +70,26 @@ int probe_interpolate(cli::Args& args) {
   return 0;
 }
 
+cli::Run setup(CLI::App& app) {
+  auto o = std::make_shared<InterpolateOptions>();
+  pyramid::InterpolationConfig& config = o->config;
+  cli::add_string(app, "pyramid", o->pyramid, "the pyramid (an export or a run)", "DIR|FILE");
+  cli::add_int(app, "level", config.level, 1, 3, "the level whose latents are interpolated");
+  cli::add_string(app, "clips", config.clips, "clips A and B", "A,B");
+  cli::add_numbers(app, "alphas", config.alphas,
+                   "the blends from A (0) to B (1), one rollout each");
+  cli::add_int(app, "steps", config.steps, 1, 3000, "control steps of each rollout");
+  cli::add_flag(app, "json", o->json, "print the result as one JSON object");
+  add_probe_outputs(app, o->outputs);
+  add_teacher_options(app, o->teacher, 0);
+  return [o](const cli::Invocation&) { return probe_interpolate(*o); };
+}
+
 const cli::Registrar registrar(
     {"probe interpolate",
-     "[--pyramid DIR (assets/models/pyramid)] [--level M (1)] [--clips A,B (35_17,80_10)] "
-     "[--alphas 0,0.25,0.5,0.75,1] [--steps S (30)] [--json] [--record FILE.traj] [--filmstrip FILE.png [--filmstrip-frames N (6)]] "
-     "[--motions SET] [--seed K] [--threads T]",
      "latent interpolation between two clips' level-M latents, decoded closed loop from clip A's "
      "start",
-     probe_interpolate});
+     setup});
 
 }  // namespace
 }  // namespace mpyr::apps

@@ -3,6 +3,9 @@
 // reference-state starts of the bundled clips. Prints (or --json writes) XY path distance (mean +-
 // std), mean speed, action delta, minimum root height and falls (root below 0.15 m).
 #include <cstdio>
+#include <memory>
+#include <optional>
+#include <string>
 
 #include "apps/cli.hpp"
 #include "apps/pyramid_setup.hpp"
@@ -13,16 +16,25 @@
 namespace mpyr::apps {
 namespace {
 
-int probe_sample(cli::Args& args) {
-  const std::string path = args.get_string("pyramid", default_pyramid_path());
-  const int level = static_cast<int>(args.get_int("level", 1, 1, 3));
-  const int rollouts = static_cast<int>(args.get_int("rollouts", 64, 1, 1 << 16));
-  const double seconds = args.get_double("seconds", 10.0, 0.1, 3600.0);
-  const bool json = args.flag("json");
-  const auto record = args.get_optional("record");
-  const int record_envs = static_cast<int>(args.get_int("record-envs", 4, 1, 1 << 16));
-  const TeacherOptions options = parse_teacher_options(args, 0);
-  args.finish();
+struct SampleOptions {
+  std::string pyramid = default_pyramid_path();
+  int level = 1, rollouts = 64, record_envs = 4;
+  double seconds = 10.0;
+  bool json = false;
+  std::optional<std::string> record;
+  TeacherOptions teacher;
+};
+
+int probe_sample(SampleOptions& o) {
+  const std::string& path = o.pyramid;
+  const int level = o.level;
+  const int rollouts = o.rollouts;
+  const double seconds = o.seconds;
+  const bool json = o.json;
+  const auto& record = o.record;
+  const int record_envs = o.record_envs;
+  TeacherOptions& options = o.teacher;
+  finish_teacher_options(options);
   pyramid::PyramidModel model = pyramid::PyramidModel::load(pyramid_checkpoint_path(path));
   if (level > model.num_levels())
     throw cli::UsageError("probe sample: " + path + " has " + std::to_string(model.num_levels()) +
@@ -62,14 +74,24 @@ int probe_sample(cli::Args& args) {
   return 0;
 }
 
+cli::Run setup(CLI::App& app) {
+  auto o = std::make_shared<SampleOptions>();
+  cli::add_string(app, "pyramid", o->pyramid, "the pyramid (an export or a run)", "DIR|FILE");
+  cli::add_int(app, "level", o->level, 1, 3, "the level whose prior is sampled");
+  cli::add_int(app, "rollouts", o->rollouts, 1, 1 << 16, "rollouts, one env each");
+  cli::add_number(app, "seconds", o->seconds, 0.1, 3600.0, "length of each rollout");
+  cli::add_flag(app, "json", o->json, "print the statistics as one JSON object");
+  cli::add_optional(app, "record", o->record, "record the first rollouts (a trajectory)",
+                    "FILE.traj");
+  cli::add_int(app, "record-envs", o->record_envs, 1, 1 << 16, "rollouts recorded");
+  add_teacher_options(app, o->teacher, 0);
+  return [o](const cli::Invocation&) { return probe_sample(*o); };
+}
+
 const cli::Registrar registrar(
     {"probe sample",
-     "[--pyramid DIR (assets/models/pyramid)] [--level L (1)] [--rollouts N (64)] [--seconds S "
-     "(10)] [--json] "
-     "[--record FILE.traj [--record-envs K (4)]] "
-     "[--motions SET] [--seed K] [--threads T]",
      "random rollouts from a pyramid level's prior: path, speed, action delta, root height, falls",
-     probe_sample});
+     setup});
 
 }  // namespace
 }  // namespace mpyr::apps

@@ -4,6 +4,7 @@
 // segment's reference after H_M steps and the root speed (or --json); --record writes the
 // rollout with the reference as a ghost for `mpyr render` / `mpyr view`.
 #include <cstdio>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -15,18 +16,23 @@
 namespace mpyr::apps {
 namespace {
 
-int probe_transition(cli::Args& args) {
-  const std::string path = args.get_string("pyramid", default_pyramid_path());
+struct TransitionOptions {
+  std::string pyramid = default_pyramid_path();
   pyramid::TransitionConfig config;
-  config.level = static_cast<int>(args.get_int("level", 1, 1, 3));
-  config.clips = args.get_string("clips", config.clips);
-  config.segment_steps =
-      static_cast<int>(args.get_int("segment-steps", config.segment_steps, 1, 3000));
-  const bool json = args.flag("json");
-  const ProbeOutputs outputs = parse_probe_outputs(args);
+  bool json = false;
+  ProbeOutputs outputs;
+  TeacherOptions teacher;
+};
+
+int probe_transition(TransitionOptions& o) {
+  const std::string& path = o.pyramid;
+  pyramid::TransitionConfig& config = o.config;
+  const bool json = o.json;
+  ProbeOutputs& outputs = o.outputs;
+  finish_probe_outputs(outputs);
   const auto& record = outputs.record;
-  const TeacherOptions options = parse_teacher_options(args, 0);
-  args.finish();
+  TeacherOptions& options = o.teacher;
+  finish_teacher_options(options);
   config.seed = options.engine.seed;
   ProbeSetup s = load_probe_setup(path, config.level, options, "probe transition");
   const pyramid::TransitionResult result = run_probe("probe transition", [&] {
@@ -59,13 +65,24 @@ int probe_transition(cli::Args& args) {
   return 0;
 }
 
+cli::Run setup(CLI::App& app) {
+  auto o = std::make_shared<TransitionOptions>();
+  pyramid::TransitionConfig& config = o->config;
+  cli::add_string(app, "pyramid", o->pyramid, "the pyramid (an export or a run)", "DIR|FILE");
+  cli::add_int(app, "level", config.level, 1, 3, "the level whose latents track the clips");
+  cli::add_string(app, "clips", config.clips, "the clips in turn", "A,B,...");
+  cli::add_int(app, "segment-steps", config.segment_steps, 1, 3000,
+               "control steps before the next clip");
+  cli::add_flag(app, "json", o->json, "print the result as one JSON object");
+  add_probe_outputs(app, o->outputs);
+  add_teacher_options(app, o->teacher, 0);
+  return [o](const cli::Invocation&) { return probe_transition(*o); };
+}
+
 const cli::Registrar registrar(
     {"probe transition",
-     "[--pyramid DIR (assets/models/pyramid)] [--level M (1)] [--clips A,B,.. "
-     "(35_17,80_10,35_17,16_07,35_17)] [--segment-steps S (30)] [--json] [--record FILE.traj] [--filmstrip FILE.png [--filmstrip-frames N (6)]] "
-     "[--motions SET] [--seed K] [--threads T]",
      "one rollout tracking a sequence of clips through level-M latents, switching every S steps",
-     probe_transition});
+     setup});
 
 }  // namespace
 }  // namespace mpyr::apps

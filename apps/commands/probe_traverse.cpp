@@ -5,6 +5,7 @@
 // coordinates' cells as a trajectory (env i * values + j: the i-th ranked coordinate, offset j)
 // for `mpyr render` / `mpyr view`.
 #include <cstdio>
+#include <memory>
 #include <string>
 
 #include "apps/cli.hpp"
@@ -25,20 +26,26 @@ int clip_index(const humanoid::MotionLibrary& motions, const std::string& clip) 
                         names + ")");
 }
 
-int probe_traverse(cli::Args& args) {
-  const std::string path = args.get_string("pyramid", default_pyramid_path());
+struct TraverseOptions {
+  std::string pyramid = default_pyramid_path(), clip = "0";
   pyramid::TraversalConfig config;
-  config.level = static_cast<int>(args.get_int("level", 3, 1, 3));
-  const std::string clip = args.get_string("clip", "0");
-  config.values = static_cast<int>(args.get_int("values", 5, 2, 65));
-  config.range = args.get_double("range", 2.0, 1e-3, 10.0);
-  config.steps = static_cast<int>(args.get_int("steps", 0, 0, 3000));
-  const int top = static_cast<int>(args.get_int("top", 3, 1, 64));
-  const bool json = args.flag("json");
-  const ProbeOutputs outputs = parse_probe_outputs(args);
+  int top = 3;
+  bool json = false;
+  ProbeOutputs outputs;
+  TeacherOptions teacher;
+};
+
+int probe_traverse(TraverseOptions& o) {
+  const std::string& path = o.pyramid;
+  pyramid::TraversalConfig& config = o.config;
+  const std::string& clip = o.clip;
+  const int top = o.top;
+  const bool json = o.json;
+  ProbeOutputs& outputs = o.outputs;
+  finish_probe_outputs(outputs);
   const auto& record = outputs.record;
-  const TeacherOptions options = parse_teacher_options(args, 0);
-  args.finish();
+  TeacherOptions& options = o.teacher;
+  finish_teacher_options(options);
   config.seed = options.engine.seed;
   ProbeSetup s = load_probe_setup(path, config.level, options, "probe traverse");
   config.clip = clip_index(*s.motions, clip);
@@ -65,15 +72,29 @@ int probe_traverse(cli::Args& args) {
   return 0;
 }
 
+cli::Run setup(CLI::App& app) {
+  auto o = std::make_shared<TraverseOptions>();
+  pyramid::TraversalConfig& config = o->config;
+  cli::add_string(app, "pyramid", o->pyramid, "the pyramid (an export or a run)", "DIR|FILE");
+  cli::add_int(app, "level", config.level, 1, 3, "the level traversed");
+  cli::add_string(app, "clip", o->clip, "the clip traversed from", "NAME|INDEX");
+  cli::add_int(app, "values", config.values, 2, 65, "offsets of each coordinate");
+  cli::add_number(app, "range", config.range, 1e-3, 10.0, "the offsets span +-range prior sigmas");
+  cli::default_text(
+      cli::add_int(app, "steps", config.steps, 0, 3000, "control steps of each cell (0: H_l)"),
+      "H_l, the level's horizon");
+  cli::add_int(app, "top", o->top, 1, 64, "the coordinates of largest effect recorded");
+  cli::add_flag(app, "json", o->json, "print the result as one JSON object");
+  add_probe_outputs(app, o->outputs);
+  add_teacher_options(app, o->teacher, 0);
+  return [o](const cli::Invocation&) { return probe_traverse(*o); };
+}
+
 const cli::Registrar registrar(
     {"probe traverse",
-     "[--pyramid DIR (assets/models/pyramid)] [--level L (3)] [--clip NAME|INDEX (0)] [--values N "
-     "(5)] "
-     "[--range SIGMA (2)] [--steps S (H_l)] [--json] [--record FILE.traj [--top K (3)]] [--filmstrip FILE.png [--filmstrip-frames N (6)]] "
-     "[--motions SET] [--seed K] [--threads T]",
      "latent traversal of a pyramid level: each coordinate over +-R prior sigma, ranked by its "
      "effect",
-     probe_traverse});
+     setup});
 
 }  // namespace
 }  // namespace mpyr::apps

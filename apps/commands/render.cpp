@@ -2,9 +2,12 @@
 // with the software renderer in viz/.
 #include <algorithm>
 #include <cstdio>
+#include <memory>
+#include <optional>
 #include <stdexcept>
-#include <tuple>
 #include <string>
+#include <tuple>
+#include <vector>
 
 #include "apps/cli.hpp"
 #include "engine/trajectory.hpp"
@@ -24,26 +27,25 @@ std::pair<int, int> parse_grid(const std::string& text) {
   return {rows, cols};
 }
 
-int render_main(cli::Args& args) {
-  const auto out = args.get_optional("out");
-  const long frames = args.get_int("frames", 0, 1, 4096);
-  const long every = args.get_int("every", 0, 1, 1 << 24);
-  const auto grid = args.get_optional("grid");
-  viz::FilmstripOptions options;
-  options.env = static_cast<int>(args.get_int("env", 0, 0, 1 << 20));
-  options.cell_width = static_cast<int>(args.get_int("width", 256, 32, 4096));
-  options.cell_height = static_cast<int>(args.get_int("height", 320, 32, 4096));
-  options.supersample = static_cast<int>(args.get_int("supersample", 2, 1, 4));
-  options.follow_root = args.get_choice("camera", "follow", {"follow", "fixed"}) == "follow";
-  options.distance = args.get_double("distance", options.distance, 0.5, 100.0);
-  options.azimuth_deg = args.get_double("azimuth", options.azimuth_deg, -360.0, 360.0);
-  options.elevation_deg = args.get_double("elevation", options.elevation_deg, -89.0, 89.0);
-  options.label = args.get_string("label", "");
-  args.finish(1, 1);
+struct RenderOptions {
+  std::vector<std::string> trajectory;
+  std::optional<std::string> out, grid;
+  int frames = 0, every = 0;  // 0: not given
+  std::string camera = "follow";
+  viz::FilmstripOptions filmstrip;
+};
+
+int render_main(RenderOptions& o) {
+  const auto& out = o.out;
+  const long frames = o.frames;
+  const long every = o.every;
+  const auto& grid = o.grid;
+  viz::FilmstripOptions& options = o.filmstrip;
+  options.follow_root = o.camera == "follow";
   if (!out) throw cli::UsageError("render: --out FILE.png is required");
   if (frames > 0 && every > 0) throw cli::UsageError("render: give --frames N or --every K, not both");
 
-  const std::string path = args.positional()[0];
+  const std::string& path = o.trajectory[0];
   const engine::Trajectory trajectory = engine::read_trajectory(path);
   if (options.env >= trajectory.env_count) {
     throw cli::UsageError("--env " + std::to_string(options.env) + ": " + path + " has " +
@@ -77,11 +79,36 @@ int render_main(cli::Args& args) {
   return 0;
 }
 
+cli::Run setup(CLI::App& app) {
+  auto o = std::make_shared<RenderOptions>();
+  viz::FilmstripOptions& options = o->filmstrip;
+  cli::add_positionals(app, "TRAJECTORY", o->trajectory, 1, 1, "the trajectory file");
+  cli::add_optional(app, "out", o->out, "the PNG written", "FILE.png");
+  cli::default_text(cli::add_int(app, "frames", o->frames, 1, 4096, "frames spread evenly"),
+                    "8, or the --grid's cells");
+  cli::default_text(cli::add_int(app, "every", o->every, 1, 1 << 24, "every K-th frame instead"),
+                    "off");
+  cli::default_text(cli::add_optional(app, "grid", o->grid, "rows and columns of cells", "RxC"),
+                    "4 or 6 columns");
+  cli::add_int(app, "env", options.env, 0, 1 << 20, "the env drawn");
+  cli::add_int(app, "width", options.cell_width, 32, 4096, "cell width in pixels");
+  cli::add_int(app, "height", options.cell_height, 32, 4096, "cell height in pixels");
+  cli::add_int(app, "supersample", options.supersample, 1, 4, "samples per pixel along each axis");
+  cli::add_choice(app, "camera", o->camera, {"follow", "fixed"},
+                  "a camera that follows the root, or a fixed one");
+  cli::add_number(app, "distance", options.distance, 0.5, 100.0, "camera distance in metres");
+  cli::add_number(app, "azimuth", options.azimuth_deg, -360.0, 360.0, "camera azimuth in degrees");
+  cli::add_number(app, "elevation", options.elevation_deg, -89.0, 89.0,
+                  "camera elevation in degrees");
+  cli::default_text(
+      cli::add_string(app, "label", options.label, "drawn under the time in every cell", "TEXT"),
+      "the trajectory's");
+  return [o](const cli::Invocation&) { return render_main(*o); };
+}
+
 const cli::Registrar registrar({"render",
-                                "TRAJECTORY --out FILE.png [--frames N | --every K] [--grid RxC] [--env E] "
-                                "[--width W --height H (per cell)] [--camera follow|fixed] [--distance M] "
-                                "[--azimuth DEG] [--elevation DEG] [--label TEXT] [--supersample S]",
-                                "draw a filmstrip PNG of a trajectory (software renderer, no GPU)", render_main});
+                                "draw a filmstrip PNG of a trajectory (software renderer, no GPU)",
+                                setup});
 
 }  // namespace
 }  // namespace mpyr::apps

@@ -3,6 +3,7 @@
 // that determinism can be checked across runs, thread counts and batch sizes from the shell
 // (apps/replay.hpp; the Python module's replay_hash() prints the same).
 #include <cstdio>
+#include <memory>
 
 #include "apps/cli.hpp"
 #include "apps/engine_setup.hpp"
@@ -11,31 +12,37 @@
 namespace mpyr::apps {
 namespace {
 
-int replay_hash_main(cli::Args& args) {
-  const EngineOptions options = parse_engine_options(args);
+struct Options {
+  EngineOptions engine;
   ReplayOptions replay;
-  replay.envs = static_cast<int>(args.get_int("envs", 16, 1, 1 << 20));
-  replay.steps = args.get_int("steps", 1000, 0, 1L << 40);
-  replay.record = args.get_optional("record");
-  replay.record_envs = static_cast<int>(args.get_int("record-envs", 4, 1, 64));
-  args.finish();
+};
 
-  const ReplayResult result = run_replay(options, replay);
-  if (replay.record) std::fprintf(stderr, "replay-hash: trajectory %s\n", replay.record->c_str());
-  // stdout carries only the hash so that scripts can compare it verbatim; flagged lanes are part
-  // of the replayed state (frozen at their last good step) but worth a word on stderr.
-  if (result.flagged)
-    std::fprintf(stderr, "replay-hash: %d of %d envs flagged\n", result.flagged, replay.envs);
-  std::printf("%016llx\n", static_cast<unsigned long long>(result.hash));
-  return 0;
+cli::Run setup(CLI::App& app) {
+  auto o = std::make_shared<Options>();
+  cli::add_int(app, "envs", o->replay.envs, 1, 1 << 20, "envs stepped at once");
+  cli::add_int(app, "steps", o->replay.steps, 0, 1L << 40, "physics steps");
+  cli::add_optional(app, "record", o->replay.record, "record the first envs (a trajectory)",
+                    "FILE.traj");
+  cli::add_int(app, "record-envs", o->replay.record_envs, 1, 64, "envs recorded");
+  add_engine_options(app, o->engine);
+  return [o](const cli::Invocation&) {
+    finish_engine_options(o->engine);
+    const ReplayOptions& replay = o->replay;
+    const ReplayResult result = run_replay(o->engine, replay);
+    if (replay.record) std::fprintf(stderr, "replay-hash: trajectory %s\n", replay.record->c_str());
+    // stdout carries only the hash so that scripts can compare it verbatim; flagged lanes are part
+    // of the replayed state (frozen at their last good step) but worth a word on stderr.
+    if (result.flagged)
+      std::fprintf(stderr, "replay-hash: %d of %d envs flagged\n", result.flagged, replay.envs);
+    std::printf("%016llx\n", static_cast<unsigned long long>(result.hash));
+    return 0;
+  };
 }
 
 const cli::Registrar registrar(
     {"replay-hash",
-     "--envs N --steps S [--threads T] [--precision float|double] [--seed K] [--record FILE [--record-envs E]] "
-     "[--model FILE] [--gain-scale G] [--dt H] [--no-contacts] [--no-self-collision]",
      "run the stability scenario for S steps and print the final state hash (16 hex digits)",
-     replay_hash_main});
+     setup});
 
 }  // namespace
 }  // namespace mpyr::apps

@@ -3,24 +3,34 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
 
 #include "apps/cli.hpp"
 #include "apps/engine_setup.hpp"
-#include "rl/progress_bar.hpp"
 #include "engine/pd_scenario.hpp"
 #include "engine/trajectory.hpp"
+#include "rl/progress_bar.hpp"
 
 namespace mpyr::apps {
 namespace {
 
+struct SimOptions {
+  int envs = 256;
+  double seconds = 10.0;
+  std::optional<std::string> record;
+  int record_envs = 4;
+  bool fail_on_flagged = false;
+};
+
 template <class Real>
-int run_sim(cli::Args& args, const EngineOptions& options) {
-  const int envs = static_cast<int>(args.get_int("envs", 256, 1, 1 << 20));
-  const double seconds = args.get_double("seconds", 10.0, 0.0, 1e6);
-  const auto record = args.get_optional("record");
-  const int record_envs = static_cast<int>(args.get_int("record-envs", 4, 1, 64));
-  const bool fail_on_flagged = args.flag("fail-on-flagged");
-  args.finish();
+int run_sim(const SimOptions& o, const EngineOptions& options) {
+  const int envs = o.envs;
+  const double seconds = o.seconds;
+  const auto& record = o.record;
+  const int record_envs = o.record_envs;
+  const bool fail_on_flagged = o.fail_on_flagged;
 
   engine::Simulator<Real> sim(load_model(options), options.config);
   auto state = sim.make_state(envs);
@@ -59,15 +69,25 @@ int run_sim(cli::Args& args, const EngineOptions& options) {
   return (fail_on_flagged && flagged > 0) ? 3 : 0;
 }
 
-int sim_main(cli::Args& args) {
-  const EngineOptions options = parse_engine_options(args);
-  return options.precision == "double" ? run_sim<double>(args, options) : run_sim<float>(args, options);
+cli::Run setup(CLI::App& app) {
+  auto o = std::make_shared<SimOptions>();
+  auto engine = std::make_shared<EngineOptions>();
+  cli::add_int(app, "envs", o->envs, 1, 1 << 20, "envs simulated at once");
+  cli::add_number(app, "seconds", o->seconds, 0.0, 1e6, "simulated time");
+  cli::add_optional(app, "record", o->record, "record the first envs (a trajectory)", "FILE.traj");
+  cli::add_int(app, "record-envs", o->record_envs, 1, 64, "envs recorded");
+  cli::add_flag(app, "fail-on-flagged", o->fail_on_flagged,
+                "exit with status 3 when a lane was flagged and frozen");
+  add_engine_options(app, *engine);
+  return [o, engine](const cli::Invocation&) {
+    finish_engine_options(*engine);
+    return engine->precision == "double" ? run_sim<double>(*o, *engine)
+                                         : run_sim<float>(*o, *engine);
+  };
 }
 
-const cli::Registrar registrar({"sim",
-                                "--envs N --seconds S [--threads T] [--precision float|double] [--seed K] "
-                                "[--record FILE [--record-envs E]] [--model FILE] [--gain-scale G] [--fail-on-flagged]",
-                                "simulate the stability scenario: random PD targets on the SMPL humanoid", sim_main});
+const cli::Registrar registrar(
+    {"sim", "simulate the stability scenario: random PD targets on the SMPL humanoid", setup});
 
 }  // namespace
 }  // namespace mpyr::apps

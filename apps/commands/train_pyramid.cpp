@@ -44,21 +44,28 @@ rl::RunLoopOptions::Evaluation evaluate_level(const nn::Checkpoint& saved,
   return result;
 }
 
-int train_pyramid(cli::Args& args) {
-  TrainingRunOptions run = parse_run_options(args, "train pyramid", 1000);
+struct PyramidRunOptions {
+  TrainingRunOptions run;
+  int level = 1;
+  std::string teacher = default_teacher_path(), pyramid = default_pyramid_path();
+  std::optional<std::string> config;
+  rl::ReferenceSwitchConfig switches;
+  TeacherOptions options;
+};
+
+int train_pyramid(PyramidRunOptions& o, const cli::Invocation& call) {
+  TrainingRunOptions& run = o.run;
   nn::Communicator& ranks = world();
   run.communicator = &ranks;
-  const auto level_given = args.get_optional("level");
-  int level = static_cast<int>(args.get_int("level", 1, 1, 3));
-  const std::string teacher_path = args.get_string("teacher", default_teacher_path());
-  const std::string pyramid_path = args.get_string("pyramid", default_pyramid_path());
-  run.evaluate_every = args.get_int("eval-every", 50, 0, 100000000);
-  const auto config_file = args.get_optional("config");
-  const bool switches_given = args.get_optional("switches").has_value();
-  rl::ReferenceSwitchConfig switches;
-  switches.share = args.get_double("switches", 0.0, 0.0, 1.0);
-  const TeacherOptions options = parse_run_env_options(args, run, 2048);
-  args.finish();
+  const bool level_given = call.given("level");
+  int level = o.level;
+  const std::string& teacher_path = o.teacher;
+  const std::string& pyramid_path = o.pyramid;
+  const auto& config_file = o.config;
+  const bool switches_given = call.given("switches");
+  const rl::ReferenceSwitchConfig& switches = o.switches;
+  TeacherOptions& options = o.options;
+  finish_run_env_options(call, run, options);
   if (run.directory.empty())
     throw cli::UsageError("train pyramid: give --out DIR (new run) or --resume DIR");
   if (run.resume && switches_given)
@@ -81,7 +88,7 @@ int train_pyramid(cli::Args& args) {
                             " level(s)");
   };
   if (!run.resume && level > 1) load_lower();
-  run.command_line = args.command_line();
+  run.command_line = call.command_line();
   const std::string stored = prepare_run_directory(run, pyramid::to_string(config));
   if (run.resume) {  // a run's config.txt holds every key: the level is the stored one
     config = pyramid::parse_distill_config(stored, run.directory + "/config.txt");
@@ -134,15 +141,30 @@ int train_pyramid(cli::Args& args) {
   return 0;
 }
 
+cli::Run setup(CLI::App& app) {
+  auto o = std::make_shared<PyramidRunOptions>();
+  TrainingRunOptions& run = o->run;
+  add_run_options(app, run, "train pyramid", 1000);
+  cli::add_int(app, "level", o->level, 1, 3,
+               "the level distilled (a resumed run: its own, checked when given)");
+  cli::add_string(app, "teacher", o->teacher, "the tracking teacher (level 1)", "DIR");
+  cli::add_string(app, "pyramid", o->pyramid,
+                  "the frozen lower levels (levels 2, 3): an exported pyramid", "DIR");
+  cli::add_optional(app, "config", o->config, "distillation settings (TOML, docs/configs.md)",
+                    "FILE.toml");
+  run.evaluate_every = 50;
+  cli::add_int(app, "eval-every", run.evaluate_every, 0, 100000000,
+               "iterations between tracking evaluations (0: none)");
+  cli::add_number(app, "switches", o->switches.share, 0.0, 1.0,
+                  "share of episodes that switch clip (a new run)");
+  add_teacher_options(app, o->options, 2048);
+  return [o](const cli::Invocation& call) { return train_pyramid(*o, call); };
+}
+
 const cli::Registrar registrar(
     {"train pyramid",
-     "--level 1|2|3 (--out DIR | --resume DIR) [--teacher DIR (level 1; assets/models/teacher)] "
-     "[--pyramid DIR (levels 2, 3: the frozen lower levels; assets/models/pyramid)] [--config FILE.toml] "
-     "[--iterations N] "
-     "[--envs N (2048)] [--motions SET] [--held-out FILE|none] [--switches SHARE (0: episodes that switch clip)] [--checkpoint-every K] [--eval-every K (50; 0: off)] "
-     "[--threads T] [--seed K]",
      "distil a pyramid level from the tracking teacher in closed loop (resumable run directory)",
-     train_pyramid});
+     setup});
 
 }  // namespace
 }  // namespace mpyr::apps

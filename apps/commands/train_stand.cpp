@@ -2,6 +2,8 @@
 // pose) through the same run directory, logging and resume machinery as the tracking teacher.
 #include <cstdio>
 #include <memory>
+#include <optional>
+#include <string>
 
 #include "apps/cli.hpp"
 #include "apps/engine_setup.hpp"
@@ -11,14 +13,19 @@
 namespace mpyr::apps {
 namespace {
 
-int train_stand(cli::Args& args) {
-  TrainingRunOptions run = parse_run_options(args, "train stand", 50);
-  const int envs = static_cast<int>(args.get_int("envs", 256, 1, 1 << 20));
-  const auto config_file = args.get_optional("config");
-  run.record_path = args.get_string("record", "");
-  run.record_envs = static_cast<int>(args.get_int("record-envs", 4, 1, 64));
-  const EngineOptions engine = parse_engine_options(args);
-  args.finish();
+struct StandOptions {
+  TrainingRunOptions run;
+  int envs = 256;
+  std::optional<std::string> config;
+  EngineOptions engine;
+};
+
+int train_stand(StandOptions& o, const cli::Invocation& call) {
+  TrainingRunOptions& run = o.run;
+  const int envs = o.envs;
+  const auto& config_file = o.config;
+  const EngineOptions& engine = o.engine;
+  finish_engine_options(engine);
   if (run.directory.empty()) throw cli::UsageError("train stand: give --out DIR (new run) or --resume DIR");
 
   rl::PpoConfig config;
@@ -27,7 +34,7 @@ int train_stand(cli::Args& args) {
   config.minibatch_size = 2048;
   config.seed = engine.seed;
   if (config_file) config = rl::load_ppo_config(*config_file, config);
-  run.command_line = args.command_line();
+  run.command_line = call.command_line();
   config = prepare_run_directory(run, config);
 
   const engine::Model model = load_model(engine);
@@ -42,10 +49,22 @@ int train_stand(cli::Args& args) {
   return 0;
 }
 
+cli::Run setup(CLI::App& app) {
+  auto o = std::make_shared<StandOptions>();
+  add_run_options(app, o->run, "train stand", 50);
+  cli::add_int(app, "envs", o->envs, 1, 1 << 20, "envs stepped at once");
+  cli::add_optional(app, "config", o->config, "PPO settings (TOML, docs/configs.md)", "FILE.toml");
+  cli::add_string(app, "record", o->run.record_path,
+                  "record the first envs of the last iteration's rollout (a trajectory)",
+                  "FILE.traj");
+  cli::add_int(app, "record-envs", o->run.record_envs, 1, 64, "envs recorded");
+  add_engine_options(app, o->engine);
+  return [o](const cli::Invocation& call) { return train_stand(*o, call); };
+}
+
 const cli::Registrar registrar({"train stand",
-                                "--out DIR | --resume DIR [--iterations N] [--envs N] [--config FILE.toml] "
-                                "[--checkpoint-every K] [--record FILE [--record-envs E]] [--threads T] [--seed K]",
-                                "PPO on the stand-upright task (exercises the training machinery)", train_stand});
+                                "PPO on the stand-upright task (exercises the training machinery)",
+                                setup});
 
 }  // namespace
 }  // namespace mpyr::apps

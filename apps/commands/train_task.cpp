@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "apps/cli.hpp"
@@ -57,27 +58,32 @@ TaskChoice run_task_choice(const TrainingRunOptions& run, const TaskChoice& requ
   return stored;
 }
 
-int train_task(cli::Args& args) {
-  TrainingRunOptions run = parse_run_options(args, "train task", 500);
+struct TaskRunOptions {
+  TrainingRunOptions run;
+  std::optional<std::string> config;
+  TaskChoice choice;
+  int eval_envs = 64;
+  TeacherOptions teacher;
+};
+
+int train_task(TaskRunOptions& o, const cli::Invocation& call) {
+  TrainingRunOptions& run = o.run;
   nn::Communicator& ranks = world();
   run.communicator = &ranks;
-  const auto config_file = args.get_optional("config");
-  const bool choice_given =
-      args.get_optional("task").has_value() || args.get_optional("interface").has_value();
-  const TaskChoice requested = parse_task_choice(args);
-  run.record_path = args.get_string("record", "");
-  run.record_envs = static_cast<int>(args.get_int("record-envs", 4, 1, 64));
-  run.evaluate_every = args.get_int("eval-every", 25, 0, 100000000);
-  const int eval_envs = static_cast<int>(args.get_int("eval-envs", 64, 1, 65536));
-  TeacherOptions options = parse_run_env_options(args, run, 512);
-  args.finish();
+  const auto& config_file = o.config;
+  const bool choice_given = call.given("task") || call.given("interface");
+  TaskChoice& requested = o.choice;
+  finish_task_choice(requested);
+  const int eval_envs = o.eval_envs;
+  TeacherOptions& options = o.teacher;
+  finish_run_env_options(call, run, options);
   if (run.directory.empty())
     throw cli::UsageError("train task: give --out DIR (new run) or --resume DIR");
 
   rl::PpoConfig config = downstream_defaults(requested);
   config.seed = options.engine.seed;
   if (config_file) config = rl::load_ppo_config(*config_file, config);
-  run.command_line = args.command_line();
+  run.command_line = call.command_line();
   if (run.resume && !fs::exists(fs::path(run.directory) / "task.txt"))
     throw std::runtime_error(run.directory + ": not a task run to resume (no task.txt)");
   config = prepare_run_directory(run, config);
@@ -126,17 +132,29 @@ int train_task(cli::Args& args) {
   return 0;
 }
 
+cli::Run setup(CLI::App& app) {
+  auto o = std::make_shared<TaskRunOptions>();
+  TrainingRunOptions& run = o->run;
+  add_run_options(app, run, "train task", 500);
+  add_task_choice(app, o->choice);
+  cli::add_optional(app, "config", o->config, "PPO settings (TOML, docs/configs.md)", "FILE.toml");
+  run.evaluate_every = 25;
+  cli::add_int(app, "eval-every", run.evaluate_every, 0, 100000000,
+               "iterations between evaluations (0: none)");
+  cli::add_int(app, "eval-envs", o->eval_envs, 1, 65536, "fixed evaluation episodes, one env each");
+  cli::add_string(app, "record", run.record_path,
+                  "record the first envs of the last iteration's rollout (a trajectory)",
+                  "FILE.traj");
+  cli::add_int(app, "record-envs", run.record_envs, 1, 64, "envs recorded");
+  add_teacher_options(app, o->teacher, 512);
+  return [o](const cli::Invocation& call) { return train_task(*o, call); };
+}
+
 const cli::Registrar registrar(
     {"train task",
-     "--out DIR | --resume DIR [--task speed|reach|strike] "
-     "[--interface raw|z1|z2|z3|residual|moi] [--pyramid DIR] "
-     "[--config FILE.toml] [--iterations N] [--envs N (512)] "
-     "[--checkpoint-every K] [--eval-every K (25; 0: off)] [--eval-envs "
-     "N (64)] [--record FILE [--record-envs E]] "
-     "[--motions SET] [--threads T] [--seed K] [--gain-scale G]",
-     "train a downstream task policy with PPO through an action "
-     "interface (resumable run directory)",
-     train_task});
+     "train a downstream task policy with PPO through an action interface (resumable run "
+     "directory)",
+     setup});
 
 }  // namespace
 }  // namespace mpyr::apps

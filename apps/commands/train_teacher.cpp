@@ -6,6 +6,7 @@
 // under PHC's rule weighs kFailedClipWeight, a tracked one kTrackedClipWeight.
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -55,24 +56,28 @@ TrainingRunOptions::Evaluation evaluate_and_focus(const nn::Checkpoint& policy, 
   return result;
 }
 
-int train_teacher(cli::Args& args) {
-  TrainingRunOptions run = parse_run_options(args, "train teacher", 1000);
+struct TeacherRunOptions {
+  TrainingRunOptions run;
+  std::optional<std::string> config, init_policy;
+  bool focus_failures = false;
+  rl::StartPerturbation perturbation;
+  rl::ReferenceSwitchConfig switches;
+  TeacherOptions teacher;
+};
+
+int train_teacher(TeacherRunOptions& o, const cli::Invocation& call) {
+  TrainingRunOptions& run = o.run;
   nn::Communicator& ranks = world();
   run.communicator = &ranks;
-  const auto config_file = args.get_optional("config");
-  run.record_path = args.get_string("record", "");
-  run.record_envs = static_cast<int>(args.get_int("record-envs", 4, 1, 64));
-  run.evaluate_every = args.get_int("eval-every", 50, 0, 100000000);
-  const bool focus_failures = args.flag("focus-failures");
-  const bool perturbed_given = args.get_optional("perturbed-starts").has_value();
-  rl::StartPerturbation perturbation;
-  perturbation.share = args.get_double("perturbed-starts", 0.0, 0.0, 1.0);
-  const bool switches_given = args.get_optional("switches").has_value();
-  rl::ReferenceSwitchConfig switches;
-  switches.share = args.get_double("switches", 0.0, 0.0, 1.0);
-  const auto init_policy = args.get_optional("init-policy");
-  const TeacherOptions options = parse_run_env_options(args, run, 1024);
-  args.finish();
+  const auto& config_file = o.config;
+  const bool focus_failures = o.focus_failures;
+  const bool perturbed_given = call.given("perturbed-starts");
+  const rl::StartPerturbation& perturbation = o.perturbation;
+  const bool switches_given = call.given("switches");
+  const rl::ReferenceSwitchConfig& switches = o.switches;
+  const auto& init_policy = o.init_policy;
+  TeacherOptions& options = o.teacher;
+  finish_run_env_options(call, run, options);
   if (run.directory.empty()) throw cli::UsageError("train teacher: give --out DIR (new run) or --resume DIR");
   if (run.resume && (perturbed_given || switches_given || init_policy))
     throw cli::UsageError("train teacher: --perturbed-starts, --switches and --init-policy start a new run; a resumed run "
@@ -83,7 +88,7 @@ int train_teacher(cli::Args& args) {
   rl::PpoConfig config;
   config.seed = options.engine.seed;
   if (config_file) config = rl::load_ppo_config(*config_file, config);
-  run.command_line = args.command_line();
+  run.command_line = call.command_line();
   config = prepare_run_directory(run, config);
 
   const engine::Model model = load_model(options.engine);
@@ -129,11 +134,33 @@ int train_teacher(cli::Args& args) {
   return 0;
 }
 
+cli::Run setup(CLI::App& app) {
+  auto o = std::make_shared<TeacherRunOptions>();
+  TrainingRunOptions& run = o->run;
+  add_run_options(app, run, "train teacher", 1000);
+  run.evaluate_every = 50;
+  cli::add_optional(app, "config", o->config, "PPO settings (TOML, docs/configs.md)", "FILE.toml");
+  cli::add_int(app, "eval-every", run.evaluate_every, 0, 100000000,
+               "iterations between tracking evaluations (0: none)");
+  cli::add_flag(app, "focus-failures", o->focus_failures,
+                "weigh the clips each evaluation failed more in episode starts");
+  cli::add_number(app, "perturbed-starts", o->perturbation.share, 0.0, 1.0,
+                  "share of episodes that start perturbed (a new run)");
+  cli::add_number(app, "switches", o->switches.share, 0.0, 1.0,
+                  "share of episodes that switch clip (a new run)");
+  cli::add_optional(app, "init-policy", o->init_policy,
+                    "start from this policy's weights (a new run)", "FILE");
+  cli::add_string(app, "record", run.record_path,
+                  "record the first envs of the last iteration's rollout (a trajectory)",
+                  "FILE.traj");
+  cli::add_int(app, "record-envs", run.record_envs, 1, 64, "envs recorded");
+  add_teacher_options(app, o->teacher, 1024);
+  return [o](const cli::Invocation& call) { return train_teacher(*o, call); };
+}
+
 const cli::Registrar registrar(
-    {"train teacher",
-     "--out DIR | --resume DIR [--config FILE.toml] [--iterations N] [--envs N] [--motions SET] [--episode-steps N] "
-     "[--checkpoint-every K] [--held-out FILE|none (default: the set's .heldout)] [--perturbed-starts SHARE (0)] [--switches SHARE (0)] [--init-policy FILE] [--eval-every K (50; 0: off) [--focus-failures]] [--record FILE [--record-envs E]] [--threads T] [--seed K] [--gain-scale G]",
-     "train the motion-tracking teacher with PPO (resumable run directory)", train_teacher});
+    {"train teacher", "train the motion-tracking teacher with PPO (resumable run directory)",
+     setup});
 
 }  // namespace
 }  // namespace mpyr::apps

@@ -4,10 +4,11 @@
 #include "apps/cli.hpp"
 
 namespace {
-const mpyr::cli::Registrar registrar({"version", "", "print the version and build configuration",
-                                      [](mpyr::cli::Args& args) {
-                                        args.finish();
-                                        std::cout << "mpyr 0.1.0 (" << __VERSION__ << ")\n";
-                                        return 0;
+const mpyr::cli::Registrar registrar({"version", "print the version and build configuration",
+                                      [](CLI::App&) -> mpyr::cli::Run {
+                                        return [](const mpyr::cli::Invocation&) {
+                                          std::cout << "mpyr 0.1.0 (" << __VERSION__ << ")\n";
+                                          return 0;
+                                        };
                                       }});
 }  // namespace

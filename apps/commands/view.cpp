@@ -4,9 +4,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "apps/cli.hpp"
 #include "engine/trajectory.hpp"
@@ -73,14 +76,19 @@ std::string default_viewer_js() {
   return std::string(MPYR_SOURCE_DIR) + "/viewer/dist/viewer.js";
 }
 
-int view_main(cli::Args& args) {
-  const auto out_option = args.get_optional("out");
-  const std::string viewer_js = args.get_string("viewer-js", default_viewer_js());
-  const int columns = static_cast<int>(args.get_int("columns", 0, 0, 1000));
-  args.finish(1, 64);
-  const auto& inputs = args.positional();
+struct ViewOptions {
+  std::vector<std::string> inputs;
+  std::optional<std::string> out;
+  std::string viewer_js = default_viewer_js();
+  int columns = 0;
+};
+
+int view_main(const ViewOptions& o) {
+  const auto& inputs = o.inputs;
+  const std::string& viewer_js = o.viewer_js;
+  const int columns = o.columns;
   const std::string out =
-      out_option ? *out_option : std::filesystem::path(inputs[0]).replace_extension(".html").string();
+      o.out ? *o.out : std::filesystem::path(inputs[0]).replace_extension(".html").string();
 
   // Built with append rather than operator+ chains, which trip GCC 12's false -Wrestrict.
   std::string html;
@@ -119,10 +127,24 @@ int view_main(cli::Args& args) {
   return 0;
 }
 
-const cli::Registrar registrar({"view", "TRAJECTORY... [--out FILE.html] [--columns N] [--viewer-js FILE]",
-                                "write a self-contained HTML viewer of trajectories (opens from disk, no server); "
-                                "--columns N lays every env of them out in rows of N (grid)",
-                                view_main});
+cli::Run setup(CLI::App& app) {
+  auto o = std::make_shared<ViewOptions>();
+  cli::add_positionals(app, "TRAJECTORY", o->inputs, 1, 64, "trajectory files");
+  cli::default_text(cli::add_optional(app, "out", o->out, "the page written", "FILE.html"),
+                    "the first trajectory's name with .html");
+  cli::default_text(
+      cli::add_int(app, "columns", o->columns, 0, 1000, "lay every env out in rows of N (a grid)"),
+      "0: the viewer's own layout");
+  cli::add_string(app, "viewer-js", o->viewer_js, "the viewer bundle (scripts/build_viewer.sh)",
+                  "FILE");
+  return [o](const cli::Invocation&) { return view_main(*o); };
+}
+
+const cli::Registrar registrar(
+    {"view",
+     "write a self-contained HTML viewer of trajectories (opens from disk, no server); "
+     "--columns N lays every env of them out in rows of N (grid)",
+     setup});
 
 }  // namespace
 }  // namespace mpyr::apps

@@ -1,6 +1,14 @@
 # Command-line tests of the mpyr program.
 
 mpyr_add_test(apps_json_text_test SOURCES json_text_test.cpp LIBS mpyr_app)
+# The command-line plumbing (apps/cli.hpp on CLI11): values, defaults, the error messages, --help.
+mpyr_add_test(apps_cli_test SOURCES cli_test.cpp LIBS mpyr_app CLI11::CLI11)
+
+# Every registered command's generated help (`mpyr <command> --help`, listed by `mpyr --help`)
+# exits 0 and names its options; usage errors exit 2 with the message and the usage line.
+add_test(NAME mpyr_command_help
+         COMMAND ${CMAKE_COMMAND} -DMPYR=$<TARGET_FILE:mpyr> -P ${CMAKE_CURRENT_SOURCE_DIR}/command_help_check.cmake)
+set_tests_properties(mpyr_command_help PROPERTIES LABELS unit TIMEOUT 120)
 
 # The committed teachers must still track: the full tracking evaluation against the thresholds each
 # manifest derives from its evaluation at export time (about ten seconds), so an engine or task
