@@ -17,6 +17,7 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "apps/cli.hpp"
@@ -304,6 +305,17 @@ DtTrial probe_dt(const mjModel* base, const EngineOptions& options, double dt, i
   return trial;
 }
 
+// One integrator's dt search; dt 0 when no candidate survived.
+struct IntegratorSearch {
+  int integrator = mjINT_EULER;
+  const char* name = "";
+  std::vector<DtTrial> trials;
+  double dt = 0.0;
+  double probe_control_rate = 0.0;  // control steps per wall second in the surviving probe
+};
+
+const std::pair<int, const char*> kIntegrators[] = {{mjINT_EULER, "Euler"}, {mjINT_IMPLICIT, "implicit"}};
+
 // ---- the timed comparison ----
 
 struct Round {
@@ -338,6 +350,21 @@ struct BenchOptions {
   double warmup = 0.0;
 };
 
+std::string dt_search_json(const std::vector<DtTrial>& trials) {
+  std::string search = "[";
+  for (size_t i = 0; i < trials.size(); ++i) {
+    const DtTrial& t = trials[i];
+    search += std::string(i ? ", " : "") + "{\"dt\": " + json_number(t.dt) +
+              ", \"substeps_per_control\": " + std::to_string(t.substeps) +
+              ", \"survived\": " + (t.survived ? "true" : "false") +
+              ", \"failed_envs\": " + std::to_string(t.failed_envs) +
+              ", \"first_failure_sim_time_s\": " +
+              (t.survived ? "null" : json_number(t.first_failure_time_s)) +
+              ", \"reason\": " + json_string(t.reason) + ", \"wall_s\": " + json_number(t.wall_s) + "}";
+  }
+  return search + "]";
+}
+
 template <class Real>
 int run_bench(const BenchOptions& o, const EngineOptions& options) {
   const bool json = o.json;
@@ -352,25 +379,41 @@ int run_bench(const BenchOptions& o, const EngineOptions& options) {
   const double ours_dt = options.config.timestep;
   const Machine machine = read_machine();
 
-  // MuJoCo's dt: the largest candidate at which it survives the scenario.
+  // MuJoCo at its best: for each integrator MuJoCo 2.2.2 offers (Euler, implicit) the largest
+  // candidate dt at which it survives the scenario, then the stable configuration with the most
+  // control steps per second in that probe.
   const MujocoSizes sizes;
   const auto base = load_mujoco_peer(options, sizes);
-  std::vector<DtTrial> trials;
-  double mujoco_dt = 0.0;
-  for (double dt : kCandidateDts) {
-    trials.push_back(probe_dt(base.get(), options, dt, probe_envs, probe_seconds, threads));
-    if (!json)
-      std::fprintf(stderr, "bench physics: MuJoCo probe dt 1/%.0f: %s (%s)\n", 1.0 / dt,
-                   trials.back().survived ? "survived" : "rejected", trials.back().reason.c_str());
-    if (trials.back().survived) {
-      mujoco_dt = dt;
-      break;
+  std::vector<IntegratorSearch> searches;
+  for (const auto& [integrator, name] : kIntegrators) {
+    std::unique_ptr<mjModel, MjModelDeleter> variant(mj_copyModel(nullptr, base.get()));
+    variant->opt.integrator = integrator;
+    IntegratorSearch search{integrator, name, {}, 0.0, 0.0};
+    for (double dt : kCandidateDts) {
+      search.trials.push_back(probe_dt(variant.get(), options, dt, probe_envs, probe_seconds, threads));
+      const DtTrial& t = search.trials.back();
+      if (!json)
+        std::fprintf(stderr, "bench physics: MuJoCo %s probe dt 1/%.0f: %s (%s)\n", name, 1.0 / dt,
+                     t.survived ? "survived" : "rejected", t.reason.c_str());
+      if (t.survived) {
+        search.dt = dt;
+        search.probe_control_rate =
+            probe_envs * std::ceil(probe_seconds / kControlPeriod) / std::max(t.wall_s, 1e-9);
+        break;
+      }
     }
+    searches.push_back(std::move(search));
   }
-  const bool mujoco_stable = mujoco_dt > 0.0;
-  if (!mujoco_stable)
-    mujoco_dt = kCandidateDts[std::size(kCandidateDts) - 1];  // timed anyway, flagged
+  const IntegratorSearch* chosen = nullptr;
+  for (const IntegratorSearch& search : searches)
+    if (search.dt > 0.0 && (!chosen || search.probe_control_rate > chosen->probe_control_rate))
+      chosen = &search;
+  const bool mujoco_stable = chosen != nullptr;
+  if (!mujoco_stable) chosen = &searches.front();  // Euler at the smallest dt: timed anyway, flagged
+  const double mujoco_dt = mujoco_stable ? chosen->dt : kCandidateDts[std::size(kCandidateDts) - 1];
+  const std::vector<DtTrial>& trials = chosen->trials;
   std::unique_ptr<mjModel, MjModelDeleter> m(mj_copyModel(nullptr, base.get()));
+  m->opt.integrator = chosen->integrator;
   m->opt.timestep = mujoco_dt;
   const MujocoPeer peer(m.get(), options);
   const int mujoco_substeps = substeps_per_control(mujoco_dt);
@@ -548,27 +591,25 @@ int run_bench(const BenchOptions& o, const EngineOptions& options) {
     field("mujoco_flagged_envs", std::to_string(r.mujoco_flagged));
     field("mujoco_first_failure", r.mujoco_flagged ? json_string(r.mujoco_first_failure) : "null");
     field("mujoco_version", json_string(mj_versionString()));
-    field("mujoco_integrator", json_string(m->opt.integrator == mjINT_EULER ? "Euler" : "other"));
+    field("mujoco_integrator", json_string(chosen->name));
+    std::string integrators = "[";
+    for (size_t i = 0; i < searches.size(); ++i) {
+      const IntegratorSearch& search = searches[i];
+      integrators += std::string(i ? ", " : "") + "{\"integrator\": " + json_string(search.name) +
+                     ", \"stable_dt\": " + (search.dt > 0.0 ? json_number(search.dt) : "null") +
+                     ", \"probe_control_steps_per_s\": " +
+                     (search.dt > 0.0 ? json_number(search.probe_control_rate) : "null") +
+                     ", \"dt_search\": " + dt_search_json(search.trials) + "}";
+    }
+    integrators += "]";
+    field("mujoco_integrators", integrators);
     field("mujoco_sizes", "{\"njmax\": " + std::to_string(sizes.njmax) +
                               ", \"nconmax\": " + std::to_string(sizes.nconmax) +
                               ", \"nstack\": " + std::to_string(sizes.nstack) +
                               ", \"maxuse_efc\": " + std::to_string(r.maxuse_efc) +
                               ", \"maxuse_con\": " + std::to_string(r.maxuse_con) +
                               ", \"maxuse_stack\": " + std::to_string(r.maxuse_stack) + "}");
-    std::string search = "[";
-    for (size_t i = 0; i < trials.size(); ++i) {
-      const DtTrial& t = trials[i];
-      search += std::string(i ? ", " : "") + "{\"dt\": " + json_number(t.dt) +
-                ", \"substeps_per_control\": " + std::to_string(t.substeps) +
-                ", \"survived\": " + (t.survived ? "true" : "false") +
-                ", \"failed_envs\": " + std::to_string(t.failed_envs) +
-                ", \"first_failure_sim_time_s\": " +
-                (t.survived ? "null" : json_number(t.first_failure_time_s)) +
-                ", \"reason\": " + json_string(t.reason) +
-                ", \"wall_s\": " + json_number(t.wall_s) + "}";
-    }
-    search += "]";
-    field("mujoco_dt_search", search);
+    field("mujoco_dt_search", dt_search_json(trials));
     field("mujoco_dt_probe",
           "{\"envs\": " + std::to_string(probe_envs) +
               ", \"sim_seconds\": " + json_number(probe_seconds) + ", \"note\": " +
@@ -576,6 +617,7 @@ int run_bench(const BenchOptions& o, const EngineOptions& options) {
                           "warning, a non-finite qpos/qvel or a speed above the bounds") +
               "}");
     field("control_step_ratio", json_number(ratio));
+    field("physics_step_ratio", json_number(r.ours_rate / r.mujoco_rate));
     field("control_step_ratio_cpu", json_number(cpu_ratio));
     std::string per_round = "[";
     for (size_t i = 0; i < r.rounds.size(); ++i)
@@ -615,10 +657,17 @@ int run_bench(const BenchOptions& o, const EngineOptions& options) {
                 machine.logical_cpus, machine.cpu_mhz);
     std::printf("batch %d, %d thread(s), %s, %.1f s per engine in %d interleaved rounds\n\n", batch,
                 threads, options.precision.c_str(), seconds, rounds);
-    std::printf("MuJoCo dt search (%d envs x %.1f s simulated each):\n", probe_envs, probe_seconds);
-    for (const DtTrial& t : trials)
-      std::printf("  dt 1/%-4.0f %-9s %3d envs failed  %s\n", 1.0 / t.dt,
-                  t.survived ? "survived" : "rejected", t.failed_envs, t.reason.c_str());
+    std::printf("MuJoCo dt search per integrator (%d envs x %.1f s simulated each):\n", probe_envs,
+                probe_seconds);
+    for (const IntegratorSearch& search : searches) {
+      for (const DtTrial& t : search.trials)
+        std::printf("  %-8s dt 1/%-4.0f %-9s %3d envs failed  %s\n", search.name, 1.0 / t.dt,
+                    t.survived ? "survived" : "rejected", t.failed_envs, t.reason.c_str());
+      if (search.dt > 0.0)
+        std::printf("  %-8s stable at dt 1/%.0f: %.0f control steps/s in the probe\n", search.name,
+                    1.0 / search.dt, search.probe_control_rate);
+    }
+    std::printf("timed: MuJoCo %s at dt 1/%.0f\n", chosen->name, 1.0 / mujoco_dt);
     std::printf("\n%-8s %10s %9s %14s %14s %16s %10s %8s\n", "engine", "dt", "substeps",
                 "env-steps/s", "per CPU s", "control steps/s", "CPU share", "flagged");
     std::printf("%-8s   1/%-6.0f %9d %14.0f %14.0f %16.0f %10.2f %8d\n", "ours", 1.0 / ours_dt,
@@ -630,8 +679,8 @@ int run_bench(const BenchOptions& o, const EngineOptions& options) {
                 mujoco_stable ? "" : "  (no stable dt found)");
     std::printf(
         "\ncontrol_step_ratio %.2f wall, %.2f CPU time (rounds, wall: median %.2f, min %.2f, max "
-        "%.2f)\n",
-        ratio, cpu_ratio, ratio_median, ratios.front(), ratios.back());
+        "%.2f); physics_step_ratio %.2f\n",
+        ratio, cpu_ratio, ratio_median, ratios.front(), ratios.back(), r.ours_rate / r.mujoco_rate);
     std::printf(
         "ours: %.2f active contacts per env on average, %ld contact overflows, %.2f s simulated "
         "per env\n",
