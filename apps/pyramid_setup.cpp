@@ -50,14 +50,12 @@ std::string pyramid_checkpoint_path(const std::string& path) {
 
 TrackingEvaluation evaluate_pyramid_level(const rl::TrackingEvaluator& evaluator,
                                           pyramid::PyramidModel& model, int level,
-                                          bool sample_posterior, FailureRule failure,
+                                          pyramid::LatentChoice latent, FailureRule failure,
                                           const std::optional<rl::TrackingRecording>& recording) {
   if (level < 1 || level > model.num_levels())
     throw std::runtime_error("the pyramid has " + std::to_string(model.num_levels()) +
                              " level(s); level " + std::to_string(level) + " asked for");
-  pyramid::LevelController controller(model, level,
-                                      sample_posterior ? pyramid::LatentChoice::PosteriorSample
-                                                       : pyramid::LatentChoice::EncoderMean);
+  pyramid::LevelController controller(model, level, latent);
   return evaluator.evaluate(controller, failure, recording);
 }
 

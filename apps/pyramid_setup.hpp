@@ -10,6 +10,7 @@
 #include "apps/cli.hpp"
 #include "apps/teacher_setup.hpp"
 #include "apps/tracking_eval.hpp"
+#include "pyramid/level_controller.hpp"
 #include "pyramid/pyramid_model.hpp"
 #include "rl/gaussian_policy.hpp"
 
@@ -65,7 +66,7 @@ void write_probe_filmstrip(const ProbeOutputs& outputs, const std::string& comma
 // Level `level` of a pyramid as the tracking controller (encoder mean, or a posterior sample).
 TrackingEvaluation evaluate_pyramid_level(
     const rl::TrackingEvaluator& evaluator, pyramid::PyramidModel& model, int level,
-    bool sample_posterior, FailureRule failure,
+    pyramid::LatentChoice latent, FailureRule failure,
     const std::optional<rl::TrackingRecording>& recording = std::nullopt);
 
 }  // namespace mpyr::apps

@@ -54,10 +54,11 @@ void LevelController::choose_latents(const float* observations, int num_envs) {
   if (rows == 0) return;
   const int d = spec.latent_dim;
   const float* heads = nullptr;
-  if (choice_ == LatentChoice::PriorSample) {
+  if (choice_ == LatentChoice::PriorSample || choice_ == LatentChoice::PriorMean) {
+    // The prior reads rows of proprio_dim packed one after another (not inputs_'s wider rows).
     for (int i = 0; i < rows; ++i)
-      std::memcpy(inputs_.row(i), proprio_.row(deciding_[static_cast<size_t>(i)]),
-                  sizeof(float) * spec.proprio_dim);
+      std::memcpy(inputs_.data() + static_cast<size_t>(i) * spec.proprio_dim,
+                  proprio_.row(deciding_[static_cast<size_t>(i)]), sizeof(float) * spec.proprio_dim);
     level.proprio_normalizer().normalize(inputs_.data(), inputs_.data(), rows);
     heads = level.prior().infer(inputs_.data(), rows);
   } else {
@@ -83,7 +84,7 @@ void LevelController::choose_latents(const float* observations, int num_envs) {
     heads = level.encoder().infer(inputs_.data(), rows);
   }
   split_gaussian_head(spec, heads, rows, mean_.data(), log_std_.data());
-  if (choice_ != LatentChoice::EncoderMean) {
+  if (choice_ == LatentChoice::PosteriorSample || choice_ == LatentChoice::PriorSample) {
     nn::Random stream(seed_, calls_);
     nn::fill_standard_normal(noise_.data(), static_cast<int64_t>(rows) * d, stream);
     const nn::DiagGaussian<float> gaussian{mean_.data(), log_std_.data(), false, rows, d};

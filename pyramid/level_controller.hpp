@@ -1,8 +1,9 @@
 // A pyramid level as the tracking controller (rl/tracking_controller.hpp), decoding through the
 // fused runtime (pyramid/pyramid_runtime.hpp): at each top-level boundary the level's latent is
 // the mean of its encoder q_l(z | s^p, goal) (the tracking latent controller of the paper's
-// tracking table), a sample of that posterior, or a sample of the prior p_l(z | s^p) (random
-// rollouts, no reference needed); z_l then unfolds through D_l .. D_1 into the env's actions.
+// tracking table), a sample of that posterior, a sample of the prior p_l(z | s^p) (random
+// rollouts, no reference needed), or the prior's mean (what the state alone drives, to measure
+// how much the reference adds through the latent); z_l then unfolds through D_l .. D_1 into the env's actions.
 // Goals of higher levels (future reference frames) come from the attached TrackingTask.
 #pragma once
 
@@ -16,7 +17,7 @@
 
 namespace mpyr::pyramid {
 
-enum class LatentChoice { EncoderMean, PosteriorSample, PriorSample };
+enum class LatentChoice { EncoderMean, PosteriorSample, PriorSample, PriorMean };
 
 class LevelController final : public rl::TrackingController {
  public:

@@ -55,7 +55,11 @@ int eval_tracking(EvalOptions& o) {
     if (request.record_path)
       recording = rl::TrackingRecording{*request.record_path, request.record_clips,
                                         "pyramid level " + std::to_string(level) + " " + path};
-    result = evaluate_pyramid_level(evaluator, model, level, latent == "sample", request.failure, recording);
+    result = evaluate_pyramid_level(evaluator, model, level,
+                                    latent == "sample"  ? pyramid::LatentChoice::PosteriorSample
+                                    : latent == "prior" ? pyramid::LatentChoice::PriorMean
+                                                        : pyramid::LatentChoice::EncoderMean,
+                                    request.failure, recording);
   } else {
     request.config = config_for_checkpoint(request.checkpoint, config_override);
     result = evaluate_tracking(request);
@@ -90,8 +94,9 @@ cli::Run setup(CLI::App& app) {
   cli::add_optional(app, "pyramid", o->pyramid_path, "evaluate a level of this pyramid instead",
                     "DIR|FILE");
   cli::add_int(app, "level", o->level, 1, 3, "the pyramid's level");
-  cli::add_choice(app, "latent", o->latent, {"mean", "sample"},
-                  "the level's latent: encoder mean or posterior sample");
+  cli::add_choice(app, "latent", o->latent, {"mean", "sample", "prior"},
+                  "the level's latent: encoder mean, posterior sample, or the prior's mean (no "
+                  "reference: what the state alone tracks)");
   cli::add_choice(app, "failure", o->failure, {"phc", "strict"},
                   "the failure rule: mean body distance > 0.5 m, or any body > 0.25 m");
   cli::add_string(app, "clips", o->clips,

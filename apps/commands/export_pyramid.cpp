@@ -170,12 +170,12 @@ int export_pyramid(ExportOptions& o, const cli::Invocation& call) {
   const std::vector<int> held_out = held_out_clips(options, *motions);
   const rl::TrackingEvaluator evaluator = make_tracking_evaluator(options, 1, motions);
   const TrackingEvaluation phc =
-      evaluate_pyramid_level(evaluator, model, level, false, FailureRule::Phc);
+      evaluate_pyramid_level(evaluator, model, level, pyramid::LatentChoice::EncoderMean, FailureRule::Phc);
   const TrackingEvaluation strict =
-      evaluate_pyramid_level(evaluator, model, level, false, FailureRule::Strict);
+      evaluate_pyramid_level(evaluator, model, level, pyramid::LatentChoice::EncoderMean, FailureRule::Strict);
   const TrackingRows rows = split_rows(phc, held_out);
   const TrackingEvaluation sampled =
-      evaluate_pyramid_level(evaluator, model, level, true, FailureRule::Phc);
+      evaluate_pyramid_level(evaluator, model, level, pyramid::LatentChoice::PosteriorSample, FailureRule::Phc);
   rl::GaussianPolicy teacher = load_teacher(teacher_path);
   teacher.reserve(evaluator.clip_count());
   rl::PolicyTrackingController teacher_controller(teacher);
@@ -186,7 +186,7 @@ int export_pyramid(ExportOptions& o, const cli::Invocation& call) {
     const std::vector<int> training = humanoid::complement_clips(held_out, evaluator.clip_count());
     orderings = orderings_json(
         level, rl::select_clips(phc, training),
-        rl::select_clips(evaluate_pyramid_level(evaluator, model, level - 1, false, FailureRule::Phc), training));
+        rl::select_clips(evaluate_pyramid_level(evaluator, model, level - 1, pyramid::LatentChoice::EncoderMean, FailureRule::Phc), training));
   }
   const std::vector<std::string> logs = copy_run_logs(run_dir.string(), out_dir.string(), prefix, "export pyramid");
   const std::string eval_json = tracking_json(phc, rows);

@@ -36,7 +36,7 @@ rl::RunLoopOptions::Evaluation evaluate_level(const nn::Checkpoint& saved,
   rl::RunLoopOptions::Evaluation result;
   for (const FailureRule rule : {FailureRule::Phc, FailureRule::Strict}) {
     const TrackingEvaluation evaluation =
-        append_eval_rows(evaluate_pyramid_level(evaluator, model, level, false, rule), held_out,
+        append_eval_rows(evaluate_pyramid_level(evaluator, model, level, pyramid::LatentChoice::EncoderMean, rule), held_out,
                          rl::failure_rule_name(rule), result.json_members);
     if (rule == FailureRule::Phc)
       result.score = evaluation.success_rate - 1e-6 * evaluation.g_mpjpe_mm;

@@ -3,6 +3,7 @@
 // level refreshing exactly at its boundaries.
 #include "pyramid/pyramid_runtime.hpp"
 
+#include <algorithm>
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -177,6 +178,56 @@ TEST(LevelController, Level1MeanEqualsTheDirectChain) {
   std::vector<float> actions(static_cast<size_t>(envs) * 69);
   controller.act(obs.data(), envs, actions.data());
   EXPECT_EQ(actions, want);
+}
+
+}  // namespace
+}  // namespace mpyr::pyramid
+
+namespace mpyr::pyramid {
+namespace {
+
+// With the prior's mean (eval tracking --latent prior) the controller decodes mu_1(s^p): the
+// prior on the proprioception alone, no reference, and no noise.
+TEST(LevelController, Level1PriorMeanEqualsTheDirectPriorChain) {
+  LevelSpec spec;
+  LatentLevel level(spec, LevelSizes{{32}, {32}, {48}});
+  level.init(6);
+  const int envs = 5, width = spec.encoder_input();
+  std::vector<float> obs(static_cast<size_t>(envs) * width);
+  nn::Random random(9);
+  for (float& v : obs) v = static_cast<float>(random.normal());
+  level.update_statistics(obs.data(), envs);
+  PyramidModel model;
+  model.add_level(std::move(level));
+  LatentLevel& l = model.level(1);
+
+  std::vector<float> normalized(obs.size()), proprio(static_cast<size_t>(envs) * spec.proprio_dim);
+  l.normalizer().normalize(obs.data(), normalized.data(), envs);
+  for (int e = 0; e < envs; ++e)
+    std::copy(obs.begin() + e * width, obs.begin() + e * width + spec.proprio_dim,
+              proprio.begin() + e * spec.proprio_dim);
+  l.proprio_normalizer().normalize(proprio.data(), proprio.data(), envs);
+  const float* heads = l.prior().infer(proprio.data(), envs);
+  std::vector<float> mean(static_cast<size_t>(envs) * 32), log_std(mean.size());
+  split_gaussian_head(l.spec(), heads, envs, mean.data(), log_std.data());
+  std::vector<float> rows;
+  for (int e = 0; e < envs; ++e) {
+    rows.insert(rows.end(), mean.begin() + e * 32, mean.begin() + (e + 1) * 32);
+    rows.insert(rows.end(), normalized.begin() + e * width,
+                normalized.begin() + e * width + spec.proprio_dim);
+  }
+  const float* direct = l.decoder().infer(rows.data(), envs);
+  const std::vector<float> want(direct, direct + envs * 69);
+
+  LevelController prior_mean(model, 1, LatentChoice::PriorMean);
+  std::vector<float> actions(static_cast<size_t>(envs) * 69);
+  prior_mean.act(obs.data(), envs, actions.data());
+  EXPECT_EQ(actions, want);
+  // ... which is not what the encoder's mean decodes to.
+  LevelController encoder_mean(model, 1, LatentChoice::EncoderMean);
+  std::vector<float> encoded(actions.size());
+  encoder_mean.act(obs.data(), envs, encoded.data());
+  EXPECT_NE(encoded, want);
 }
 
 }  // namespace
