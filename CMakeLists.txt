@@ -11,6 +11,14 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(MPYR_NATIVE "Compile for this machine's instruction set (-march=native)" ON)
+# Replay that holds across machines (docs/physics.md, "Portable builds"): a fixed instruction-set
+# level (x86-64-v4: AVX-512 F/BW/CD/DQ/VL, which both CPU kinds of this project have), no FP
+# contraction, and nn's GEMM on Eigen with fixed cache sizes instead of a CPU-dispatched library.
+option(MPYR_PORTABLE "Portable build: -march=x86-64-v4, -ffp-contract=off, Eigen GEMM" OFF)
+if(MPYR_PORTABLE)
+  set(MPYR_NATIVE OFF CACHE BOOL "" FORCE)
+  set(MPYR_NN_GEMM "eigen" CACHE STRING "" FORCE)
+endif()
 option(MPYR_WERROR "Treat warnings as errors" OFF)
 option(MPYR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 

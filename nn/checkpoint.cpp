@@ -74,6 +74,7 @@ class Reader {
               << " bytes at offset " << position_ << ", file has " << end_ - position_ << " left)";
       throw CheckpointError(message.str());
     }
+    if (size == 0) return;  // an empty tensor's out is null, which memcpy may not be given
     std::memcpy(out, data_.data() + position_, size);
     position_ += size;
   }
@@ -167,7 +168,7 @@ void Checkpoint::get_typed(const std::string& name, const std::vector<int64_t>& 
     throw CheckpointError("checkpoint " + source_ + ": tensor '" + name + "' holds " +
                           std::to_string(tensor.bytes.size() / sizeof(T)) +
                           " values but the destination has room for " + std::to_string(out.size()));
-  std::memcpy(out.data(), tensor.bytes.data(), tensor.bytes.size());
+  if (!tensor.bytes.empty()) std::memcpy(out.data(), tensor.bytes.data(), tensor.bytes.size());
 }
 
 void Checkpoint::get(const std::string& name, const std::vector<int64_t>& expected_shape,
@@ -239,7 +240,7 @@ Checkpoint Checkpoint::load(const std::filesystem::path& path) {
   if (!in) throw CheckpointError("checkpoint " + file + ": cannot open for reading");
   std::vector<char> chars((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   std::vector<std::byte> data(chars.size());
-  std::memcpy(data.data(), chars.data(), chars.size());
+  if (!chars.empty()) std::memcpy(data.data(), chars.data(), chars.size());
   return from_bytes(data, file);
 }
 

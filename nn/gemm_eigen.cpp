@@ -29,6 +29,15 @@ template <class T>
 void eigen_gemm_impl(Trans trans_a, Trans trans_b, int m, int n, int k, T alpha, const T* a,
                      int lda, const T* b, int ldb, T beta, T* c, int ldc) {
   if (m == 0 || n == 0) return;
+#ifdef MPYR_PORTABLE
+  // Eigen sizes its GEMM blocks from the cache sizes it reads from CPUID, and the blocking sets the
+  // order of the k sums: fixed sizes keep the results the same on every machine (a portable build).
+  static const bool cache_sizes_pinned = [] {
+    Eigen::setCpuCacheSizes(32 * 1024, 1024 * 1024, 32 * 1024 * 1024);
+    return true;
+  }();
+  (void)cache_sizes_pinned;
+#endif
   MutableMap<T> c_map(c, m, n, Eigen::OuterStride<>(ldc));
   const int a_rows = trans_a == Trans::Yes ? k : m;
   const int a_cols = trans_a == Trans::Yes ? m : k;
