@@ -86,7 +86,7 @@ struct Reader {
   std::vector<float> get_floats(size_t count, const std::string& what) {
     need(checked_product({count, sizeof(float)}), what);
     std::vector<float> values(count);
-    std::memcpy(values.data(), bytes.data() + at, count * sizeof(float));
+    if (count > 0) std::memcpy(values.data(), bytes.data() + at, count * sizeof(float));
     at += count * sizeof(float);
     return values;
   }

@@ -294,7 +294,7 @@ TEST(ParserFuzz, Checkpoint) {
   spec.fixup = fix_trailing_checksum;
   spec.parse = [](const std::string& bytes) {
     std::vector<std::byte> data(bytes.size());
-    std::memcpy(data.data(), bytes.data(), bytes.size());
+    if (!bytes.empty()) std::memcpy(data.data(), bytes.data(), bytes.size());
     const nn::Checkpoint c = nn::Checkpoint::from_bytes(data, "fuzz.ckpt");
     for (const nn::CheckpointTensor& t : c.tensors()) {
       std::size_t count = 1;
