@@ -38,6 +38,11 @@ void finish_teacher_options(TeacherOptions& o) {
     if (split != std::filesystem::path(o.motions) && std::filesystem::exists(split))
       o.held_out = split.string();
   }
+  // The humanoid environment (tracking, tasks, the pyramid's rollouts) steps the float engine.
+  if (o.engine.precision != "float")
+    throw cli::UsageError("option --precision " + o.engine.precision +
+                          ": the humanoid environment runs the float engine (double is for sim, "
+                          "replay-hash and bench physics)");
   finish_engine_options(o.engine);
 }
 

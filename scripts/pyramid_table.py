@@ -3,7 +3,8 @@
 pyramid levels as Markdown: rows scratch (the teacher, evaluated at export time on the same
 machine) and z1, z2, z3 (each level's encoder mean as the tracking latent controller, PHC's
 failure rule), columns Succ, E_g-mpjpe, E_g-rot, E_l-rot, J_norm, beside the paper's figures;
-with --clips also the per-clip figures of each level.
+one table over all clips, and one for the training and one for the held-out clips when the
+exports have that split; with --clips also the per-clip figures of each level.
 
 usage: scripts/pyramid_table.py [MODEL_DIR (assets/models/pyramid)] [--clips]
 """
@@ -39,12 +40,19 @@ def main():
                 sys.exit(f"{path}: not JSON ({error})")
     if not manifests:
         sys.exit(f"{model}: no level<L>.manifest.json (mpyr export pyramid)")
-    print("| method | Succ | E_g-mpjpe mm | E_g-rot deg | E_l-rot deg | J_norm | paper (Succ / mm / deg / deg / J_norm) |")
-    print("|---|---|---|---|---|---|---|")
     first = manifests[min(manifests)]
-    print(row("scratch (teacher)", first["teacher_eval"]["overall"], PAPER["scratch"]))
-    for level, manifest in sorted(manifests.items()):
-        print(row(f"z{level}", manifest["eval"]["overall"], PAPER[f"z{level}"]))
+    splits = [("overall", "all clips")]
+    if all("training" in m["eval"] and "held_out" in m["eval"] for m in manifests.values()) and \
+            "training" in first["teacher_eval"]:
+        splits += [("training", "training clips"), ("held_out", "held-out clips")]
+    for i, (key, title) in enumerate(splits):
+        if len(splits) > 1:
+            print(("\n" if i else "") + f"{title}:\n")
+        print("| method | Succ | E_g-mpjpe mm | E_g-rot deg | E_l-rot deg | J_norm | paper (Succ / mm / deg / deg / J_norm) |")
+        print("|---|---|---|---|---|---|---|")
+        print(row("scratch (teacher)", first["teacher_eval"][key], PAPER["scratch"]))
+        for level, manifest in sorted(manifests.items()):
+            print(row(f"z{level}", manifest["eval"][key], PAPER[f"z{level}"]))
     if "--clips" in sys.argv:
         print()
         names = [c["name"] for c in first["teacher_eval"]["clips"]]

@@ -80,12 +80,16 @@ int train_pyramid(PyramidRunOptions& o, const cli::Invocation& call) {
   // the frozen levels (levels 2, 3) are checked before a new run directory is written
   std::optional<pyramid::PyramidModel> lower;
   const auto load_lower = [&] {
-    lower = pyramid::PyramidModel::load(pyramid_checkpoint_path(pyramid_path));
-    if (lower->num_levels() != level - 1)
+    // A pyramid with more levels gives its lowest ones (e.g. level 2 redistilled over the
+    // committed pyramid's level 1).
+    const std::string path = pyramid_checkpoint_path(pyramid_path);
+    lower = pyramid::PyramidModel::load(path);
+    if (lower->num_levels() < level - 1)
       throw cli::UsageError("train pyramid: --level " + std::to_string(level) +
                             " is distilled over the frozen levels 1.." + std::to_string(level - 1) +
                             "; " + pyramid_path + " has " + std::to_string(lower->num_levels()) +
                             " level(s)");
+    if (lower->num_levels() > level - 1) lower = pyramid::PyramidModel::load(path, level - 1);
   };
   if (!run.resume && level > 1) load_lower();
   run.command_line = call.command_line();
@@ -149,7 +153,7 @@ cli::Run setup(CLI::App& app) {
                "the level distilled (a resumed run: its own, checked when given)");
   cli::add_string(app, "teacher", o->teacher, "the tracking teacher (level 1)", "DIR");
   cli::add_string(app, "pyramid", o->pyramid,
-                  "the frozen lower levels (levels 2, 3): an exported pyramid", "DIR");
+                  "the frozen lower levels (levels 2, 3): an exported pyramid, whose levels below --level are used", "DIR");
   cli::add_optional(app, "config", o->config, "distillation settings (TOML, docs/configs.md)",
                     "FILE.toml");
   run.evaluate_every = 50;

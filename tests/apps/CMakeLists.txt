@@ -122,12 +122,13 @@ add_test(NAME train_task_resume_and_eval
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/task_resume_check.cmake)
 set_tests_properties(train_task_resume_and_eval PROPERTIES LABELS unit TIMEOUT 600)
 
-# The committed pyramid (assets/models/pyramid/) must still track at each level it holds: the
-# tracking evaluation of every bundled clip with the level's encoder mean, against the thresholds
-# its manifest derives from the evaluation at export time; the bar is enforced (a bar no level can
-# pass fails); above level 1 the table's orderings against the level below found at export still
-# hold (and the inverted orderings fail). The levels are f32, so CPUs without a native bf16 matmul
-# run them as exported.
+# The committed pyramid (assets/models/pyramid/: distilled from the second teacher with clip
+# switches, docs/pyramid.md) must still track at each level it holds: the tracking evaluation with
+# the level's encoder mean of the training and of the held-out clips, against each row's thresholds
+# its manifest derives from the evaluation at export time (docs/teacher.md: the margins); the bar is
+# enforced (a bar no level can pass fails); above level 1 the table's orderings against the level
+# below found at export (over the training clips) still hold (and the inverted orderings fail). The levels are f32, so CPUs
+# without a native bf16 matmul run them as exported.
 set(PYRAMID_DIR ${PROJECT_SOURCE_DIR}/assets/models/pyramid)
 foreach(level 1 2 3)
   set(manifest_path ${PYRAMID_DIR}/level${level}.manifest.json)
@@ -137,14 +138,17 @@ foreach(level 1 2 3)
   endif()
   file(READ ${manifest_path} manifest)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${manifest_path})
-  string(JSON min_success GET "${manifest}" regression min_success_rate)
-  string(JSON max_g_mpjpe GET "${manifest}" regression max_g_mpjpe_mm)
-  add_test(NAME pyramid_level${level}_still_tracks
-           COMMAND $<TARGET_FILE:mpyr> eval tracking --pyramid ${PYRAMID_DIR} --level ${level} --threads 1 --clips ${FIRST_TEN_CLIPS}
-                   --min-success ${min_success} --max-g-mpjpe ${max_g_mpjpe})
-  set_tests_properties(pyramid_level${level}_still_tracks PROPERTIES LABELS unit TIMEOUT 300)
+  foreach(row training held_out)
+    string(JSON min_success GET "${manifest}" regression ${row} min_success_rate)
+    string(JSON max_g_mpjpe GET "${manifest}" regression ${row} max_g_mpjpe_mm)
+    string(REPLACE "_" "-" row_clips ${row})
+    add_test(NAME pyramid_level${level}_still_tracks_${row}
+             COMMAND $<TARGET_FILE:mpyr> eval tracking --pyramid ${PYRAMID_DIR} --level ${level} --threads 1
+                     --clips ${row_clips} --min-success ${min_success} --max-g-mpjpe ${max_g_mpjpe})
+    set_tests_properties(pyramid_level${level}_still_tracks_${row} PROPERTIES LABELS unit TIMEOUT 300)
+  endforeach()
   add_test(NAME pyramid_level${level}_check_can_fail
-           COMMAND $<TARGET_FILE:mpyr> eval tracking --pyramid ${PYRAMID_DIR} --level ${level} --threads 1 --clips ${FIRST_TEN_CLIPS} --max-g-mpjpe 0.001)
+           COMMAND $<TARGET_FILE:mpyr> eval tracking --pyramid ${PYRAMID_DIR} --level ${level} --threads 1 --clips training --max-g-mpjpe 0.001)
   set_tests_properties(pyramid_level${level}_check_can_fail PROPERTIES LABELS unit TIMEOUT 300
                        PASS_REGULAR_EXPRESSION "E_g-mpjpe [0-9.]+ mm is above the allowed 0.00 mm")
   # the random-rollout statistics run on the committed level (their figures: docs/pyramid.md)
@@ -176,7 +180,7 @@ foreach(level 1 2 3)
       endif()
       add_test(NAME ${name}
                COMMAND ${CMAKE_COMMAND} -DMPYR=$<TARGET_FILE:mpyr> -DPYRAMID=${PYRAMID_DIR} -DLEVEL=${level}
-                       -DINVERT=${invert} -DCLIPS=${FIRST_TEN_CLIPS} -P ${CMAKE_CURRENT_SOURCE_DIR}/pyramid_orderings_check.cmake)
+                       -DINVERT=${invert} -DCLIPS=training -P ${CMAKE_CURRENT_SOURCE_DIR}/pyramid_orderings_check.cmake)
       set_tests_properties(${name} PROPERTIES LABELS unit TIMEOUT 300)
       if(invert)
         set_tests_properties(${name} PROPERTIES PASS_REGULAR_EXPRESSION "orderings of level ${level} against level [0-9] no longer hold")
@@ -184,35 +188,32 @@ foreach(level 1 2 3)
     endforeach()
   endif()
 endforeach()
-# the editing benchmark on the committed pyramid, briefly (its table: docs/probes.md): every level
-# reported; an empty edit leaves the motion as it was (locality 0, no distance at any step)
-# Level 1 redistilled from teacher v2 with clip switches (assets/models/pyramid_switches, issue
-# 12; its level 2 at update 900 of 1600, level 3 next): each level's manifest's per-row thresholds on the training
-# and held-out clips, and the transition sequence of docs/probes.md, which the committed z1
-# diverges on, held upright through every segment.
-set(PYRAMID_SWITCHES_DIR ${PROJECT_SOURCE_DIR}/assets/models/pyramid_switches)
-if(EXISTS ${PYRAMID_SWITCHES_DIR}/level1.manifest.json)
-  foreach(level 1 2 3)
-    if(NOT EXISTS ${PYRAMID_SWITCHES_DIR}/level${level}.manifest.json)
-      continue()
-    endif()
-    file(READ ${PYRAMID_SWITCHES_DIR}/level${level}.manifest.json switches_manifest)
-    foreach(row training held_out)
-      string(JSON min_success GET "${switches_manifest}" regression ${row} min_success_rate)
-      string(JSON max_g_mpjpe GET "${switches_manifest}" regression ${row} max_g_mpjpe_mm)
-      string(REPLACE "_" "-" row_clips ${row})
-      add_test(NAME pyramid_switches_level${level}_still_tracks_${row}
-               COMMAND $<TARGET_FILE:mpyr> eval tracking --pyramid ${PYRAMID_SWITCHES_DIR} --level ${level} --threads 1
-                       --clips ${row_clips} --min-success ${min_success} --max-g-mpjpe ${max_g_mpjpe})
-      set_tests_properties(pyramid_switches_level${level}_still_tracks_${row} PROPERTIES LABELS unit TIMEOUT 300)
-    endforeach()
-  endforeach()
-  add_test(NAME pyramid_switches_level1_transition_stays_up
-           COMMAND $<TARGET_FILE:mpyr> probe transition --pyramid ${PYRAMID_SWITCHES_DIR} --level 1
+# The run -> boxing -> run -> jump -> run sequence of docs/probes.md, which the first pyramid's z1
+# diverges on, held upright through every segment by the committed z1.
+if(EXISTS ${PYRAMID_DIR}/level1.manifest.json)
+  add_test(NAME pyramid_level1_transition_stays_up
+           COMMAND $<TARGET_FILE:mpyr> probe transition --pyramid ${PYRAMID_DIR} --level 1
                    --clips 35_17,80_10,35_17,16_07,35_17 --json --threads 1)
-  set_tests_properties(pyramid_switches_level1_transition_stays_up PROPERTIES LABELS unit TIMEOUT 300
+  set_tests_properties(pyramid_level1_transition_stays_up PROPERTIES LABELS unit TIMEOUT 300
                        PASS_REGULAR_EXPRESSION "\"stable\": true" FAIL_REGULAR_EXPRESSION "\"stable\": false")
 endif()
+# The first pyramid (assets/models/pyramid_v1/: the first teacher's ten clips; the downstream
+# results of docs/downstream.md ran on it) must still track those ten clips at each level.
+set(PYRAMID_V1_DIR ${PROJECT_SOURCE_DIR}/assets/models/pyramid_v1)
+foreach(level 1 2 3)
+  set(manifest_path ${PYRAMID_V1_DIR}/level${level}.manifest.json)
+  if(NOT EXISTS ${manifest_path})
+    continue()
+  endif()
+  file(READ ${manifest_path} manifest)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${manifest_path})
+  string(JSON min_success GET "${manifest}" regression min_success_rate)
+  string(JSON max_g_mpjpe GET "${manifest}" regression max_g_mpjpe_mm)
+  add_test(NAME pyramid_v1_level${level}_still_tracks
+           COMMAND $<TARGET_FILE:mpyr> eval tracking --pyramid ${PYRAMID_V1_DIR} --level ${level} --threads 1 --clips ${FIRST_TEN_CLIPS}
+                   --min-success ${min_success} --max-g-mpjpe ${max_g_mpjpe})
+  set_tests_properties(pyramid_v1_level${level}_still_tracks PROPERTIES LABELS unit TIMEOUT 300)
+endforeach()
 
 # --filmstrip: a probe draws its recording, one row per env (here three alphas, four frames each),
 # and writes the trajectory beside it when --record is not given.
@@ -225,6 +226,8 @@ if(EXISTS ${PYRAMID_DIR}/pyramid.ckpt)
                        PASS_REGULAR_EXPRESSION "trajectory .*pyramid_probe_filmstrip.traj.*filmstrip .*pyramid_probe_filmstrip.png \\(3 rows of 4 frames\\)")
 endif()
 
+# the editing benchmark on the committed pyramid, briefly (its table: docs/probes.md): every level
+# reported; an empty edit leaves the motion as it was (locality 0, no distance at any step)
 add_test(NAME pyramid_editing_bench
          COMMAND $<TARGET_FILE:mpyr> probe bench --pyramid ${PYRAMID_DIR} --quick --json --threads 1)
 set_tests_properties(pyramid_editing_bench PROPERTIES LABELS unit TIMEOUT 300
@@ -303,3 +306,23 @@ foreach(kind teacher task pyramid)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/mpi_train_check.cmake)
   set_tests_properties(train_${kind}_over_two_ranks PROPERTIES LABELS unit TIMEOUT 300 SKIP_RETURN_CODE 77)
 endforeach()
+
+# The portable build's golden hashes (docs/physics.md, "Portable builds"): only in that build
+# (cmake --preset portable), where they must be the same on every machine kind.
+add_executable(checkpoint_hash checkpoint_hash.cpp)
+target_link_libraries(checkpoint_hash PRIVATE mpyr_options mpyr_nn)
+if(MPYR_PORTABLE)
+  add_test(NAME portable_golden_hashes
+           COMMAND ${CMAKE_COMMAND} -DMPYR=$<TARGET_FILE:mpyr> -DHASH=$<TARGET_FILE:checkpoint_hash>
+                   -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/portable_golden.txt
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/portable_golden -P ${CMAKE_CURRENT_SOURCE_DIR}/portable_golden_check.cmake
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(portable_golden_hashes PROPERTIES LABELS unit)
+endif()
+
+# The humanoid environment steps the float engine: --precision double, accepted by the engine
+# options every command shares, is refused where it would have no effect.
+add_test(NAME humanoid_env_refuses_double
+         COMMAND $<TARGET_FILE:mpyr> probe sample --precision double --rollouts 2 --seconds 0.1)
+set_tests_properties(humanoid_env_refuses_double PROPERTIES LABELS unit TIMEOUT 60
+                     PASS_REGULAR_EXPRESSION "--precision double: the humanoid environment runs the float engine")

@@ -3,7 +3,7 @@
 # below, 0 a tie) still hold: both levels are evaluated again and every non-tie sign must come out
 # the same. INVERT=1 expects the opposite signs, so the check is shown to fail when they do not hold.
 # cmake -DMPYR=<mpyr> -DPYRAMID=<dir> -DLEVEL=<2|3> [-DINVERT=1] -P pyramid_orderings_check.cmake
-# [-DCLIPS=NAME,NAME...: the clips the levels were exported on]
+# [-DCLIPS=NAME,NAME...|training: the clips the orderings were found on at export]
 file(READ ${PYRAMID}/level${LEVEL}.manifest.json manifest)
 set(clip_option "")
 if(CLIPS)

@@ -52,4 +52,17 @@ string(JSON exported_rate2 GET "${manifest2}" eval overall success_rate)
 if(NOT rate2 EQUAL exported_rate2)
   message(FATAL_ERROR "eval tracking --level 2 of the export gives success ${rate2}, its manifest ${exported_rate2}")
 endif()
-message(STATUS "pyramid levels 1 and 2: 4 iterations whole == 2 + resumed 2; exports and their evaluations agree")
+# a pyramid with more levels than the run needs gives its lowest ones: level 2 over export2's
+# level 1 (export2 holds levels 1 and 2) trains as over the level-1 export; too few levels are refused
+run(train pyramid --level 2 --pyramid ${WORK}/export_moved --checkpoint-every 2 --seed 5 --config ${CONFIG2} --envs 48
+    --out ${WORK}/l2_over_one --iterations 2 --threads 1 --eval-every 0)
+run(train pyramid --level 2 --pyramid ${WORK}/export2 --checkpoint-every 2 --seed 5 --config ${CONFIG2} --envs 48
+    --out ${WORK}/l2_over_two --iterations 2 --threads 1 --eval-every 0)
+check_resumed_equals_whole(${WORK}/l2_over_one ${WORK}/l2_over_two 2)
+execute_process(COMMAND ${MPYR} train pyramid --level 3 --pyramid ${WORK}/export_moved --out ${WORK}/l3_refused
+                        --envs 48 --iterations 1
+                RESULT_VARIABLE status ERROR_VARIABLE err OUTPUT_QUIET)
+if(status EQUAL 0 OR NOT err MATCHES "is distilled over the frozen levels 1..2; .* has 1 level")
+  message(FATAL_ERROR "level 3 over a one-level pyramid was not refused as expected (exit ${status}): ${err}")
+endif()
+message(STATUS "pyramid levels 1 and 2: 4 iterations whole == 2 + resumed 2; exports and their evaluations agree; a larger pyramid gives its lower levels")

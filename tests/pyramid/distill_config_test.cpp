@@ -34,7 +34,7 @@ TEST(DistillConfig, ReadsTomlAndRoundTrips) {
 
 TEST(DistillConfig, ReadsTheCommittedExportsOldConfigText) {
   const DistillConfig c = load_distill_config(std::string(MPYR_SOURCE_DIR) +
-                                              "/assets/models/pyramid/level2.config.txt");
+                                              "/assets/models/pyramid_v1/level2.config.txt");
   EXPECT_EQ(c.level, 2);
   EXPECT_EQ(c.profile, "compact");
   EXPECT_EQ(c.encoder_hidden, (std::vector<int>{512, 256}));

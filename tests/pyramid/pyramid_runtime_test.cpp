@@ -145,89 +145,70 @@ TEST(PyramidRuntime, RefusesLevelsThatDoNotStack) {
 namespace mpyr::pyramid {
 namespace {
 
+// A seeded level 1 (358 + 576 -> 32 -> 69) with statistics of `envs` random observations, and
+// what its decoder gives for given latents on those observations' normalised proprioception.
+struct Level1Case {
+  Level1Case(int seed, int envs) : envs(envs) {
+    LatentLevel level(spec, LevelSizes{{32}, {32}, {48}});
+    level.init(static_cast<uint64_t>(seed));
+    obs.resize(static_cast<size_t>(envs) * width);
+    nn::Random random(static_cast<uint64_t>(seed) + 3);
+    for (float& v : obs) v = static_cast<float>(random.normal());
+    level.update_statistics(obs.data(), envs);
+    model.add_level(std::move(level));
+    normalized.resize(obs.size());
+    model.level(1).normalizer().normalize(obs.data(), normalized.data(), envs);
+  }
+  // The Gaussian head's means, then D1 on [mean, normalised s^p] row by row.
+  std::vector<float> decode(const float* heads) {
+    LatentLevel& l = model.level(1);
+    std::vector<float> mean(static_cast<size_t>(envs) * 32), log_std(mean.size());
+    split_gaussian_head(l.spec(), heads, envs, mean.data(), log_std.data());
+    std::vector<float> rows;
+    for (int e = 0; e < envs; ++e) {
+      rows.insert(rows.end(), mean.begin() + e * 32, mean.begin() + (e + 1) * 32);
+      rows.insert(rows.end(), normalized.begin() + e * width,
+                  normalized.begin() + e * width + spec.proprio_dim);
+    }
+    const float* direct = l.decoder().infer(rows.data(), envs);
+    return std::vector<float>(direct, direct + envs * 69);
+  }
+  std::vector<float> act(LatentChoice choice) {
+    LevelController controller(model, 1, choice);
+    std::vector<float> actions(static_cast<size_t>(envs) * 69);
+    controller.act(obs.data(), envs, actions.data());
+    return actions;
+  }
+
+  LevelSpec spec;
+  int envs, width = spec.encoder_input();
+  PyramidModel model;
+  std::vector<float> obs, normalized;
+};
+
 // The tracking latent controller of level 1 through the runtime decodes exactly what a direct
 // encoder-mean -> D1 chain on the level's normalised observation gives (the distillation's path).
 TEST(LevelController, Level1MeanEqualsTheDirectChain) {
-  LevelSpec spec;  // level 1: 358 + 576 -> 32 -> 69
-  LatentLevel level(spec, LevelSizes{{32}, {32}, {48}});
-  level.init(5);
-  const int envs = 7, width = spec.encoder_input();
-  std::vector<float> obs(static_cast<size_t>(envs) * width);
-  nn::Random random(8);
-  for (float& v : obs) v = static_cast<float>(random.normal());
-  level.update_statistics(obs.data(), envs);
-  PyramidModel model;
-  model.add_level(std::move(level));
-  LatentLevel& l = model.level(1);
-
-  std::vector<float> normalized(obs.size());
-  l.normalizer().normalize(obs.data(), normalized.data(), envs);
-  const float* heads = l.encoder().infer(normalized.data(), envs);
-  std::vector<float> mean(static_cast<size_t>(envs) * 32), log_std(mean.size());
-  split_gaussian_head(l.spec(), heads, envs, mean.data(), log_std.data());
-  std::vector<float> rows;
-  for (int e = 0; e < envs; ++e) {
-    rows.insert(rows.end(), mean.begin() + e * 32, mean.begin() + (e + 1) * 32);
-    rows.insert(rows.end(), normalized.begin() + e * width,
-                normalized.begin() + e * width + spec.proprio_dim);
-  }
-  const float* direct = l.decoder().infer(rows.data(), envs);
-  const std::vector<float> want(direct, direct + envs * 69);
-
-  LevelController controller(model, 1, LatentChoice::EncoderMean);
-  std::vector<float> actions(static_cast<size_t>(envs) * 69);
-  controller.act(obs.data(), envs, actions.data());
-  EXPECT_EQ(actions, want);
+  Level1Case c(5, 7);
+  const std::vector<float> want = c.decode(c.model.level(1).encoder().infer(c.normalized.data(), c.envs));
+  EXPECT_EQ(c.act(LatentChoice::EncoderMean), want);
 }
 
-}  // namespace
-}  // namespace mpyr::pyramid
-
-namespace mpyr::pyramid {
-namespace {
-
 // With the prior's mean (eval tracking --latent prior) the controller decodes mu_1(s^p): the
-// prior on the proprioception alone, no reference, and no noise.
+// prior on the proprioception alone, no reference, and no noise, for every env (not only the
+// first: the prior's rows once went in at the encoder input's stride).
 TEST(LevelController, Level1PriorMeanEqualsTheDirectPriorChain) {
-  LevelSpec spec;
-  LatentLevel level(spec, LevelSizes{{32}, {32}, {48}});
-  level.init(6);
-  const int envs = 5, width = spec.encoder_input();
-  std::vector<float> obs(static_cast<size_t>(envs) * width);
-  nn::Random random(9);
-  for (float& v : obs) v = static_cast<float>(random.normal());
-  level.update_statistics(obs.data(), envs);
-  PyramidModel model;
-  model.add_level(std::move(level));
-  LatentLevel& l = model.level(1);
-
-  std::vector<float> normalized(obs.size()), proprio(static_cast<size_t>(envs) * spec.proprio_dim);
-  l.normalizer().normalize(obs.data(), normalized.data(), envs);
-  for (int e = 0; e < envs; ++e)
-    std::copy(obs.begin() + e * width, obs.begin() + e * width + spec.proprio_dim,
-              proprio.begin() + e * spec.proprio_dim);
-  l.proprio_normalizer().normalize(proprio.data(), proprio.data(), envs);
-  const float* heads = l.prior().infer(proprio.data(), envs);
-  std::vector<float> mean(static_cast<size_t>(envs) * 32), log_std(mean.size());
-  split_gaussian_head(l.spec(), heads, envs, mean.data(), log_std.data());
-  std::vector<float> rows;
-  for (int e = 0; e < envs; ++e) {
-    rows.insert(rows.end(), mean.begin() + e * 32, mean.begin() + (e + 1) * 32);
-    rows.insert(rows.end(), normalized.begin() + e * width,
-                normalized.begin() + e * width + spec.proprio_dim);
-  }
-  const float* direct = l.decoder().infer(rows.data(), envs);
-  const std::vector<float> want(direct, direct + envs * 69);
-
-  LevelController prior_mean(model, 1, LatentChoice::PriorMean);
-  std::vector<float> actions(static_cast<size_t>(envs) * 69);
-  prior_mean.act(obs.data(), envs, actions.data());
-  EXPECT_EQ(actions, want);
+  Level1Case c(6, 5);
+  LatentLevel& l = c.model.level(1);
+  std::vector<float> proprio(static_cast<size_t>(c.envs) * c.spec.proprio_dim);
+  for (int e = 0; e < c.envs; ++e)
+    std::copy(c.obs.begin() + e * c.width, c.obs.begin() + e * c.width + c.spec.proprio_dim,
+              proprio.begin() + e * c.spec.proprio_dim);
+  l.proprio_normalizer().normalize(proprio.data(), proprio.data(), c.envs);
+  const std::vector<float> want = c.decode(l.prior().infer(proprio.data(), c.envs));
+  EXPECT_EQ(c.act(LatentChoice::PriorMean), want);
   // ... which is not what the encoder's mean decodes to.
-  LevelController encoder_mean(model, 1, LatentChoice::EncoderMean);
-  std::vector<float> encoded(actions.size());
-  encoder_mean.act(obs.data(), envs, encoded.data());
-  EXPECT_NE(encoded, want);
+  EXPECT_NE(c.act(LatentChoice::EncoderMean), want);
 }
 
 }  // namespace
