@@ -63,6 +63,26 @@ void finish_probe_outputs(ProbeOutputs& outputs);
 // from the first to the last) into outputs.filmstrip, if set, and says so on stderr.
 void write_probe_filmstrip(const ProbeOutputs& outputs, const std::string& command);
 
+// What the probe commands (traverse, interpolate, transition, compose) share: the pyramid, the
+// probe's own config, --json, the output files and the tracking env's options.
+template <class Config>
+struct ProbeOptions {
+  std::string pyramid = default_pyramid_path();
+  Config config;
+  bool json = false;
+  ProbeOutputs outputs;
+  TeacherOptions teacher;
+};
+// After the parse: finishes the outputs and the env's options, seeds the probe with --seed and
+// loads what it runs on for `level` (load_probe_setup).
+template <class Config>
+ProbeSetup finish_probe_options(ProbeOptions<Config>& o, int level, const std::string& command) {
+  finish_probe_outputs(o.outputs);
+  finish_teacher_options(o.teacher);
+  o.config.seed = o.teacher.engine.seed;
+  return load_probe_setup(o.pyramid, level, o.teacher, command);
+}
+
 // Level `level` of a pyramid as the tracking controller (encoder mean, or a posterior sample).
 TrackingEvaluation evaluate_pyramid_level(
     const rl::TrackingEvaluator& evaluator, pyramid::PyramidModel& model, int level,

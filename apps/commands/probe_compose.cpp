@@ -29,25 +29,14 @@ void print_row(const char* label, const pyramid::ComposedRollout& r) {
     std::printf("%s\n", r.features.fell() ? "fell" : "up");
 }
 
-struct ComposeOptions {
-  std::string pyramid = default_pyramid_path();
-  pyramid::CompositionConfig config;
-  bool json = false;
-  ProbeOutputs outputs;
-  TeacherOptions teacher;
-};
+using ComposeOptions = ProbeOptions<pyramid::CompositionConfig>;
 
 int probe_compose(ComposeOptions& o) {
-  const std::string& path = o.pyramid;
-  pyramid::CompositionConfig& config = o.config;
-  const bool json = o.json;
-  ProbeOutputs& outputs = o.outputs;
-  finish_probe_outputs(outputs);
+  ProbeSetup s = finish_probe_options(o, o.config.context_level, "probe compose");
+  const pyramid::CompositionConfig& config = o.config;
+  const ProbeOutputs& outputs = o.outputs;
   const auto& record = outputs.record;
-  TeacherOptions& options = o.teacher;
-  finish_teacher_options(options);
-  config.seed = options.engine.seed;
-  ProbeSetup s = load_probe_setup(path, config.context_level, options, "probe compose");
+  const bool json = o.json;
   const pyramid::CompositionResult result = run_probe("probe compose", [&] {
     return pyramid::compose_latents(s.humanoid, s.motions, s.env, s.pyramid, config, record);
   });

@@ -17,25 +17,14 @@
 namespace mpyr::apps {
 namespace {
 
-struct InterpolateOptions {
-  std::string pyramid = default_pyramid_path();
-  pyramid::InterpolationConfig config;
-  bool json = false;
-  ProbeOutputs outputs;
-  TeacherOptions teacher;
-};
+using InterpolateOptions = ProbeOptions<pyramid::InterpolationConfig>;
 
 int probe_interpolate(InterpolateOptions& o) {
-  const std::string& path = o.pyramid;
-  pyramid::InterpolationConfig& config = o.config;
-  const bool json = o.json;
-  ProbeOutputs& outputs = o.outputs;
-  finish_probe_outputs(outputs);
+  ProbeSetup s = finish_probe_options(o, o.config.level, "probe interpolate");
+  const pyramid::InterpolationConfig& config = o.config;
+  const ProbeOutputs& outputs = o.outputs;
   const auto& record = outputs.record;
-  TeacherOptions& options = o.teacher;
-  finish_teacher_options(options);
-  config.seed = options.engine.seed;
-  ProbeSetup s = load_probe_setup(path, config.level, options, "probe interpolate");
+  const bool json = o.json;
   const pyramid::InterpolationResult result = run_probe("probe interpolate", [&] {
     return pyramid::interpolate_latents(s.humanoid, s.motions, s.env, s.pyramid, config, record);
   });

@@ -16,25 +16,14 @@
 namespace mpyr::apps {
 namespace {
 
-struct TransitionOptions {
-  std::string pyramid = default_pyramid_path();
-  pyramid::TransitionConfig config;
-  bool json = false;
-  ProbeOutputs outputs;
-  TeacherOptions teacher;
-};
+using TransitionOptions = ProbeOptions<pyramid::TransitionConfig>;
 
 int probe_transition(TransitionOptions& o) {
-  const std::string& path = o.pyramid;
-  pyramid::TransitionConfig& config = o.config;
-  const bool json = o.json;
-  ProbeOutputs& outputs = o.outputs;
-  finish_probe_outputs(outputs);
+  ProbeSetup s = finish_probe_options(o, o.config.level, "probe transition");
+  const pyramid::TransitionConfig& config = o.config;
+  const ProbeOutputs& outputs = o.outputs;
   const auto& record = outputs.record;
-  TeacherOptions& options = o.teacher;
-  finish_teacher_options(options);
-  config.seed = options.engine.seed;
-  ProbeSetup s = load_probe_setup(path, config.level, options, "probe transition");
+  const bool json = o.json;
   const pyramid::TransitionResult result = run_probe("probe transition", [&] {
     return pyramid::transition_latents(s.humanoid, s.motions, s.env, s.pyramid, config, record);
   });

@@ -26,29 +26,19 @@ int clip_index(const humanoid::MotionLibrary& motions, const std::string& clip) 
                         names + ")");
 }
 
-struct TraverseOptions {
-  std::string pyramid = default_pyramid_path(), clip = "0";
-  pyramid::TraversalConfig config;
+struct TraverseOptions : ProbeOptions<pyramid::TraversalConfig> {
+  std::string clip = "0";
   int top = 3;
-  bool json = false;
-  ProbeOutputs outputs;
-  TeacherOptions teacher;
 };
 
 int probe_traverse(TraverseOptions& o) {
-  const std::string& path = o.pyramid;
+  ProbeSetup s = finish_probe_options(o, o.config.level, "probe traverse");
   pyramid::TraversalConfig& config = o.config;
-  const std::string& clip = o.clip;
+  config.clip = clip_index(*s.motions, o.clip);
+  const ProbeOutputs& outputs = o.outputs;
+  const auto& record = outputs.record;
   const int top = o.top;
   const bool json = o.json;
-  ProbeOutputs& outputs = o.outputs;
-  finish_probe_outputs(outputs);
-  const auto& record = outputs.record;
-  TeacherOptions& options = o.teacher;
-  finish_teacher_options(options);
-  config.seed = options.engine.seed;
-  ProbeSetup s = load_probe_setup(path, config.level, options, "probe traverse");
-  config.clip = clip_index(*s.motions, clip);
   const pyramid::TraversalResult result = pyramid::traverse_latents(
       s.humanoid, s.motions, s.env, s.pyramid, config, record, top);
   write_probe_filmstrip(outputs, "probe traverse");
