@@ -36,6 +36,9 @@ void add_engine_options(CLI::App& app, EngineOptions& o) {
   cli::add_int(app, "seed", o.seed, 0, 1L << 62, "seed of the run's random draws");
   cli::add_number(app, "gain-scale", o.config.gain_scale, 0.0, 1e3, "scale of the PD gains");
   cli::add_number(app, "dt", o.config.timestep, 1e-5, 0.1, "physics timestep in seconds");
+  cli::add_int(app, "max-contacts", o.config.max_contacts, 0, 4096,
+               "contact slots per env: 0 keeps every contact; N caps them, the deepest kept and the rest "
+               "counted as overflow");
   cli::add_flag(
       app, "no-contacts", [&o] { o.config.contacts = false; },
       "no contacts at all (ground included)");

@@ -88,10 +88,6 @@ engine::Model load_task_model(const EngineOptions& options, const TaskChoice& ch
   return engine::compose(humanoid, engine::load_mjcf(default_strike_target_path()));
 }
 
-EngineOptions task_engine_options(EngineOptions options, const engine::Model& scene) {
-  options.config.max_contacts = engine::contact_slots_for(scene);
-  return options;
-}
 
 std::unique_ptr<pyramid::PyramidModel> load_task_pyramid(const TaskChoice& choice) {
   if (choice.level() == 0) return nullptr;

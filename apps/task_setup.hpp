@@ -42,9 +42,6 @@ TaskChoice load_task_choice(const std::string& path);
 std::string default_strike_target_path();
 // The scene a task runs in: the humanoid of --model, composed with the strike target for strike.
 engine::Model load_task_model(const EngineOptions& options, const TaskChoice& choice);
-// The engine options of a task's scene: `options` with contact slots sized to the scene
-// (engine::contact_slots_for: 32 with the strike target), for the task and its env alike.
-EngineOptions task_engine_options(EngineOptions options, const engine::Model& scene);
 
 // first_env: the run-wide index of the task's env 0 (a rank's first env in a data-parallel run).
 std::shared_ptr<rl::DownstreamTask> make_downstream_task(

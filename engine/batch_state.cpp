@@ -1,20 +1,22 @@
 // BatchState allocation, per-env reset and state hashing.
 #include "engine/batch_state.hpp"
 
+#include <algorithm>
 #include <cstring>
+#include <stdexcept>
+#include <string>
 
 namespace mpyr::engine {
 
 template <class Real>
-BatchState<Real>::BatchState(const Model& model, int envs, int lane_width, int slots)
-    : num_envs(envs), nq(model.nq), nv(model.nv), nu(model.nu()), contact_slots(slots) {
+BatchState<Real>::BatchState(const Model& model, int envs, int lanes)
+    : num_envs(envs), nq(model.nq), nv(model.nv), nu(model.nu()), lane_width(lanes) {
   stride = (envs + lane_width - 1) / lane_width * lane_width;
   qpos.assign(static_cast<size_t>(nq) * stride, Real(0));
   qvel.assign(static_cast<size_t>(nv) * stride, Real(0));
   target.assign(static_cast<size_t>(nu) * stride, Real(0));
   applied_force.assign(static_cast<size_t>(nv) * stride, Real(0));
-  contact_id.assign(static_cast<size_t>(contact_slots) * stride, Real(-1));
-  contact_impulse.assign(3 * static_cast<size_t>(contact_slots) * stride, Real(0));
+  contacts.assign(static_cast<size_t>(stride / lane_width), ContactRecord<Real>{});
   flagged.assign(stride, 0);
   contact_count.assign(stride, 0);
   contact_overflow.assign(stride, 0);
@@ -31,14 +33,57 @@ void BatchState<Real>::reset_env(const Model& model, int env) {
     const int joint = model.actuator_joint[a];
     u(a, env) = static_cast<Real>(model.qpos0[model.joint_qpos_adr[joint]]);
   }
-  for (int k = 0; k < contact_slots; ++k) {
-    contact_id[static_cast<size_t>(k) * stride + env] = Real(-1);
-    for (int r = 0; r < 3; ++r) contact_impulse[static_cast<size_t>(3 * k + r) * stride + env] = Real(0);
+  ContactRecord<Real>& record = contacts[static_cast<size_t>(env / lane_width)];
+  const int lane = env % lane_width;
+  for (int k = 0; k < record.slots; ++k) {
+    record.id[static_cast<size_t>(k) * lane_width + lane] = Real(-1);
+    for (int r = 0; r < 3; ++r) record.impulse[static_cast<size_t>(3 * k + r) * lane_width + lane] = Real(0);
   }
   flagged[env] = 0;
   contact_count[env] = 0;
   contact_overflow[env] = 0;
   steps[env] = 0;
+}
+
+template <class Real>
+int BatchState<Real>::contact_slots_max() const {
+  int slots = 0;
+  for (const ContactRecord<Real>& record : contacts) slots = std::max(slots, record.slots);
+  return slots;
+}
+
+template <class Real>
+void BatchState<Real>::export_contacts(std::vector<Real>& id, std::vector<Real>& impulse) const {
+  const size_t slots = static_cast<size_t>(contact_slots_max()), n = static_cast<size_t>(stride);
+  id.assign(slots * n, Real(-1));
+  impulse.assign(3 * slots * n, Real(0));
+  for (int e = 0; e < stride; ++e) {
+    const ContactRecord<Real>& record = contacts_of(e);
+    const int lane = lane_of(e);
+    for (int k = 0; k < record.slots; ++k) {
+      id[static_cast<size_t>(k) * n + e] = record.id_at(k, lane, lane_width);
+      for (int r = 0; r < 3; ++r) impulse[static_cast<size_t>(3 * k + r) * n + e] = record.impulse_at(k, r, lane, lane_width);
+    }
+  }
+}
+
+template <class Real>
+void BatchState<Real>::import_contacts(int slots, const std::vector<Real>& id, const std::vector<Real>& impulse) {
+  const size_t n = static_cast<size_t>(stride);
+  if (slots < 0 || id.size() != static_cast<size_t>(slots) * n || impulse.size() != 3 * static_cast<size_t>(slots) * n)
+    throw std::invalid_argument("BatchState::import_contacts: " + std::to_string(id.size()) + " ids and " +
+                                std::to_string(impulse.size()) + " impulses for " + std::to_string(slots) +
+                                " slots of " + std::to_string(stride) + " envs");
+  for (ContactRecord<Real>& record : contacts) record.resize(slots, lane_width);
+  for (int e = 0; e < stride; ++e) {
+    ContactRecord<Real>& record = contacts[static_cast<size_t>(e / lane_width)];
+    const int lane = lane_of(e);
+    for (int k = 0; k < slots; ++k) {
+      record.id[static_cast<size_t>(k) * lane_width + lane] = id[static_cast<size_t>(k) * n + e];
+      for (int r = 0; r < 3; ++r)
+        record.impulse[static_cast<size_t>(3 * k + r) * lane_width + lane] = impulse[static_cast<size_t>(3 * k + r) * n + e];
+    }
+  }
 }
 
 template <class Real>

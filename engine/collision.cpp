@@ -89,12 +89,18 @@ namespace {
 inline double lane_max_value(double x) { return x; }
 inline double lane_max_value(const FloatPack& x) { return stdx::hmax(x); }
 
-// Writes `candidate` into each lane's next free slot, or over its shallowest contact when full.
+// Writes `candidate` into each lane's next free slot. Without a cap the set grows a slot when a
+// lane needs one; with a cap (max_contacts > 0) a full lane's shallowest contact is replaced when
+// the candidate is deeper, and the drop is counted.
 template <class L>
-void insert_candidate(ContactSet<L>& set, const ContactCandidate<L>& candidate, const L& distance, const MaskOf<L>& active,
-                      const L& body_a, const L& body_b, const L& friction, const L& id) {
+void insert_candidate(ContactSet<L>& set, int cap, const ContactCandidate<L>& candidate, const L& distance,
+                      const MaskOf<L>& active, const L& body_a, const L& body_b, const L& friction, const L& id) {
   if (!any_of(active)) return;
-  const int capacity = static_cast<int>(set.slots.size());
+  // The slot the fullest active lane would take; grown up to the cap, if any.
+  const int needed = static_cast<int>(lane_max_value(select(active, set.count, splat<L>(-1.0)))) + 1;
+  const int grow_to = cap > 0 ? std::min(needed, cap) : needed;
+  while (static_cast<int>(set.slots.size()) < grow_to) clear_slot(set.slots.emplace_back());
+  const int capacity = cap > 0 ? cap : static_cast<int>(set.slots.size());
   const L full_count = splat<L>(capacity);
   const auto full = set.count >= full_count;
   L target = set.count;
@@ -110,7 +116,8 @@ void insert_candidate(ContactSet<L>& set, const ContactCandidate<L>& candidate, 
     target = select(full, worst_slot, set.count);
   }
   const auto write = active && (!full || distance < worst_distance);
-  const int last = std::min(capacity - 1, static_cast<int>(lane_max_value(target)));
+  const int last = std::min(capacity - 1, static_cast<int>(lane_max_value(select(active, target, splat<L>(0.0)))));
+  set.written = std::max(set.written, last + 1);
   for (int k = 0; k <= last; ++k) {
     const auto m = write && (target == splat<L>(k));
     if (!any_of(m)) continue;
@@ -130,10 +137,10 @@ void insert_candidate(ContactSet<L>& set, const ContactCandidate<L>& candidate, 
 }
 
 template <class L>
-void insert(ContactSet<L>& set, const CollisionPair& pair, int pair_index, int candidate, const Model& model,
+void insert(ContactSet<L>& set, int cap, const CollisionPair& pair, int pair_index, int candidate, const Model& model,
             const ContactCandidate<L>& c) {
   const L distance = c.distance - splat<L>(pair.margin);
-  insert_candidate(set, c, distance, distance < splat<L>(0.0), splat<L>(model.geom_body[pair.geom_a]),
+  insert_candidate(set, cap, c, distance, distance < splat<L>(0.0), splat<L>(model.geom_body[pair.geom_a]),
                    splat<L>(model.geom_body[pair.geom_b]), splat<L>(pair.friction),
                    splat<L>(pair_index * kCandidatesPerPair + candidate));
 }
@@ -193,7 +200,7 @@ GeomShape shape_of(const Model& model, const GeomPoses<FloatPack>& poses, int g,
 // FCL pairs run per lane in double; each lane's candidates are inserted with a one-lane mask.
 template <class L>
 void collide_fcl_lanes(const Model& model, const CollisionPair& pair, int pair_index, const GeomPoses<L>& poses,
-                       const MaskOf<L>& reach, ContactSet<L>& set) {
+                       const MaskOf<L>& reach, int cap, ContactSet<L>& set) {
   for (int lane = 0; lane < lane_width<L>; ++lane) {
     if (!mask_get(reach, lane)) continue;
     const auto found = collide_fcl(shape_of(model, poses, pair.geom_a, lane), shape_of(model, poses, pair.geom_b, lane), 4);
@@ -207,7 +214,7 @@ void collide_fcl_lanes(const Model& model, const CollisionPair& pair, int pair_i
       lc.position = splat3<L>(c.position.x, c.position.y, c.position.z);
       const L distance = lc.distance - splat<L>(pair.margin);
       const auto active = (lane_id > splat<L>(0.5)) && (distance < splat<L>(0.0));
-      insert_candidate(set, lc, distance, active, splat<L>(model.geom_body[pair.geom_a]),
+      insert_candidate(set, cap, lc, distance, active, splat<L>(model.geom_body[pair.geom_a]),
                        splat<L>(model.geom_body[pair.geom_b]), splat<L>(pair.friction),
                        splat<L>(pair_index * kCandidatesPerPair + static_cast<int>(index)));
     }
@@ -217,21 +224,16 @@ void collide_fcl_lanes(const Model& model, const CollisionPair& pair, int pair_i
 }  // namespace
 
 template <class L>
-void detect_contacts(const Model& model, const CollisionPlan& plan, const GeomPoses<L>& poses,
+void detect_contacts(const Model& model, const CollisionPlan& plan, const GeomPoses<L>& poses, int max_contacts,
                      ContactSet<L>& contacts) {
   const L zero = splat<L>(0.0);
   contacts.count = zero;
   contacts.overflow = zero;
-  for (auto& s : contacts.slots) {
-    s.active = zero;
-    s.id = splat<L>(-1.0);
-    s.body_a = zero;
-    s.body_b = zero;
-    s.position = {zero, zero, zero};
-    s.normal = splat3<L>(0.0, 0.0, 1.0);
-    s.distance = zero;
-    s.friction = zero;
-  }
+  // Slots past `written` were never filled since they were last cleared.
+  const int written = std::min(contacts.written, static_cast<int>(contacts.slots.size()));
+  for (int k = 0; k < written; ++k) clear_slot(contacts.slots[k]);
+  contacts.written = 0;
+  const int cap = max_contacts;
   for (int p = 0; p < static_cast<int>(plan.pairs.size()); ++p) {
     const CollisionPair& pair = plan.pairs[p];
     const auto reach = within_reach(model, plan, poses, pair);
@@ -239,31 +241,31 @@ void detect_contacts(const Model& model, const CollisionPlan& plan, const GeomPo
     const int a = pair.geom_a, b = pair.geom_b;
     switch (pair.kernel) {
       case PairKernel::PlaneSphere:
-        insert(contacts, pair, p, 0, model, collide_plane_sphere(plane_of(poses, a), sphere_of(model, poses, b)));
+        insert(contacts, cap, pair, p, 0, model, collide_plane_sphere(plane_of(poses, a), sphere_of(model, poses, b)));
         break;
       case PairKernel::PlaneCapsule: {
         const auto found = collide_plane_capsule(plane_of(poses, a), capsule_of(model, poses, b));
-        for (int k = 0; k < static_cast<int>(found.size()); ++k) insert(contacts, pair, p, k, model, found[k]);
+        for (int k = 0; k < static_cast<int>(found.size()); ++k) insert(contacts, cap, pair, p, k, model, found[k]);
         break;
       }
       case PairKernel::PlaneBox: {
         const auto found = collide_plane_box(plane_of(poses, a), box_of(model, poses, b));
-        for (int k = 0; k < static_cast<int>(found.size()); ++k) insert(contacts, pair, p, k, model, found[k]);
+        for (int k = 0; k < static_cast<int>(found.size()); ++k) insert(contacts, cap, pair, p, k, model, found[k]);
         break;
       }
       case PairKernel::SphereSphere:
-        insert(contacts, pair, p, 0, model, collide_sphere_sphere(sphere_of(model, poses, a), sphere_of(model, poses, b)));
+        insert(contacts, cap, pair, p, 0, model, collide_sphere_sphere(sphere_of(model, poses, a), sphere_of(model, poses, b)));
         break;
       case PairKernel::SphereCapsule:
-        insert(contacts, pair, p, 0, model,
+        insert(contacts, cap, pair, p, 0, model,
                collide_sphere_capsule(sphere_of(model, poses, a), capsule_of(model, poses, b)));
         break;
       case PairKernel::CapsuleCapsule:
-        insert(contacts, pair, p, 0, model,
+        insert(contacts, cap, pair, p, 0, model,
                collide_capsule_capsule(capsule_of(model, poses, a), capsule_of(model, poses, b)));
         break;
       case PairKernel::Fcl:
-        collide_fcl_lanes(model, pair, p, poses, reach, contacts);
+        collide_fcl_lanes(model, pair, p, poses, reach, cap, contacts);
         break;
     }
   }
@@ -272,8 +274,9 @@ void detect_contacts(const Model& model, const CollisionPlan& plan, const GeomPo
 
 template void geom_poses<double>(const Model&, const Kinematics<double>&, GeomPoses<double>&);
 template void geom_poses<FloatPack>(const Model&, const Kinematics<FloatPack>&, GeomPoses<FloatPack>&);
-template void detect_contacts<double>(const Model&, const CollisionPlan&, const GeomPoses<double>&, ContactSet<double>&);
-template void detect_contacts<FloatPack>(const Model&, const CollisionPlan&, const GeomPoses<FloatPack>&,
+template void detect_contacts<double>(const Model&, const CollisionPlan&, const GeomPoses<double>&, int,
+                                      ContactSet<double>&);
+template void detect_contacts<FloatPack>(const Model&, const CollisionPlan&, const GeomPoses<FloatPack>&, int,
                                          ContactSet<FloatPack>&);
 
 }  // namespace mpyr::engine

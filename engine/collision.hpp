@@ -2,7 +2,7 @@
 // may touch (contype/conaffinity, no parent-child or same-body pairs, MJCF exclusions) with the
 // kernel that handles it. detect_contacts() runs the plan over a lane block: a bounding-sphere
 // test, the analytic lane kernel (or FCL per lane for pairs without one), and per-lane compaction
-// of active contacts into the fixed slots of a ContactSet.
+// of active contacts into the slots of a ContactSet.
 #pragma once
 
 #include <vector>
@@ -25,7 +25,7 @@ struct CollisionPair {
   double reach;        // bounding radius sum + margin (m); infinite for planes
 };
 
-// Candidate ids (ContactSlot::id, BatchState::contact_id): pair index * kCandidatesPerPair + the
+// Candidate ids (ContactSlot::id, BatchState::contacts): pair index * kCandidatesPerPair + the
 // candidate's index within the pair.
 constexpr int kCandidatesPerPair = 8;
 
@@ -49,10 +49,11 @@ struct GeomPoses {
 template <class L>
 void geom_poses(const Model& model, const Kinematics<L>& kin, GeomPoses<L>& out);
 
-// Fills `contacts` (slots sized to config.max_contacts by the caller). When a lane has more
-// active candidates than slots, the shallowest contact is replaced and overflow is counted.
+// Fills `contacts` with every active candidate of the block, growing its slots as needed. With
+// max_contacts > 0 (a fixed cap per lane, StepConfig::max_contacts) a lane with more active
+// candidates than that keeps the deepest: its shallowest contact is replaced and overflow counted.
 template <class L>
-void detect_contacts(const Model& model, const CollisionPlan& plan, const GeomPoses<L>& poses,
+void detect_contacts(const Model& model, const CollisionPlan& plan, const GeomPoses<L>& poses, int max_contacts,
                      ContactSet<L>& contacts);
 
 }  // namespace mpyr::engine

@@ -12,16 +12,17 @@ namespace {
 template <class Real, class Visit>
 void for_each_contact(const Model& model, const CollisionPlan& plan, const BatchState<Real>& state,
                       Visit visit) {
-  const size_t stride = static_cast<size_t>(state.stride);
-  for (int k = 0; k < state.contact_slots; ++k)
-    for (int e = 0; e < state.num_envs; ++e) {
-      const Real id = state.contact_id[static_cast<size_t>(k) * stride + static_cast<size_t>(e)];
+  for (int e = 0; e < state.num_envs; ++e) {
+    const ContactRecord<Real>& record = state.contacts_of(e);
+    const int lane = state.lane_of(e);
+    for (int k = 0; k < record.slots; ++k) {
+      const Real id = record.id_at(k, lane, state.lane_width);
       if (id < Real(0)) continue;
-      const double force = static_cast<double>(
-          state.contact_impulse[static_cast<size_t>(3 * k) * stride + static_cast<size_t>(e)]);
+      const double force = static_cast<double>(record.impulse_at(k, 0, lane, state.lane_width));
       const auto [a, b] = contact_bodies(model, plan, static_cast<int>(id));
       visit(e, a, b, force);
     }
+  }
 }
 
 }  // namespace

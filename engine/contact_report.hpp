@@ -1,5 +1,5 @@
 // Contact forces of the last physics step, read from the contact record a batch state keeps
-// between steps (BatchState::contact_id and contact_impulse: the warm start of the next step):
+// between steps (BatchState::contacts: the warm start of the next step):
 // which bodies of an env touch, and how hard, for tasks whose rewards and terminations depend on
 // contact (a fall is a non-foot body on the ground; a strike is a hand hitting the target).
 #pragma once

@@ -8,7 +8,9 @@
 namespace mpyr::engine {
 
 template <class L>
-void ContactScratch<L>::resize(const Model& model, int max_contacts) {
+void ContactScratch<L>::reserve(const Model& model, int max_contacts) {
+  if (max_contacts <= capacity) return;
+  capacity = max_contacts;
   const size_t rows = 3 * static_cast<size_t>(max_contacts);
   jacobian.resize(rows * model.nv);
   response.resize(rows * model.nv);
@@ -75,17 +77,15 @@ void tangent_frame(const Vec3<L>& n, Vec3<L>& t1, Vec3<L>& t2) {
 template <class L>
 void solve_contacts(const Model& model, const TreeLayout& layout, const StepConfig& config,
                     const Kinematics<L>& kin, const ContactSet<L>& contacts, const L* factor, const L* qvel,
-                    const L* qacc, const L* warm_id, const L* warm_impulse, L* constraint_force, L* impulse,
-                    L* contact_force_normal, ContactScratch<L>& s) {
+                    const L* qacc, int warm_slots, const L* warm_id, const L* warm_impulse, L* constraint_force,
+                    L* impulse, L* contact_force_normal, ContactScratch<L>& s) {
   const int nv = model.nv;
   const int nc = contacts.max_count;
   const int rows = 3 * nc;
   const L zero = splat<L>(0.0), one = splat<L>(1.0);
-  const int slots = static_cast<int>(contacts.slots.size());
-  for (int k = 0; k < slots; ++k) contact_force_normal[k] = zero;
-  for (int r = 0; r < 3 * slots; ++r) impulse[r] = zero;
   for (int j = 0; j < nv; ++j) constraint_force[j] = zero;
   if (nc == 0) return;
+  s.reserve(model, nc);
 
   const double d = config.contact_impedance, tc = config.contact_timeconst, zeta = config.contact_dampratio;
   const L damping = splat<L>(2.0 / (d * tc));
@@ -202,7 +202,7 @@ void solve_contacts(const Model& model, const TreeLayout& layout, const StepConf
     // Warm start: the impulses of the previous step's slot with the same candidate id.
     if (config.warm_start) {
       const auto active = c.active > splat<L>(0.5);
-      for (int m = 0; m < slots; ++m) {
+      for (int m = 0; m < warm_slots; ++m) {
         const auto same = active && (warm_id[m] == c.id);
         for (int r = 0; r < 3; ++r) s.impulse[3 * k + r] = select(same, warm_impulse[3 * m + r], s.impulse[3 * k + r]);
       }
@@ -250,13 +250,13 @@ void solve_contacts(const Model& model, const TreeLayout& layout, const StepConf
 template struct ContactScratch<double>;
 template struct ContactScratch<FloatPack>;
 template void solve_contacts<double>(const Model&, const TreeLayout&, const StepConfig&, const Kinematics<double>&,
-                                     const ContactSet<double>&, const double*, const double*, const double*,
+                                     const ContactSet<double>&, const double*, const double*, const double*, int,
                                      const double*, const double*, double*, double*, double*,
                                      ContactScratch<double>&);
 template void solve_contacts<FloatPack>(const Model&, const TreeLayout&, const StepConfig&,
                                         const Kinematics<FloatPack>&, const ContactSet<FloatPack>&,
-                                        const FloatPack*, const FloatPack*, const FloatPack*, const FloatPack*,
-                                        const FloatPack*, FloatPack*, FloatPack*, FloatPack*,
+                                        const FloatPack*, const FloatPack*, const FloatPack*, int,
+                                        const FloatPack*, const FloatPack*, FloatPack*, FloatPack*, FloatPack*,
                                         ContactScratch<FloatPack>&);
 
 }  // namespace mpyr::engine

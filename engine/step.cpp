@@ -15,6 +15,15 @@
 #include "engine/mass_matrix.hpp"
 
 namespace mpyr::engine {
+namespace {
+
+// Grows a per-thread scratch vector; it never shrinks, so steady state allocates nothing.
+template <class L>
+void ensure_size(std::vector<L>& v, int n) {
+  if (static_cast<int>(v.size()) < n) v.resize(static_cast<size_t>(n));
+}
+
+}  // namespace
 
 template <class L>
 StepWorkspace<L>::StepWorkspace(const Model& model, const TreeLayout& layout, const StepConfig& config) {
@@ -25,11 +34,7 @@ StepWorkspace<L>::StepWorkspace(const Model& model, const TreeLayout& layout, co
   bias.resize(model.nv);
   force.resize(model.nv);
   qacc.resize(model.nv);
-  contact_normal_force.resize(config.max_contacts);
   constraint_force.resize(model.nv);
-  warm_id.resize(config.max_contacts);
-  warm_impulse.resize(3 * config.max_contacts);
-  solved_impulse.resize(3 * config.max_contacts);
   implicit_lower.resize(layout.nnz());
   implicit_upper.resize(layout.nnz());
   bias_derivative.resize(model);
@@ -38,8 +43,8 @@ StepWorkspace<L>::StepWorkspace(const Model& model, const TreeLayout& layout, co
   composite.resize(model.nbody());
   body_force.resize(model.nbody());
   geoms.resize(model);
-  contacts.slots.resize(config.max_contacts);
-  contact_scratch.resize(model, config.max_contacts);
+  // Contact arrays start small and grow with the largest block contact count seen.
+  contacts.slots.reserve(config.max_contacts > 0 ? config.max_contacts : 32);
 }
 
 template <class L>
@@ -51,18 +56,26 @@ void step_block(const Model& model, const TreeLayout& layout, const CollisionPla
   for (int i = 0; i < model.nq; ++i) ws.qpos[i] = load<L>(at(state.qpos, i));
   for (int i = 0; i < model.nv; ++i) ws.qvel[i] = load<L>(at(state.qvel, i));
   for (int i = 0; i < model.nu(); ++i) ws.target[i] = load<L>(at(state.target, i));
-  if (state.contact_slots != config.max_contacts) {
-    throw std::invalid_argument("step: batch state has " + std::to_string(state.contact_slots) +
-                                " contact slots, the config expects " + std::to_string(config.max_contacts));
+  constexpr int lanes = lane_width<L>;
+  if (state.lane_width != lanes) {
+    throw std::invalid_argument("step: batch state has blocks of " + std::to_string(state.lane_width) +
+                                " envs, the lane type " + std::to_string(lanes));
   }
-  for (int k = 0; k < config.max_contacts; ++k) ws.warm_id[k] = load<L>(at(state.contact_id, k));
-  for (int r = 0; r < 3 * config.max_contacts; ++r) ws.warm_impulse[r] = load<L>(at(state.contact_impulse, r));
+  ContactRecord<Real>& record = state.contacts[static_cast<size_t>(first_env / lanes)];
+  const int warm_slots = record.slots;
+  ws.warm_slots = warm_slots;
+  ensure_size(ws.warm_id, warm_slots);
+  ensure_size(ws.warm_impulse, 3 * warm_slots);
+  for (int k = 0; k < warm_slots; ++k) ws.warm_id[k] = load<L>(record.id.data() + static_cast<size_t>(k) * lanes);
+  for (int r = 0; r < 3 * warm_slots; ++r) {
+    ws.warm_impulse[r] = load<L>(record.impulse.data() + static_cast<size_t>(r) * lanes);
+  }
 
   forward_kinematics(model, layout, ws.qpos.data(), ws.kin);
   body_velocities(model, ws.kin, ws.qvel.data(), ws.vel);
   if (config.contacts) {
     geom_poses(model, ws.kin, ws.geoms);
-    detect_contacts(model, plan, ws.geoms, ws.contacts);
+    detect_contacts(model, plan, ws.geoms, config.max_contacts, ws.contacts);
   } else {
     ws.contacts.max_count = 0;
     ws.contacts.count = splat<L>(0.0);
@@ -87,10 +100,13 @@ void step_block(const Model& model, const TreeLayout& layout, const CollisionPla
   factorize_ldl(layout, ws.mass_matrix.data());
   for (int i = 0; i < model.nv; ++i) ws.qacc[i] = ws.force[i];
   solve_ldl(layout, ws.mass_matrix.data(), ws.qacc.data());
+  const int nc = ws.contacts.max_count;
+  ensure_size(ws.solved_impulse, 3 * nc);
+  ensure_size(ws.contact_normal_force, nc);
   solve_contacts(model, layout, config, ws.kin, ws.contacts, ws.mass_matrix.data(), ws.qvel.data(), ws.qacc.data(),
-                 ws.warm_id.data(), ws.warm_impulse.data(), ws.constraint_force.data(), ws.solved_impulse.data(),
+                 warm_slots, ws.warm_id.data(), ws.warm_impulse.data(), ws.constraint_force.data(), ws.solved_impulse.data(),
                  ws.contact_normal_force.data(), ws.contact_scratch);
-  const bool constrained = ws.contacts.max_count > 0;
+  const bool constrained = nc > 0;
   if (config.implicit_coriolis) {
     for (int i = 0; i < model.nv; ++i) ws.qacc[i] = ws.force[i] + ws.constraint_force[i];
     factorize_lu(layout, ws.implicit_lower.data(), ws.implicit_upper.data());
@@ -119,14 +135,12 @@ void step_block(const Model& model, const TreeLayout& layout, const CollisionPla
   L was_flagged = splat<L>(0.0);
   for (int lane = 0; lane < lane_width<L>; ++lane) lane_set(was_flagged, lane, state.flagged[first_env + lane]);
   const auto advance = healthy && (was_flagged < splat<L>(0.5));
-  for (int k = 0; k < config.max_contacts; ++k) {
+  record.resize(nc, lanes);
+  for (int k = 0; k < nc; ++k) {
     const ContactSlot<L>& slot = ws.contacts.slots[k];
-    const bool used = k < ws.contacts.max_count;
-    store(used ? select(slot.active > splat<L>(0.5), slot.id, splat<L>(-1.0)) : splat<L>(-1.0), at(state.contact_id, k));
-    for (int r = 0; r < 3; ++r) {
-      store(used ? ws.solved_impulse[3 * k + r] : splat<L>(0.0), at(state.contact_impulse, 3 * k + r));
-    }
+    store(select(slot.active > splat<L>(0.5), slot.id, splat<L>(-1.0)), record.id.data() + static_cast<size_t>(k) * lanes);
   }
+  for (int r = 0; r < 3 * nc; ++r) store(ws.solved_impulse[r], record.impulse.data() + static_cast<size_t>(r) * lanes);
   for (int i = 0; i < model.nq; ++i) store(select(advance, next_qpos[i], ws.qpos[i]), at(state.qpos, i));
   for (int i = 0; i < model.nv; ++i) store(select(advance, next_qvel[i], ws.qvel[i]), at(state.qvel, i));
   for (int lane = 0; lane < lane_width<L>; ++lane) {

@@ -22,6 +22,7 @@ struct StepWorkspace {
   std::vector<L> next_qpos, next_qvel;  // integrated state, kept apart until the lane is checked
   std::vector<L> constraint_force;      // J^T lambda
   std::vector<L> warm_id, warm_impulse, solved_impulse;  // contact warm start in and out
+  int warm_slots = 0;                   // slots of warm_id / warm_impulse loaded by the last step
   std::vector<L> implicit_lower, implicit_upper;  // M + h D, tree-sparse nonsymmetric (LU in place)
   BiasDerivativeScratch<L> bias_derivative;
   Kinematics<L> kin;
@@ -54,7 +55,7 @@ class Simulator {
   const CollisionPlan& collision_plan() const { return plan_; }
 
   BatchState<Real> make_state(int num_envs) const {
-    return BatchState<Real>(model_, num_envs, kLaneWidth, config_.max_contacts);
+    return BatchState<Real>(model_, num_envs, kLaneWidth);
   }
   // `substeps` physics steps for every environment. Each lane block runs all of them in a row
   // while its data is in cache, with one parallel region instead of one per step; the result is

@@ -14,7 +14,11 @@ struct StepConfig {
   bool implicit_coriolis = true;
   bool contacts = true;
   bool self_collision = true;
-  int max_contacts = 16;           // contact slots per environment (contact_slots_for: per scene)
+  // Contact slots per environment: 0 (the default) keeps every active candidate, each lane block
+  // growing its slots as its contacts need; N > 0 caps them at N, keeping the deepest and
+  // counting the rest in BatchState::contact_overflow (the engine's behaviour before 2026-12-25,
+  // kept for comparison).
+  int max_contacts = 0;
   int solver_iterations = 16;      // projected Gauss-Seidel sweeps, fixed (lockstep, deterministic)
   bool warm_start = true;          // start each contact from its impulses of the previous step
   // Soft constraints in MuJoCo's parameterisation: reference acceleration -b v - k d r with
@@ -27,15 +31,5 @@ struct StepConfig {
   double max_linear_speed = 50.0;   // m/s
   double max_angular_speed = 300.0; // rad/s
 };
-
-// Contact slots for a scene: 16 for each free body (the humanoid; each object composed into the
-// scene brings its own ground and humanoid contacts). A standing humanoid's feet alone fill 16
-// (4 box corners on each foot and toe), so an object beside it with 16 slots in all lost its
-// contacts to the deeper foot corners (the strike target's push on the pelvis went unseen).
-inline int contact_slots_for(const Model& model) {
-  int free_bodies = 0;
-  for (const JointType type : model.joint_type) free_bodies += type == JointType::Free ? 1 : 0;
-  return 16 * (free_bodies > 1 ? free_bodies : 1);
-}
 
 }  // namespace mpyr::engine

@@ -43,7 +43,6 @@ TaskEnv::TaskEnv(const std::string& task, const std::vector<std::string>& option
   }
   // as `mpyr train task`
   const engine::Model model = apps::load_task_model(options_.engine, choice_);
-  options_.engine = apps::task_engine_options(options_.engine, model);
   auto motions = apps::load_motions(options_.motions, apps::load_model(options_.engine));
   auto downstream = apps::make_downstream_task(choice_.task, model, options_.engine.config, motions,
                                                options_.engine.seed);

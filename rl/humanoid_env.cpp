@@ -161,8 +161,10 @@ void HumanoidEnv::save(nn::Checkpoint& c, const std::string& prefix) const {
   put_floats(".qvel", s.qvel);
   put_floats(".target", s.target);
   put_floats(".applied_force", s.applied_force);
-  put_floats(".contact_id", s.contact_id);
-  put_floats(".contact_impulse", s.contact_impulse);
+  std::vector<float> contact_id, contact_impulse;
+  s.export_contacts(contact_id, contact_impulse);
+  put_floats(".contact_id", contact_id);
+  put_floats(".contact_impulse", contact_impulse);
   put_doubles(".flagged", as_doubles(s.flagged));
   put_doubles(".contact_count", as_doubles(s.contact_count));
   put_doubles(".contact_overflow", as_doubles(s.contact_overflow));
@@ -197,8 +199,21 @@ void HumanoidEnv::load(const nn::Checkpoint& c, const std::string& prefix) {
   get_floats(".qvel", s.qvel);
   get_floats(".target", s.target);
   get_floats(".applied_force", s.applied_force);
-  get_floats(".contact_id", s.contact_id);
-  get_floats(".contact_impulse", s.contact_impulse);
+  {
+    // The contact record, slot-major over envs (any slot count: older runs kept 16 or 32 per env).
+    const int64_t ids = c.contains(prefix + ".contact_id") && !c.at(prefix + ".contact_id").shape.empty()
+                            ? c.at(prefix + ".contact_id").shape[0]
+                            : -1;
+    if (ids < 0 || ids % s.stride != 0)
+      throw nn::CheckpointError(c.source() + ": " + prefix + ".contact_id: expected a multiple of " +
+                                std::to_string(s.stride) + " entries (contact slots x envs), found " +
+                                (ids < 0 ? std::string("none") : std::to_string(ids)));
+    const int slots = static_cast<int>(ids / s.stride);
+    std::vector<float> contact_id(static_cast<size_t>(ids)), contact_impulse(3 * static_cast<size_t>(ids));
+    get_floats(".contact_id", contact_id);
+    get_floats(".contact_impulse", contact_impulse);
+    s.import_contacts(slots, contact_id, contact_impulse);
+  }
   from_doubles(get_doubles(".flagged", s.flagged.size()), s.flagged);
   from_doubles(get_doubles(".contact_count", s.contact_count.size()), s.contact_count);
   from_doubles(get_doubles(".contact_overflow", s.contact_overflow.size()), s.contact_overflow);

@@ -329,6 +329,7 @@ struct Results {
   long ours_env_steps = 0;
   int ours_flagged = 0;
   long ours_overflow = 0;
+  int ours_most_contacts = 0;  // the most active contacts any env had in a sampled step
   double ours_mean_contacts = 0.0;
   double mujoco_rate = 0.0, mujoco_wall = 0.0, mujoco_cpu = 0.0, mujoco_cpu_rate = 0.0;
   long mujoco_env_steps = 0;
@@ -473,7 +474,10 @@ int run_bench(const BenchOptions& o, const EngineOptions& options) {
       wall = rl::seconds_since(start);
     } while (wall < slice);
     ours_batch_steps += steps;
-    for (int e = 0; e < batch; ++e) contact_sum += state.contact_count[e];
+    for (int e = 0; e < batch; ++e) {
+      contact_sum += state.contact_count[e];
+      r.ours_most_contacts = std::max(r.ours_most_contacts, static_cast<int>(state.contact_count[e]));
+    }
     contact_samples += batch;
     const double ours_cpu = process_cpu_seconds() - cpu_start;
     rr.ours_rate = static_cast<double>(steps) * batch / wall;
@@ -575,6 +579,7 @@ int run_bench(const BenchOptions& o, const EngineOptions& options) {
     field("ours_flagged_envs", std::to_string(r.ours_flagged));
     field("ours_contact_overflow", std::to_string(r.ours_overflow));
     field("ours_mean_active_contacts", json_number(r.ours_mean_contacts));
+    field("ours_most_active_contacts", std::to_string(r.ours_most_contacts));
     field("ours_sim_seconds_per_env", json_number(ours_sim_seconds));
     field("mujoco_env_steps_per_s", json_number(r.mujoco_rate));
     field("mujoco_dt", json_number(mujoco_dt));
@@ -682,9 +687,9 @@ int run_bench(const BenchOptions& o, const EngineOptions& options) {
         "%.2f); physics_step_ratio %.2f\n",
         ratio, cpu_ratio, ratio_median, ratios.front(), ratios.back(), r.ours_rate / r.mujoco_rate);
     std::printf(
-        "ours: %.2f active contacts per env on average, %ld contact overflows, %.2f s simulated "
-        "per env\n",
-        r.ours_mean_contacts, r.ours_overflow, ours_sim_seconds);
+        "ours: %.2f active contacts per env on average, %d at most, %ld contact overflows, %.2f s "
+        "simulated per env\n",
+        r.ours_mean_contacts, r.ours_most_contacts, r.ours_overflow, ours_sim_seconds);
     std::printf("MuJoCo: %d envs, %.2f contacts per env on average, %.2f s simulated per env\n",
                 r.mujoco_envs, mujoco_mean_contacts, mujoco_sim_seconds);
   }

@@ -46,7 +46,6 @@ int eval_task(const EvalOptions& o, const cli::Invocation& call) {
   policy.set_matmul_precision(config.matmul_precision);
 
   const engine::Model model = load_task_model(options.engine, choice);
-  options.engine = task_engine_options(options.engine, model);
   auto motions = load_motions(options.motions, load_model(options.engine));
   const uint64_t eval_seed =
       call.given("eval-seed") ? o.eval_seed : config.seed + kTaskEvaluationSeedOffset;

@@ -100,7 +100,7 @@ struct ExportOptions {
 // The options of one export only, refused beside the other's.
 const std::vector<std::string> kRunExportOptions = {
     "run",   "checkpoint", "teacher", "motions",    "held-out", "envs",        "episode-steps",
-    "model", "precision",  "threads", "gain-scale", "dt",       "no-contacts", "no-self-collision"};
+    "model", "precision",  "threads", "gain-scale", "dt",       "max-contacts", "no-contacts", "no-self-collision"};
 const std::vector<std::string> kFormatExportOptions = {"pyramid", "levels", "reference-rows"};
 
 // The format export of an exported pyramid (or a run's checkpoint): no evaluation, no manifest

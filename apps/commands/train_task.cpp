@@ -94,7 +94,6 @@ int train_task(TaskRunOptions& o, const cli::Invocation& call) {
                           "; only the moi interface has a selector (over its pyramid's levels)");
 
   const engine::Model model = load_task_model(options.engine, choice);
-  options.engine = task_engine_options(options.engine, model);
   auto motions = load_motions(options.motions, load_model(options.engine));
   const std::unique_ptr<pyramid::PyramidModel> pyramid = load_task_pyramid(choice);
   const rl::EnvShard shard = rl::env_shard(options.envs, ranks.rank(), ranks.size());

@@ -501,7 +501,8 @@ void BM_StageCollision(benchmark::State& bench) {
   auto& ws = block.ws;
   for (auto _ : bench) {
     geom_poses(block.sim.model(), ws.kin, ws.geoms);
-    detect_contacts(block.sim.model(), block.sim.collision_plan(), ws.geoms, ws.contacts);
+    detect_contacts(block.sim.model(), block.sim.collision_plan(), ws.geoms, block.sim.config().max_contacts,
+                    ws.contacts);
     benchmark::ClobberMemory();
   }
   report(bench, block);
@@ -565,7 +566,7 @@ void BM_StageContactSolve(benchmark::State& bench) {
   solve_ldl(block.sim.layout(), ws.mass_matrix.data(), unconstrained.data());
   for (auto _ : bench) {
     solve_contacts(block.sim.model(), block.sim.layout(), block.sim.config(), ws.kin, ws.contacts,
-                   ws.mass_matrix.data(), ws.qvel.data(), unconstrained.data(), ws.warm_id.data(),
+                   ws.mass_matrix.data(), ws.qvel.data(), unconstrained.data(), ws.warm_slots, ws.warm_id.data(),
                    ws.warm_impulse.data(), ws.constraint_force.data(), ws.solved_impulse.data(),
                    ws.contact_normal_force.data(), ws.contact_scratch);
     benchmark::ClobberMemory();

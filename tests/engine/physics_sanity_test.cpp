@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -533,7 +534,7 @@ SettleResult settle(const Model& model, const StepConfig& config,
   for (int n = 0; n < settle_steps; ++n) step();
   SettleResult r;
   r.weight = sim.model().total_mass() * std::fabs(sim.model().gravity[2]);
-  r.min_floor_contacts = config.max_contacts;
+  r.min_floor_contacts = std::numeric_limits<int>::max();
   const int lane = 0;
   const double x0 = state.q(0, lane), y0 = state.q(1, lane);
   for (int n = 0; n < window_steps; ++n) {

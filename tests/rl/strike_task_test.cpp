@@ -172,13 +172,10 @@ TEST(StrikeTask, APushByANonStrikeBodyEndsTheEpisodeAStrikeBodysDoesNot) {
   }
 }
 
-// The scene brings contact slots for its object: 16 per free body (engine::contact_slots_for),
-// and the target resting beside a standing humanoid drops no contact candidate.
-TEST(StrikeTask, TheSceneSizesContactSlotsForTheTargetToo) {
-  const std::string assets = std::string(MPYR_SOURCE_DIR) + "/assets/";
-  EXPECT_EQ(engine::contact_slots_for(engine::load_mjcf(assets + "smpl_humanoid.xml")), 16);
+// The target resting beside a standing humanoid drops no contact candidate: the humanoid's feet
+// alone take 16 slots, and the slots grow with the scene's contacts.
+TEST(StrikeTask, TheSceneKeepsTheTargetsContactsBesideTheFeet) {
   Bench b(1);
-  EXPECT_EQ(b.state.contact_slots, 32);
   b.put_target(0, 0.28, 0.0, 0.9);
   b.state.v(b.task->target_dof(), 0) = -3.0f;  // thrown at the pelvis, as the push test does
   int most = 0;

@@ -30,7 +30,7 @@ struct TaskBench {
 
   TaskBench(engine::Model scene, int envs, const Make& make, int64_t episode = 0)
       : model(std::move(scene)),
-        physics(scene_physics(model)),
+        physics(),
         sim(model, physics),
         task(make(model, physics)),
         state(sim.make_state(envs)),
@@ -42,11 +42,6 @@ struct TaskBench {
     const std::vector<uint8_t> all(envs, 1);
     const std::vector<int64_t> episodes(envs, episode);
     task->begin_episodes(all.data(), episodes.data(), state);
-  }
-  static engine::StepConfig scene_physics(const engine::Model& model) {
-    engine::StepConfig config;
-    config.max_contacts = engine::contact_slots_for(model);  // as apps/task_setup.cpp sizes them
-    return config;
   }
   void observe() { task->observe(state, steps.data(), nullptr, observations.data()); }
   void score() {
