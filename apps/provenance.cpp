@@ -81,4 +81,20 @@ std::string invocations_json(const std::string& directory) {
   return out + "\n  ]";
 }
 
+std::string machine_name() {
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  std::string line, model;
+  int cpus = 0;
+  while (std::getline(cpuinfo, line)) {
+    if (line.rfind("processor", 0) == 0) ++cpus;
+    const size_t colon = line.find(':');
+    if (model.empty() && line.rfind("model name", 0) == 0 && colon != std::string::npos) {
+      const size_t start = line.find_first_not_of(" \t", colon + 1);
+      if (start != std::string::npos) model = line.substr(start);
+    }
+  }
+  if (model.empty()) return "unknown";
+  return model + ", " + std::to_string(cpus) + " logical CPUs";
+}
+
 }  // namespace mpyr::apps

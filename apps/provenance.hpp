@@ -9,6 +9,9 @@
 namespace mpyr::apps {
 
 std::string source_commit();
+// The CPU a result was measured on, for manifests: /proc/cpuinfo's first model name and the
+// number of logical CPUs, e.g. "AMD EPYC, 2 logical CPUs" ("unknown" where it cannot be read).
+std::string machine_name();
 
 struct Invocation {
   std::string time;  // UTC, ISO 8601

@@ -8,6 +8,7 @@
 #include "apps/pyramid_setup.hpp"
 #include "engine/mjcf_loader.hpp"
 #include "engine/model_compose.hpp"
+#include "engine/trajectory.hpp"
 #include "pyramid/latent_interface.hpp"
 #include "pyramid/mixture_interface.hpp"
 #include "pyramid/residual_interface.hpp"
@@ -120,6 +121,40 @@ rl::HumanoidEnvConfig task_env_config(const TeacherOptions& options, const TaskC
   rl::HumanoidEnvConfig config = tracking_env_config(options, envs);
   if (choice.interface == "raw") config.action_scale = kRawTaskActionScale;
   return config;
+}
+
+TaskPolicyEvaluation evaluate_task_policy(const TaskChoice& choice, const rl::PpoConfig& config,
+                                          const std::string& checkpoint, const TeacherOptions& options,
+                                          uint64_t eval_seed, const std::optional<std::string>& record,
+                                          int record_envs) {
+  rl::GaussianPolicy policy = rl::GaussianPolicy::load(nn::Checkpoint::load(checkpoint));
+  policy.set_matmul_precision(config.matmul_precision);
+  const engine::Model model = load_task_model(options.engine, choice);
+  auto motions = load_motions(options.motions, load_model(options.engine));
+  auto task = make_downstream_task(choice.task, model, options.engine.config, motions, eval_seed);
+  const std::unique_ptr<pyramid::PyramidModel> pyramid = load_task_pyramid(choice);
+  rl::HumanoidEnv env(model, task_env_config(options, choice, options.envs), task,
+                      make_action_interface(choice, pyramid.get(), model, options.envs, task->obs_dim()));
+  if (policy.obs_dim() != env.obs_dim() || policy.action_dim() != env.action_dim())
+    throw std::runtime_error(checkpoint + ": a policy of " + std::to_string(policy.obs_dim()) + " -> " +
+                             std::to_string(policy.action_dim()) + " for an env of " +
+                             std::to_string(env.obs_dim()) + " -> " + std::to_string(env.action_dim()));
+  std::unique_ptr<engine::TrajectoryRecorder> recorder;
+  if (record) {
+    recorder = std::make_unique<engine::TrajectoryRecorder>(
+        env.simulator().model(), std::min(record_envs, options.envs),
+        env.simulator().config().timestep * env.config().substeps);
+    recorder->set_label(choice.task + " through " + choice.interface + ": " + checkpoint);
+    env.set_recorder(recorder.get());
+  }
+  TaskPolicyEvaluation out;
+  out.result = rl::evaluate_task(env, policy, eval_seed);
+  out.max_episode_steps = env.config().max_episode_steps;
+  if (recorder) {
+    env.set_recorder(nullptr);
+    recorder->write(*record);
+  }
+  return out;
 }
 
 }  // namespace mpyr::apps

@@ -3,12 +3,15 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "apps/teacher_setup.hpp"
 #include "pyramid/pyramid_model.hpp"
 #include "rl/downstream_task.hpp"
 #include "rl/humanoid_env.hpp"
+#include "rl/ppo_config.hpp"
+#include "rl/task_evaluator.hpp"
 
 namespace mpyr::apps {
 
@@ -62,5 +65,17 @@ std::unique_ptr<pyramid::PyramidModel> load_task_pyramid(const TaskChoice& choic
 // interface's action scale.
 rl::HumanoidEnvConfig task_env_config(const TeacherOptions& options, const TaskChoice& choice,
                                       int envs);
+
+// A task policy on the fixed evaluation episodes of eval_seed, deterministic mean actions through
+// the choice's interface (what `mpyr eval task` and `mpyr export task` report). With `record`,
+// the first record_envs envs are written there as a trajectory.
+struct TaskPolicyEvaluation {
+  rl::TaskEvaluation result;
+  int max_episode_steps = 0;
+};
+TaskPolicyEvaluation evaluate_task_policy(const TaskChoice& choice, const rl::PpoConfig& config,
+                                          const std::string& checkpoint, const TeacherOptions& options,
+                                          uint64_t eval_seed, const std::optional<std::string>& record = {},
+                                          int record_envs = 4);
 
 }  // namespace mpyr::apps

@@ -3,15 +3,13 @@
 // (rl/task_evaluator.hpp); a table or --json, and optionally a trajectory for the viewer.
 #include <cstdio>
 #include <filesystem>
+#include <algorithm>
 #include <memory>
 #include <optional>
 #include <string>
 
 #include "apps/cli.hpp"
 #include "apps/task_setup.hpp"
-#include "engine/trajectory.hpp"
-#include "rl/ppo_config.hpp"
-#include "rl/task_evaluator.hpp"
 
 namespace mpyr::apps {
 namespace {
@@ -19,7 +17,8 @@ namespace {
 namespace fs = std::filesystem;
 
 struct EvalOptions {
-  std::string run, checkpoint;
+  std::string run, checkpoint, pyramid;
+  double min_return = 0.0;
   bool json = false;
   std::optional<std::string> record;
   int record_envs = 4;
@@ -28,71 +27,50 @@ struct EvalOptions {
 };
 
 int eval_task(const EvalOptions& o, const cli::Invocation& call) {
-  const std::string& run = o.run;
-  const std::string& chosen = o.checkpoint;
-  const bool json = o.json;
-  const auto& record = o.record;
-  const int record_envs = o.record_envs;
   TeacherOptions options = o.teacher;
   finish_teacher_options(options);
-  if (run.empty()) throw cli::UsageError("eval task: give --run DIR (a train task run)");
-  const fs::path dir(run);
-  const TaskChoice choice = load_task_choice((dir / "task.txt").string());
+  if (o.run.empty()) throw cli::UsageError("eval task: give --run DIR (a train task run or an exported task model)");
+  const fs::path dir(o.run);
+  TaskChoice choice = load_task_choice((dir / "task.txt").string());
+  if (call.given("pyramid")) choice.pyramid = o.pyramid;
   const rl::PpoConfig config = rl::load_ppo_config((dir / "config.txt").string());
-  const fs::path checkpoint = !chosen.empty()                 ? fs::path(chosen)
+  const fs::path checkpoint = !o.checkpoint.empty()           ? fs::path(o.checkpoint)
                               : fs::exists(dir / "best.ckpt") ? dir / "best.ckpt"
+                              : fs::exists(dir / "policy.ckpt") ? dir / "policy.ckpt"
                                                               : dir / "checkpoint.ckpt";
-  rl::GaussianPolicy policy = rl::GaussianPolicy::load(nn::Checkpoint::load(checkpoint));
-  policy.set_matmul_precision(config.matmul_precision);
-
-  const engine::Model model = load_task_model(options.engine, choice);
-  auto motions = load_motions(options.motions, load_model(options.engine));
-  const uint64_t eval_seed =
-      call.given("eval-seed") ? o.eval_seed : config.seed + kTaskEvaluationSeedOffset;
-  auto task = make_downstream_task(choice.task, model, options.engine.config, motions, eval_seed);
-  const std::unique_ptr<pyramid::PyramidModel> pyramid = load_task_pyramid(choice);
-  rl::HumanoidEnv env(
-      model, task_env_config(options, choice, options.envs), task,
-      make_action_interface(choice, pyramid.get(), model, options.envs, task->obs_dim()));
-  if (policy.obs_dim() != env.obs_dim() || policy.action_dim() != env.action_dim())
-    throw std::runtime_error(
-        checkpoint.string() + ": a policy of " + std::to_string(policy.obs_dim()) + " -> " +
-        std::to_string(policy.action_dim()) + " for an env of " + std::to_string(env.obs_dim()) +
-        " -> " + std::to_string(env.action_dim()));
-  std::unique_ptr<engine::TrajectoryRecorder> recorder;
-  if (record) {
-    recorder = std::make_unique<engine::TrajectoryRecorder>(
-        env.simulator().model(), std::min(record_envs, options.envs),
-        env.simulator().config().timestep * env.config().substeps);
-    recorder->set_label(choice.task + " through " + choice.interface + ": " + checkpoint.string());
-    env.set_recorder(recorder.get());
-  }
-  const rl::TaskEvaluation result = rl::evaluate_task(env, policy, eval_seed);
-  if (recorder) {
-    env.set_recorder(nullptr);
-    recorder->write(*record);
-  }
-  if (json) {
+  const uint64_t eval_seed = call.given("eval-seed") ? o.eval_seed : config.seed + kTaskEvaluationSeedOffset;
+  const TaskPolicyEvaluation evaluation =
+      evaluate_task_policy(choice, config, checkpoint.string(), options, eval_seed, o.record, o.record_envs);
+  const rl::TaskEvaluation& result = evaluation.result;
+  if (o.json) {
     std::printf("%s\n", rl::task_evaluation_json(result).c_str());
   } else {
-    std::printf("%s through %s (%s), %d episodes of at most %d steps, seed %llu\n",
-                choice.task.c_str(), choice.interface.c_str(), checkpoint.string().c_str(),
-                result.episodes, env.config().max_episode_steps,
-                static_cast<unsigned long long>(eval_seed));
+    std::printf("%s through %s (%s), %d episodes of at most %d steps, seed %llu\n", choice.task.c_str(),
+                choice.interface.c_str(), checkpoint.string().c_str(), result.episodes,
+                evaluation.max_episode_steps, static_cast<unsigned long long>(eval_seed));
     std::printf(
         "  mean return %.2f, mean reward per step %.4f, mean length %.1f, falls %d, "
         "decisions per episode %.1f\n",
         result.mean_return, result.mean_step_reward, result.mean_length, result.terminated,
         static_cast<double>(result.decisions) / std::max(1, result.episodes));
   }
+  if (call.given("min-return") && !(result.mean_return >= o.min_return)) {
+    std::fprintf(stderr, "eval task: mean return %.2f is below the required %.2f\n", result.mean_return,
+                 o.min_return);
+    return 1;
+  }
   return 0;
 }
 
 cli::Run setup(CLI::App& app) {
   auto o = std::make_shared<EvalOptions>();
-  cli::add_string(app, "run", o->run, "the train task run", "DIR");
+  cli::add_string(app, "run", o->run, "the train task run, or a model directory of `mpyr export task`", "DIR");
   cli::default_text(cli::add_string(app, "checkpoint", o->checkpoint, "the policy", "FILE"),
-                    "DIR/best.ckpt, else DIR/checkpoint.ckpt");
+                    "DIR/best.ckpt, else DIR/policy.ckpt, else DIR/checkpoint.ckpt");
+  cli::default_text(cli::add_string(app, "pyramid", o->pyramid, "the frozen pyramid the interface decodes through", "DIR"),
+                    "the one DIR/task.txt names");
+  cli::add_number(app, "min-return", o->min_return, -1e9, 1e9,
+                  "exit with status 1 when the mean return is below this (regression checks)");
   cli::default_text(
       cli::add_int(app, "eval-seed", o->eval_seed, 0, 1L << 62, "seed of the evaluation episodes"),
       "the run's evaluation seed");

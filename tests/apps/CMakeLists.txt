@@ -326,3 +326,19 @@ add_test(NAME humanoid_env_refuses_double
          COMMAND $<TARGET_FILE:mpyr> probe sample --precision double --rollouts 2 --seconds 0.1)
 set_tests_properties(humanoid_env_refuses_double PROPERTIES LABELS unit TIMEOUT 60
                      PASS_REGULAR_EXPRESSION "--precision double: the humanoid environment runs the float engine")
+
+# The committed task policies (assets/models/tasks/<task>_<interface>/, `mpyr export task`) must still
+# earn their return on the run's fixed evaluation episodes: at least the manifest's bar (0.85 x the
+# return measured at export), through the committed pyramid.
+file(GLOB TASK_MODEL_MANIFESTS ${PROJECT_SOURCE_DIR}/assets/models/tasks/*/manifest.json)
+foreach(manifest_path ${TASK_MODEL_MANIFESTS})
+  get_filename_component(task_dir ${manifest_path} DIRECTORY)
+  get_filename_component(task_name ${task_dir} NAME)
+  file(READ ${manifest_path} manifest)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${manifest_path})
+  string(JSON min_return GET "${manifest}" regression min_return)
+  add_test(NAME task_${task_name}_still_performs
+           COMMAND $<TARGET_FILE:mpyr> eval task --run ${task_dir} --pyramid ${PROJECT_SOURCE_DIR}/assets/models/pyramid
+                   --threads 1 --min-return ${min_return})
+  set_tests_properties(task_${task_name}_still_performs PROPERTIES LABELS unit TIMEOUT 300)
+endforeach()

@@ -59,6 +59,33 @@ resume_check(strike 0 --task strike --interface raw --config ${CONFIG} --envs 32
 
 check_eval_reproduces_best(${WORK}/whole)
 
+# export task: the model directory holds the policy alone, evaluates as the run's best did, and
+# its manifest's bar is 0.85 x that; eval task --min-return fails above the policy's return.
+function(check_export run_dir)
+  run(export task --run ${run_dir} --out ${run_dir}_export --envs 8 --threads 1)
+  foreach(file policy.ckpt task.txt config.txt eval.json manifest.json log.jsonl)
+    if(NOT EXISTS ${run_dir}_export/${file})
+      message(FATAL_ERROR "export task wrote no ${file} to ${run_dir}_export")
+    endif()
+  endforeach()
+  file(READ ${run_dir}/best.json best)
+  string(JSON best_return GET "${best}" task mean_return)
+  run(eval task --run ${run_dir}_export --envs 8 --json --threads 1)
+  string(JSON export_return GET "${last_output}" mean_return)
+  if(NOT export_return STREQUAL best_return)
+    message(FATAL_ERROR "the export of ${run_dir} gave mean return ${export_return}, the run's best ${best_return}")
+  endif()
+  file(READ ${run_dir}_export/manifest.json manifest)
+  string(JSON bar GET "${manifest}" regression min_return)
+  execute_process(COMMAND ${MPYR} eval task --run ${run_dir}_export --envs 8 --threads 1 --min-return 1000
+                  RESULT_VARIABLE status OUTPUT_QUIET ERROR_VARIABLE err)
+  if(NOT status EQUAL 1 OR NOT err MATCHES "is below the required 1000.00")
+    message(FATAL_ERROR "eval task --min-return 1000 did not fail as expected (exit ${status}): ${err}")
+  endif()
+  run(eval task --run ${run_dir}_export --envs 8 --threads 1 --min-return ${bar})
+endfunction()
+check_export(${WORK}/whole)
+
 if(PYRAMID)
   resume_check(z1 2 --task speed --interface z1 --pyramid ${PYRAMID} --config ${CONFIG} --envs 32 --eval-envs 8)
   file(READ ${WORK}/z1_whole/task.txt choice)
@@ -91,5 +118,6 @@ if(PYRAMID3)  # the Residual Interfaces cascade: held residuals and blocks resum
     message(FATAL_ERROR "eval.jsonl: choices ${choices} do not add up to the ${decisions} decisions: ${moi_eval}")
   endif()
   check_eval_reproduces_best(${WORK}/moi_whole)
+  check_export(${WORK}/moi_whole)  # the selector travels with the policy
 endif()
 message(STATUS "4 iterations whole == 2 + resumed 2; evaluations: ${evals}")
