@@ -1,6 +1,8 @@
 // Shared setup of the tracking teacher commands.
 #include "apps/teacher_setup.hpp"
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "humanoid/clip_selection.hpp"
@@ -60,6 +62,21 @@ rl::HumanoidEnvConfig tracking_env_config(const TeacherOptions& options, int env
   config.num_envs = envs;
   config.max_episode_steps = options.max_episode_steps;
   config.physics = options.engine.config;
+  // Control stays at 30 Hz (what every policy and pyramid level was trained at) whatever --dt:
+  // a finer step takes more physics steps per control step.
+  const double control_period = rl::HumanoidEnvConfig{}.control_dt();  // the defaults': 4 x 1/120 s
+  const double per_control = control_period / config.physics.timestep;
+  const long substeps = std::lround(per_control);
+  if (substeps < 1 || std::fabs(per_control - static_cast<double>(substeps)) > 1e-6 * per_control)
+  {
+    char text[200];
+    std::snprintf(text, sizeof(text),
+                  "--dt %g: the 1/30 s control step is %g such steps; give a whole fraction of it (1/120, "
+                  "1/240, 1/480 ...)",
+                  config.physics.timestep, per_control);
+    throw cli::UsageError(text);
+  }
+  config.substeps = static_cast<int>(substeps);
   return config;
 }
 

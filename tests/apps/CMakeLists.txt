@@ -3,6 +3,8 @@
 mpyr_add_test(apps_json_text_test SOURCES json_text_test.cpp LIBS mpyr_app)
 # The command-line plumbing (apps/cli.hpp on CLI11): values, defaults, the error messages, --help.
 mpyr_add_test(apps_cli_test SOURCES cli_test.cpp LIBS mpyr_app CLI11::CLI11)
+# tracking_env_config: substeps follow --dt so that control stays at 30 Hz.
+mpyr_add_test(apps_env_config_test SOURCES env_config_test.cpp LIBS mpyr_app)
 
 # Every registered command's generated help (`mpyr <command> --help`, listed by `mpyr --help`)
 # exits 0 and names its options; usage errors exit 2 with the message and the usage line.
