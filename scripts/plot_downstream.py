@@ -38,7 +38,7 @@ def read_choice(path):
     for line in path.read_text().splitlines():
         if "=" in line:
             key, value = (part.strip() for part in line.split("=", 1))
-            choice[key] = value
+            choice[key] = value.strip('"')  # TOML strings (task.txt since the TOML configs) or bare words
     if "task" not in choice or "interface" not in choice:
         sys.exit(f"{path}: needs task and interface")
     return choice
