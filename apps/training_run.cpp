@@ -10,6 +10,7 @@
 
 #include "apps/provenance.hpp"
 #include "nn/rank_checkpoint.hpp"
+#include "rl/gaussian_policy.hpp"
 #include "rl/ppo_learner.hpp"
 
 namespace mpyr::apps {
@@ -146,6 +147,18 @@ std::vector<std::string> copy_run_logs(const std::string& run_dir, const std::st
     copied.push_back(stem + to);
   }
   return copied;
+}
+
+double export_policy_checkpoint(const nn::Checkpoint& learner, const std::string& out_dir) {
+  const rl::GaussianPolicy trained = rl::GaussianPolicy::load(learner);
+  double iteration = 0.0;
+  learner.get("ppo.iteration", {1}, std::span<double>(&iteration, 1));
+  std::filesystem::create_directories(out_dir);
+  nn::Checkpoint policy;
+  trained.save(policy);
+  policy.put("ppo.iteration", {1}, std::span<const double>(&iteration, 1));
+  policy.save(std::filesystem::path(out_dir) / "policy.ckpt");
+  return iteration;
 }
 
 rl::RunLoopOptions run_loop_options(const TrainingRunOptions& options) {

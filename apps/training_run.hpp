@@ -81,6 +81,9 @@ void finish_run_env_options(const cli::Invocation& call, const TrainingRunOption
 // Returns the names written.
 std::vector<std::string> copy_run_logs(const std::string& run_dir, const std::string& out_dir, const std::string& prefix,
                                        const std::string& command);
+// An export's policy.ckpt in `out_dir` (created): the learner checkpoint's policy alone
+// (rl/gaussian_policy.hpp) with the iteration it was trained to, which is returned.
+double export_policy_checkpoint(const nn::Checkpoint& learner, const std::string& out_dir);
 // The loop's options from the command line's.
 rl::RunLoopOptions run_loop_options(const TrainingRunOptions& options);
 

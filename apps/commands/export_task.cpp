@@ -15,7 +15,6 @@
 #include "apps/task_setup.hpp"
 #include "apps/training_run.hpp"
 #include "nn/checkpoint.hpp"
-#include "rl/gaussian_policy.hpp"
 
 namespace mpyr::apps {
 namespace {
@@ -43,16 +42,8 @@ int export_task(ExportOptions& o, const cli::Invocation& call) {
                                    : fs::exists(run_dir / "best.ckpt") ? run_dir / "best.ckpt"
                                                                        : run_dir / "checkpoint.ckpt";
   const nn::Checkpoint learner = nn::Checkpoint::load(checkpoint_path);
-  const rl::GaussianPolicy trained = rl::GaussianPolicy::load(learner);
-  double iteration = 0.0;
-  learner.get("ppo.iteration", {1}, std::span<double>(&iteration, 1));
   const RunTotals totals = load_run_totals(learner);
-
-  fs::create_directories(out_dir);
-  nn::Checkpoint policy;
-  trained.save(policy);
-  policy.put("ppo.iteration", {1}, std::span<const double>(&iteration, 1));
-  policy.save(out_dir / "policy.ckpt");
+  const double iteration = export_policy_checkpoint(learner, o.out);
   std::ofstream(out_dir / "config.txt") << rl::to_string(config);
   std::ofstream(out_dir / "task.txt") << to_string(choice);
   const std::vector<std::string> logs = copy_run_logs(o.run, o.out, "", "export task");

@@ -47,15 +47,7 @@ int export_teacher(ExportOptions& o, const cli::Invocation& call) {
   const fs::path checkpoint_path = chosen.empty() ? run_dir / "checkpoint.ckpt" : fs::path(chosen);
   const nn::Checkpoint learner = nn::Checkpoint::load(checkpoint_path);
 
-  // the policy alone (rl/gaussian_policy.hpp) and the iteration it was trained to
-  const rl::GaussianPolicy trained = rl::GaussianPolicy::load(learner);
-  double iteration = 0.0;
-  learner.get("ppo.iteration", {1}, std::span<double>(&iteration, 1));
-  fs::create_directories(out_dir);
-  nn::Checkpoint policy;
-  trained.save(policy);
-  policy.put("ppo.iteration", {1}, std::span<const double>(&iteration, 1));
-  policy.save(out_dir / "policy.ckpt");
+  const double iteration = export_policy_checkpoint(learner, out);
   std::ofstream(out_dir / "config.txt") << rl::to_string(config);
   const std::vector<std::string> logs = copy_run_logs(run, out, "", "export teacher");
 
