@@ -22,7 +22,8 @@ for interface in z1 z3 residual; do
   [ -f "$dir/task.txt" ] || { echo "task_page.sh: no $dir (train the cell first: scripts/downstream_matrix.sh)" >&2; exit 1; }
   traj=$out/${task}_${interface}.traj
   "$mpyr" eval task --run "$dir" --pyramid assets/models/pyramid --threads 1 --envs 1 --record "$traj" --record-envs 1
-  "$mpyr" render "$traj" --out "docs/images/task_${task}_${interface}_filmstrip.png" --frames 8 --width 192 --height 240
+  "$mpyr" render "$traj" --out "docs/images/task_${task}_${interface}_filmstrip.png" --frames 8 --width 192 --height 240 \
+    --label "$task / $interface"
   trajectories+=("$traj")
 done
 "$mpyr" view "${trajectories[@]}" --out "$page"
