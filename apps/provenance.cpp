@@ -4,6 +4,7 @@
 #include <array>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -81,20 +82,39 @@ std::string invocations_json(const std::string& directory) {
   return out + "\n  ]";
 }
 
-std::string machine_name() {
+Machine read_machine() {
+  Machine machine;
   std::ifstream cpuinfo("/proc/cpuinfo");
-  std::string line, model;
-  int cpus = 0;
+  std::string line;
+  bool first_model = true, first_mhz = true, first_flags = true;
+  auto value_of = [](const std::string& l) {
+    const size_t colon = l.find(':');
+    if (colon == std::string::npos) return std::string();
+    const size_t start = l.find_first_not_of(" \t", colon + 1);
+    return start == std::string::npos ? std::string() : l.substr(start);
+  };
   while (std::getline(cpuinfo, line)) {
-    if (line.rfind("processor", 0) == 0) ++cpus;
-    const size_t colon = line.find(':');
-    if (model.empty() && line.rfind("model name", 0) == 0 && colon != std::string::npos) {
-      const size_t start = line.find_first_not_of(" \t", colon + 1);
-      if (start != std::string::npos) model = line.substr(start);
+    if (line.rfind("processor", 0) == 0) ++machine.logical_cpus;
+    if (line.rfind("model name", 0) == 0 && first_model) {
+      machine.cpu_model = value_of(line);
+      first_model = false;
+    }
+    if (line.rfind("cpu MHz", 0) == 0 && first_mhz) {
+      machine.cpu_mhz = std::atof(value_of(line).c_str());
+      first_mhz = false;
+    }
+    if (line.rfind("flags", 0) == 0 && first_flags) {
+      std::istringstream flags(value_of(line));
+      for (std::string flag; flags >> flag;) machine.avx512f = machine.avx512f || flag == "avx512f";
+      first_flags = false;
     }
   }
-  if (model.empty()) return "unknown";
-  return model + ", " + std::to_string(cpus) + " logical CPUs";
+  return machine;
+}
+
+std::string machine_name() {
+  const Machine machine = read_machine();
+  return machine.cpu_model + ", " + std::to_string(machine.logical_cpus) + " logical CPUs";
 }
 
 }  // namespace mpyr::apps

@@ -9,8 +9,15 @@
 namespace mpyr::apps {
 
 std::string source_commit();
-// The CPU a result was measured on, for manifests: /proc/cpuinfo's first model name and the
-// number of logical CPUs, e.g. "AMD EPYC, 2 logical CPUs" ("unknown" where it cannot be read).
+// The CPU a result was measured on, from /proc/cpuinfo (its first processor's entries).
+struct Machine {
+  std::string cpu_model = "unknown";
+  double cpu_mhz = 0.0;  // as /proc/cpuinfo reports it (under a hypervisor: the nominal clock)
+  int logical_cpus = 0;
+  bool avx512f = false;
+};
+Machine read_machine();
+// For manifests: "<model name>, <N> logical CPUs", e.g. "AMD EPYC, 2 logical CPUs".
 std::string machine_name();
 
 struct Invocation {

@@ -22,6 +22,7 @@
 
 #include "apps/cli.hpp"
 #include "apps/json_text.hpp"
+#include "apps/provenance.hpp"
 #include "apps/engine_setup.hpp"
 #include "engine/pd_scenario.hpp"
 #include "engine/random.hpp"
@@ -53,42 +54,6 @@ std::string json_number(double value) {
   char text[40];
   std::snprintf(text, sizeof text, "%.6g", value);
   return text;
-}
-
-struct Machine {
-  std::string cpu_model = "unknown";
-  double cpu_mhz = 0.0;  // as /proc/cpuinfo reports it (under a hypervisor: the nominal clock)
-  int logical_cpus = 0;
-  bool avx512f = false;
-};
-
-Machine read_machine() {
-  Machine machine;
-  std::ifstream cpuinfo("/proc/cpuinfo");
-  std::string line;
-  bool first_model = true, first_mhz = true, first_flags = true;
-  auto value_of = [](const std::string& l) {
-    const size_t colon = l.find(':');
-    return colon == std::string::npos ? std::string()
-                                      : l.substr(l.find_first_not_of(" \t", colon + 1));
-  };
-  while (std::getline(cpuinfo, line)) {
-    if (line.rfind("processor", 0) == 0) ++machine.logical_cpus;
-    if (line.rfind("model name", 0) == 0 && first_model) {
-      machine.cpu_model = value_of(line);
-      first_model = false;
-    }
-    if (line.rfind("cpu MHz", 0) == 0 && first_mhz) {
-      machine.cpu_mhz = std::atof(value_of(line).c_str());
-      first_mhz = false;
-    }
-    if (line.rfind("flags", 0) == 0 && first_flags) {
-      std::istringstream flags(value_of(line));
-      for (std::string flag; flags >> flag;) machine.avx512f = machine.avx512f || flag == "avx512f";
-      first_flags = false;
-    }
-  }
-  return machine;
 }
 
 // ---- the MuJoCo peer ----
