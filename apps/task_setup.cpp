@@ -89,7 +89,6 @@ engine::Model load_task_model(const EngineOptions& options, const TaskChoice& ch
   return engine::compose(humanoid, engine::load_mjcf(default_strike_target_path()));
 }
 
-
 std::unique_ptr<pyramid::PyramidModel> load_task_pyramid(const TaskChoice& choice) {
   if (choice.level() == 0) return nullptr;
   auto model = std::make_unique<pyramid::PyramidModel>(

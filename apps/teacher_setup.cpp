@@ -67,8 +67,7 @@ rl::HumanoidEnvConfig tracking_env_config(const TeacherOptions& options, int env
   const double control_period = rl::HumanoidEnvConfig{}.control_dt();  // the defaults': 4 x 1/120 s
   const double per_control = control_period / config.physics.timestep;
   const long substeps = std::lround(per_control);
-  if (substeps < 1 || std::fabs(per_control - static_cast<double>(substeps)) > 1e-6 * per_control)
-  {
+  if (substeps < 1 || std::fabs(per_control - static_cast<double>(substeps)) > 1e-6 * per_control) {
     char text[200];
     std::snprintf(text, sizeof(text),
                   "--dt %g: the 1/30 s control step is %g such steps; give a whole fraction of it (1/120, "

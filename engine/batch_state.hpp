@@ -46,7 +46,6 @@ struct BatchState {
   int lane_width = 1;
   std::vector<ContactRecord<Real>> contacts;  // one per block
   // Diagnostics written by step(), per environment.
-  // Diagnostics written by step(), per environment.
   std::vector<std::uint8_t> flagged;       // 1 once the env turned non-finite or too fast
   std::vector<std::int32_t> contact_count; // active contacts in the last step
   std::vector<std::int32_t> contact_overflow;  // candidates dropped at a fixed cap (StepConfig::max_contacts)

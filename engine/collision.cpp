@@ -117,7 +117,6 @@ void insert_candidate(ContactSet<L>& set, int cap, const ContactCandidate<L>& ca
   }
   const auto write = active && (!full || distance < worst_distance);
   const int last = std::min(capacity - 1, static_cast<int>(lane_max_value(select(active, target, splat<L>(0.0)))));
-  set.written = std::max(set.written, last + 1);
   for (int k = 0; k <= last; ++k) {
     const auto m = write && (target == splat<L>(k));
     if (!any_of(m)) continue;
@@ -224,16 +223,14 @@ void collide_fcl_lanes(const Model& model, const CollisionPair& pair, int pair_i
 }  // namespace
 
 template <class L>
-void detect_contacts(const Model& model, const CollisionPlan& plan, const GeomPoses<L>& poses, int max_contacts,
+void detect_contacts(const Model& model, const CollisionPlan& plan, const GeomPoses<L>& poses, int cap,
                      ContactSet<L>& contacts) {
   const L zero = splat<L>(0.0);
   contacts.count = zero;
   contacts.overflow = zero;
-  // Slots past `written` were never filled since they were last cleared.
-  const int written = std::min(contacts.written, static_cast<int>(contacts.slots.size()));
-  for (int k = 0; k < written; ++k) clear_slot(contacts.slots[k]);
-  contacts.written = 0;
-  const int cap = max_contacts;
+  // A slot is only written below its lane's count, so the last detection filled none at or past
+  // its max_count: those are still clear.
+  for (int k = 0; k < contacts.max_count; ++k) clear_slot(contacts.slots[k]);
   for (int p = 0; p < static_cast<int>(plan.pairs.size()); ++p) {
     const CollisionPair& pair = plan.pairs[p];
     const auto reach = within_reach(model, plan, poses, pair);

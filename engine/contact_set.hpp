@@ -32,7 +32,6 @@ struct ContactSet {
   L count;                            // per lane, <= slots.size()
   L overflow;                         // per lane: candidates dropped this step
   int max_count = 0;                  // max over the lanes of count (uniform bound for loops)
-  int written = 0;                    // slots that may hold a contact of the last detection
 };
 
 // An empty slot: inactive in every lane, no candidate.

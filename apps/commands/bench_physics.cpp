@@ -21,9 +21,9 @@
 #include <vector>
 
 #include "apps/cli.hpp"
+#include "apps/engine_setup.hpp"
 #include "apps/json_text.hpp"
 #include "apps/provenance.hpp"
-#include "apps/engine_setup.hpp"
 #include "engine/pd_scenario.hpp"
 #include "engine/random.hpp"
 #include "rl/stopwatch.hpp"

@@ -1,9 +1,9 @@
 // `mpyr eval task`: a downstream task run's policy (its best checkpoint by default) on fixed
 // evaluation episodes, deterministic mean actions through the run's interface
 // (rl/task_evaluator.hpp); a table or --json, and optionally a trajectory for the viewer.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <algorithm>
 #include <memory>
 #include <optional>
 #include <string>
