@@ -23,7 +23,7 @@ for interface in z1 z3 residual; do
   traj=$out/${task}_${interface}.traj
   "$mpyr" eval task --run "$dir" --pyramid assets/models/pyramid --threads 1 --envs 1 --record "$traj" --record-envs 1
   "$mpyr" render "$traj" --out "docs/images/task_${task}_${interface}_filmstrip.png" --frames 8 --width 192 --height 240 \
-    --label "$task / $interface"
+    --label "$task / ${interface/residual/RI}"
   trajectories+=("$traj")
 done
 "$mpyr" view "${trajectories[@]}" --out "$page"
