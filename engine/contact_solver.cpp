@@ -131,51 +131,104 @@ void solve_contacts(const Model& model, const TreeLayout& layout, const StepConf
 
   // With M = L^T D L, A = J M^-1 J^T = W W^T for W^T = D^-1/2 L^-T J^T.
   for (int j = 0; j < nv; ++j) s.inverse_sqrt_pivot[j] = one / lane_sqrt(factor[layout.row_start[j]]);
-  for (int r = 0; r < rows; ++r) {
-    const std::vector<int>& dofs = s.slot_dofs[r / 3];
-    L* w = s.response.data() + static_cast<size_t>(r) * nv;
-    const L* jr = s.jacobian.data() + static_cast<size_t>(r) * nv;
-    for (int j = 0; j < nv; ++j) w[j] = jr[j];
-    for (auto it = dofs.rbegin(); it != dofs.rend(); ++it) {
-      const int k = *it;
-      const L* row = factor + layout.row_start[k];
-      const int* cols = layout.row_dofs.data() + layout.row_start[k];
-      const L wk = w[k];
-      for (int p = 1; p < layout.row_length[k]; ++p) w[cols[p]] -= row[p] * wk;
+  // The three rows of a slot share its dofs and go through the factor together, so each factor
+  // entry is loaded once for three rows; every row sees the same operations in the same order
+  // as it would alone.
+  for (int k = 0; k < nc; ++k) {
+    const std::vector<int>& dofs = s.slot_dofs[k];
+    L* w0 = s.response.data() + static_cast<size_t>(3 * k) * nv;
+    L* w1 = w0 + nv;
+    L* w2 = w1 + nv;
+    const L* j0 = s.jacobian.data() + static_cast<size_t>(3 * k) * nv;
+    for (int j = 0; j < 3 * nv; ++j) w0[j] = j0[j];
+    // Runs of the slot's dofs that form a chain (each the parent of the next, lo..hi) are solved
+    // together: every entry of the run and every ancestor a above it collects the run's updates
+    // in a register and is stored once, instead of once per dof of the run. An entry still
+    // receives its updates from the dofs below it in descending order, as in the plain loop
+    // "for d descending: for each ancestor e of d: w[e] -= L(d, e) w[d]", so the result is the same.
+    for (int idx = static_cast<int>(dofs.size()) - 1; idx >= 0;) {
+      const int hi = dofs[idx];
+      int lo = hi;
+      while (idx - (hi - lo) - 1 >= 0 && dofs[idx - (hi - lo) - 1] == lo - 1 && model.dof_parent[lo] == lo - 1) --lo;
+      idx -= hi - lo + 1;
+      // Row d of the factor holds L(d, d - 1), ..., L(d, lo) at positions 1 .. d - lo, then the
+      // ancestors above the run at positions d - lo + 1 + q, the same list for every d of the run.
+      for (int e = hi - 1; e >= lo; --e) {
+        L t0 = w0[e], t1 = w1[e], t2 = w2[e];
+        for (int d = hi; d > e; --d) {
+          const L entry = factor[layout.row_start[d] + (d - e)];
+          t0 -= entry * w0[d];
+          t1 -= entry * w1[d];
+          t2 -= entry * w2[d];
+        }
+        w0[e] = t0;
+        w1[e] = t1;
+        w2[e] = t2;
+      }
+      const int above = layout.row_length[lo] - 1;
+      const int* ancestors = layout.row_dofs.data() + layout.row_start[lo] + 1;
+      for (int q = 0; q < above; ++q) {
+        const int a = ancestors[q];
+        L t0 = w0[a], t1 = w1[a], t2 = w2[a];
+        for (int d = hi; d >= lo; --d) {
+          const L entry = factor[layout.row_start[d] + (d - lo) + 1 + q];
+          t0 -= entry * w0[d];
+          t1 -= entry * w1[d];
+          t2 -= entry * w2[d];
+        }
+        w0[a] = t0;
+        w1[a] = t1;
+        w2[a] = t2;
+      }
     }
-    for (int j : dofs) w[j] *= s.inverse_sqrt_pivot[j];
+    for (int j : dofs) {
+      w0[j] *= s.inverse_sqrt_pivot[j];
+      w1[j] *= s.inverse_sqrt_pivot[j];
+      w2[j] *= s.inverse_sqrt_pivot[j];
+    }
   }
-  // Four columns at a time: independent accumulators hide the FMA latency; each entry is still
-  // summed over the dofs in order.
-  for (int r = 0; r < rows; ++r) {
-    const std::vector<int>& dofs = s.slot_dofs[r / 3];
-    const L* wr = s.response.data() + static_cast<size_t>(r) * nv;
+  // A = W W^T over each row's slot dofs (W row r is zero outside them). The three rows of a slot
+  // share its dofs, so they go together against four columns at a time: twelve independent
+  // accumulators hide the FMA latency and each loaded value feeds three or four products. Each
+  // entry is still one sum over the row's dofs in order, so the blocking does not change it.
+  for (int k = 0; k < nc; ++k) {
+    const std::vector<int>& dofs = s.slot_dofs[k];
+    const int r0 = 3 * k;
+    const L* w0 = s.response.data() + static_cast<size_t>(r0) * nv;
+    const L* w1 = w0 + nv;
+    const L* w2 = w1 + nv;
+    const auto store = [&](int r, int c, const L& value) {
+      s.delassus[r * rows + c] = value;
+      s.delassus[c * rows + r] = value;
+    };
     int c = 0;
-    for (; c + 3 <= r; c += 4) {
-      const L* w0 = s.response.data() + static_cast<size_t>(c) * nv;
-      const L* w1 = w0 + nv;
-      const L* w2 = w1 + nv;
-      const L* w3 = w2 + nv;
-      L a0 = zero, a1 = zero, a2 = zero, a3 = zero;
+    for (; c + 4 <= r0; c += 4) {
+      const L* v0 = s.response.data() + static_cast<size_t>(c) * nv;
+      const L* v1 = v0 + nv;
+      const L* v2 = v1 + nv;
+      const L* v3 = v2 + nv;
+      L a[3][4] = {{zero, zero, zero, zero}, {zero, zero, zero, zero}, {zero, zero, zero, zero}};
       for (int j : dofs) {
-        const L x = wr[j];
-        a0 += x * w0[j];
-        a1 += x * w1[j];
-        a2 += x * w2[j];
-        a3 += x * w3[j];
+        const L x[3] = {w0[j], w1[j], w2[j]};
+        const L y[4] = {v0[j], v1[j], v2[j], v3[j]};
+        for (int i = 0; i < 3; ++i)
+          for (int q = 0; q < 4; ++q) a[i][q] += x[i] * y[q];
       }
-      const L sums[4] = {a0, a1, a2, a3};
-      for (int q = 0; q < 4; ++q) {
-        s.delassus[r * rows + c + q] = sums[q];
-        s.delassus[(c + q) * rows + r] = sums[q];
-      }
+      for (int i = 0; i < 3; ++i)
+        for (int q = 0; q < 4; ++q) store(r0 + i, c + q, a[i][q]);
     }
-    for (; c <= r; ++c) {
-      const L* wc = s.response.data() + static_cast<size_t>(c) * nv;
-      L acc = zero;
-      for (int j : dofs) acc += wr[j] * wc[j];
-      s.delassus[r * rows + c] = acc;
-      s.delassus[c * rows + r] = acc;
+    // The remaining columns of earlier slots and the slot's own 3 x 3 block, one column at a time.
+    for (; c < r0 + 3; ++c) {
+      const L* v = s.response.data() + static_cast<size_t>(c) * nv;
+      L a0 = zero, a1 = zero, a2 = zero;
+      for (int j : dofs) {
+        a0 += w0[j] * v[j];
+        a1 += w1[j] * v[j];
+        a2 += w2[j] * v[j];
+      }
+      store(r0, c, a0);
+      store(r0 + 1, c, a1);
+      store(r0 + 2, c, a2);
     }
   }
 
