@@ -9,6 +9,8 @@ namespace mpyr::engine {
 
 template <class Real>
 void update_pd_targets(const Model& model, const PdScenario& scenario, BatchState<Real>& state) {
+  // Each env's draws depend on (seed, env, draw, actuator) alone, so envs can be split over threads.
+#pragma omp parallel for schedule(static) if (state.num_envs >= 64)
   for (int e = 0; e < state.num_envs; ++e) {
     const std::uint64_t step = state.steps[e];
     if (step % scenario.resample_every != 0) continue;

@@ -171,7 +171,10 @@ void Simulator<Real>::step(BatchState<Real>& state, int substeps) {
   while (static_cast<int>(workspaces_.size()) < threads) {
     workspaces_.push_back(std::make_unique<StepWorkspace<Lane>>(model_, layout_, config_));
   }
-#pragma omp parallel for schedule(static) if (blocks > 1)
+  // Blocks are handed out one at a time: their cost follows their contacts (a block of fallen
+  // humanoids solves several times the rows of a standing one), so a static split leaves one thread
+  // waiting. Which thread steps a block does not matter: a workspace holds scratch only.
+#pragma omp parallel for schedule(dynamic, 1) if (blocks > 1)
   for (int block = 0; block < blocks; ++block) {
     StepWorkspace<Lane>& ws = *workspaces_[omp_get_thread_num()];
     for (int s = 0; s < substeps; ++s) step_block<Lane>(model_, layout_, plan_, config_, state, block * kLaneWidth, ws);
