@@ -27,6 +27,16 @@ bool feeds_axis_rate(const Model& model, int j, int d) {
 }  // namespace
 
 template <class L>
+void BiasDerivativeScratch<L>::resize(const Model& m) {
+  acceleration.resize(m.nbody());
+  force.resize(m.nbody());
+  momentum.resize(m.nbody());
+  feeds.resize(static_cast<size_t>(m.nv) * m.nv);
+  for (int j = 0; j < m.nv; ++j)
+    for (int d = 0; d < m.nv; ++d) feeds[static_cast<size_t>(j) * m.nv + d] = feeds_axis_rate(m, j, d) ? 1 : 0;
+}
+
+template <class L>
 void add_bias_velocity_derivative(const Model& model, const TreeLayout& layout, const Kinematics<L>& kin,
                                   const Velocities<L>& vel, const L* qvel, double scale, L* lower, L* upper,
                                   BiasDerivativeScratch<L>& s) {
@@ -43,7 +53,7 @@ void add_bias_velocity_derivative(const Model& model, const TreeLayout& layout, 
         if (c == bj && d < j) continue;
         if (d == j) {
           da = da + vel.dof_axis_rate[j];
-        } else if (feeds_axis_rate(model, j, d)) {
+        } else if (s.feeds[static_cast<size_t>(j) * model.nv + d]) {
           da = da + qvel[d] * cross_motion(Sj, kin.dof_axis[d]);
         }
       }
@@ -114,6 +124,7 @@ void solve_lu(const TreeLayout& layout, const L* lower, const L* upper, L* x) {
 }
 
 #define MPYR_INSTANTIATE(L)                                                                                     \
+  template struct BiasDerivativeScratch<L>;                                                                     \
   template void add_bias_velocity_derivative<L>(const Model&, const TreeLayout&, const Kinematics<L>&,         \
                                                 const Velocities<L>&, const L*, double, L*, L*,                 \
                                                 BiasDerivativeScratch<L>&);                                     \

@@ -13,11 +13,8 @@ struct BiasDerivativeScratch {
   std::vector<Motion<L>> acceleration;  // per body: d(acceleration)/d(qvel_j)
   std::vector<Force<L>> force;          // per body: d(subtree force)/d(qvel_j)
   std::vector<Force<L>> momentum;       // per body: I v, the same for every column
-  void resize(const Model& m) {
-    acceleration.resize(m.nbody());
-    force.resize(m.nbody());
-    momentum.resize(m.nbody());
-  }
+  std::vector<unsigned char> feeds;     // nv x nv: 1 where perturbing dof j changes dof d's axis rate
+  void resize(const Model& m);
 };
 
 // Adds scale * D to a tree-sparse pair: lower[row i, position p] holds entry (i, ancestor_p(i)),
