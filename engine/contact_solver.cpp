@@ -153,33 +153,23 @@ void solve_contacts(const Model& model, const TreeLayout& layout, const StepConf
       idx -= hi - lo + 1;
       // Row d of the factor holds L(d, d - 1), ..., L(d, lo) at positions 1 .. d - lo, then the
       // ancestors above the run at positions d - lo + 1 + q, the same list for every d of the run.
-      for (int e = hi - 1; e >= lo; --e) {
-        L t0 = w0[e], t1 = w1[e], t2 = w2[e];
-        for (int d = hi; d > e; --d) {
-          const L entry = factor[layout.row_start[d] + (d - e)];
+      // Entry x takes the updates of d = hi down to d_last, read at position d - base of row d.
+      const auto update = [&](int x, int d_last, int base) {
+        L t0 = w0[x], t1 = w1[x], t2 = w2[x];
+        for (int d = hi; d >= d_last; --d) {
+          const L entry = factor[layout.row_start[d] + (d - base)];
           t0 -= entry * w0[d];
           t1 -= entry * w1[d];
           t2 -= entry * w2[d];
         }
-        w0[e] = t0;
-        w1[e] = t1;
-        w2[e] = t2;
-      }
+        w0[x] = t0;
+        w1[x] = t1;
+        w2[x] = t2;
+      };
+      for (int e = hi - 1; e >= lo; --e) update(e, e + 1, e);
       const int above = layout.row_length[lo] - 1;
       const int* ancestors = layout.row_dofs.data() + layout.row_start[lo] + 1;
-      for (int q = 0; q < above; ++q) {
-        const int a = ancestors[q];
-        L t0 = w0[a], t1 = w1[a], t2 = w2[a];
-        for (int d = hi; d >= lo; --d) {
-          const L entry = factor[layout.row_start[d] + (d - lo) + 1 + q];
-          t0 -= entry * w0[d];
-          t1 -= entry * w1[d];
-          t2 -= entry * w2[d];
-        }
-        w0[a] = t0;
-        w1[a] = t1;
-        w2[a] = t2;
-      }
+      for (int q = 0; q < above; ++q) update(ancestors[q], lo, lo - 1 - q);
     }
     for (int j : dofs) {
       w0[j] *= s.inverse_sqrt_pivot[j];
