@@ -114,6 +114,7 @@ Machine read_machine() {
 
 std::string machine_name() {
   const Machine machine = read_machine();
+  if (machine.cpu_model.empty() || machine.cpu_model == "unknown") return "unknown";
   return machine.cpu_model + ", " + std::to_string(machine.logical_cpus) + " logical CPUs";
 }
 

@@ -17,7 +17,8 @@ struct Machine {
   bool avx512f = false;
 };
 Machine read_machine();
-// For manifests: "<model name>, <N> logical CPUs", e.g. "AMD EPYC, 2 logical CPUs".
+// For manifests: "<model name>, <N> logical CPUs", e.g. "AMD EPYC, 2 logical CPUs" ("unknown"
+// where no model name can be read).
 std::string machine_name();
 
 struct Invocation {

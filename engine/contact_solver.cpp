@@ -149,7 +149,7 @@ void solve_contacts(const Model& model, const TreeLayout& layout, const StepConf
     for (int idx = static_cast<int>(dofs.size()) - 1; idx >= 0;) {
       const int hi = dofs[idx];
       int lo = hi;
-      while (idx - (hi - lo) - 1 >= 0 && dofs[idx - (hi - lo) - 1] == lo - 1 && model.dof_parent[lo] == lo - 1) --lo;
+      while (layout.follows_previous[lo] && idx - (hi - lo) - 1 >= 0 && dofs[idx - (hi - lo) - 1] == lo - 1) --lo;
       idx -= hi - lo + 1;
       // Row d of the factor holds L(d, d - 1), ..., L(d, lo) at positions 1 .. d - lo, then the
       // ancestors above the run at positions d - lo + 1 + q, the same list for every d of the run.

@@ -12,14 +12,10 @@ namespace {
 // limb without branches) are eliminated together, up to kMaxRun dofs at a time.
 constexpr int kMaxRun = 32;
 
-inline int parent_dof(const TreeLayout& layout, int d) {
-  return layout.row_length[d] > 1 ? layout.row_dofs[layout.row_start[d] + 1] : -1;
-}
-
 // The lowest dof of the run that ends at hi.
 inline int run_start(const TreeLayout& layout, int hi) {
   int lo = hi;
-  while (lo > 0 && hi - lo + 1 < kMaxRun && parent_dof(layout, lo) == lo - 1) --lo;
+  while (lo > 0 && hi - lo + 1 < kMaxRun && layout.follows_previous[lo]) --lo;
   return lo;
 }
 

@@ -13,6 +13,8 @@ TreeLayout TreeLayout::build(const Model& model) {
     t.row_start[i + 1] = t.row_start[i] + t.row_length[i];
     for (int j = i; j >= 0; j = model.dof_parent[j]) t.row_dofs.push_back(j);
   }
+  t.follows_previous.assign(model.nv, 0);
+  for (int i = 1; i < model.nv; ++i) t.follows_previous[i] = model.dof_parent[i] == i - 1 ? 1 : 0;
   t.body_root.assign(model.nbody(), 0);
   for (int b = 1; b < model.nbody(); ++b) {
     t.body_root[b] = model.body_parent[b] == 0 ? b : t.body_root[model.body_parent[b]];
