@@ -39,6 +39,13 @@ void add_engine_options(CLI::App& app, EngineOptions& o) {
   cli::add_int(app, "max-contacts", o.config.max_contacts, 0, 4096,
                "contact slots per env: 0 keeps every contact; N caps them, the deepest kept and the rest "
                "counted as overflow");
+  cli::add_int(app, "substeps", o.config.substeps, 1, 64,
+               "substeps a lane takes for a step in which a joint would turn more than --substep-angle "
+               "(1: never)");
+  cli::add_number(app, "substep-angle", o.config.substep_angle, 1e-3, 1e3,
+                  "rad a joint may turn in one step before its lane substeps");
+  cli::add_number(app, "max-angular-speed", o.config.max_angular_speed, 1.0, 1e6,
+                  "rad/s beyond which a joint's lane is flagged as diverged and frozen");
   cli::add_flag(
       app, "no-contacts", [&o] { o.config.contacts = false; },
       "no contacts at all (ground included)");

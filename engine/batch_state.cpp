@@ -20,6 +20,7 @@ BatchState<Real>::BatchState(const Model& model, int envs, int lanes)
   flagged.assign(stride, 0);
   contact_count.assign(stride, 0);
   contact_overflow.assign(stride, 0);
+  substepped.assign(stride, 0);
   steps.assign(stride, 0);
   reset_all(model);
 }
@@ -42,6 +43,7 @@ void BatchState<Real>::reset_env(const Model& model, int env) {
   flagged[env] = 0;
   contact_count[env] = 0;
   contact_overflow[env] = 0;
+  substepped[env] = 0;
   steps[env] = 0;
 }
 

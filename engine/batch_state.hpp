@@ -49,6 +49,7 @@ struct BatchState {
   std::vector<std::uint8_t> flagged;       // 1 once the env turned non-finite or too fast
   std::vector<std::int32_t> contact_count; // active contacts in the last step
   std::vector<std::int32_t> contact_overflow;  // candidates dropped at a fixed cap (StepConfig::max_contacts)
+  std::vector<std::int32_t> substepped;    // steps taken as substeps (StepConfig::substeps) since the reset
   std::vector<std::uint64_t> steps;        // physics steps taken since the last reset
 
   BatchState() = default;

@@ -105,6 +105,11 @@ struct Model {
   int find_joint(const std::string& n) const;  // -1 when absent
   double total_mass() const;
   bool is_excluded(int body_a, int body_b) const;
+  // True for a dof measured in metres (a free joint's translation), false for an angle.
+  bool dof_is_linear(int dof) const {
+    const int j = dof_joint[dof];
+    return joint_type[j] == JointType::Free && dof - joint_dof_adr[j] < 3;
+  }
 
   // Fills the derived arrays (depths, dof tree, qpos0, body_principal_inertia) from the primary
   // ones and checks consistency; throws std::runtime_error naming the offending element.

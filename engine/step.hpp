@@ -18,11 +18,13 @@ namespace mpyr::engine {
 // Scratch for one lane block; one per thread.
 template <class L>
 struct StepWorkspace {
-  std::vector<L> qpos, qvel, target, mass_matrix, bias, force, qacc, contact_normal_force;
+  std::vector<L> qpos, qvel, target, applied, mass_matrix, bias, force, qacc, contact_normal_force;
   std::vector<L> next_qpos, next_qvel;  // integrated state, kept apart until the lane is checked
   std::vector<L> constraint_force;      // J^T lambda
   std::vector<L> warm_id, warm_impulse, solved_impulse;  // contact warm start in and out
   int warm_slots = 0;                   // slots of warm_id / warm_impulse loaded by the last step
+  // A block with lanes that substep keeps its full step here while they do.
+  std::vector<L> start_qpos, start_qvel, full_qpos, full_qvel, full_id, full_impulse;
   std::vector<L> implicit_lower, implicit_upper;  // M + h D, tree-sparse nonsymmetric (LU in place)
   BiasDerivativeScratch<L> bias_derivative;
   Kinematics<L> kin;

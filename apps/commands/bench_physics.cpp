@@ -292,6 +292,7 @@ struct Results {
   long ours_env_steps = 0;
   int ours_flagged = 0;
   long ours_overflow = 0;
+  long ours_substepped = 0;  // env-steps taken as substeps (StepConfig::substeps)
   int ours_most_contacts = 0;  // the most active contacts any env had in a sampled step
   double ours_mean_contacts = 0.0;
   double mujoco_rate = 0.0, mujoco_wall = 0.0, mujoco_cpu = 0.0, mujoco_cpu_rate = 0.0;
@@ -508,6 +509,7 @@ int run_bench(const BenchOptions& o, const EngineOptions& options) {
   for (int e = 0; e < batch; ++e) {
     r.ours_flagged += state.flagged[e];
     r.ours_overflow += state.contact_overflow[e];
+    r.ours_substepped += state.substepped[e];
   }
   for (const MujocoEnv& env : envs) {
     if (env.failed) {
@@ -541,6 +543,7 @@ int run_bench(const BenchOptions& o, const EngineOptions& options) {
     field("ours_cpu_share", json_number(r.ours_cpu / (r.ours_wall * threads)));
     field("ours_flagged_envs", std::to_string(r.ours_flagged));
     field("ours_contact_overflow", std::to_string(r.ours_overflow));
+    field("ours_substepped_env_steps", std::to_string(r.ours_substepped));
     field("ours_mean_active_contacts", json_number(r.ours_mean_contacts));
     field("ours_most_active_contacts", std::to_string(r.ours_most_contacts));
     field("ours_sim_seconds_per_env", json_number(ours_sim_seconds));
@@ -650,9 +653,9 @@ int run_bench(const BenchOptions& o, const EngineOptions& options) {
         "%.2f); physics_step_ratio %.2f\n",
         ratio, cpu_ratio, ratio_median, ratios.front(), ratios.back(), r.ours_rate / r.mujoco_rate);
     std::printf(
-        "ours: %.2f active contacts per env on average, %d at most, %ld contact overflows, %.2f s "
-        "simulated per env\n",
-        r.ours_mean_contacts, r.ours_most_contacts, r.ours_overflow, ours_sim_seconds);
+        "ours: %.2f active contacts per env on average, %d at most, %ld contact overflows, %ld "
+        "env-steps substepped, %.2f s simulated per env\n",
+        r.ours_mean_contacts, r.ours_most_contacts, r.ours_overflow, r.ours_substepped, ours_sim_seconds);
     std::printf("MuJoCo: %d envs, %.2f contacts per env on average, %.2f s simulated per env\n",
                 r.mujoco_envs, mujoco_mean_contacts, mujoco_sim_seconds);
   }

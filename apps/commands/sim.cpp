@@ -53,10 +53,12 @@ int run_sim(const SimOptions& o, const EngineOptions& options) {
   progress.finish();
   const int flagged = state.flagged_count();
   long overflow = 0;
+  long substepped = 0;
   for (int e = 0; e < envs; ++e) overflow += state.contact_overflow[e];
+  for (int e = 0; e < envs; ++e) substepped += state.substepped[e];
   const double rate = static_cast<double>(envs) * steps / wall;
-  std::printf("env_steps_per_s %.0f\nwall_s %.3f\nflagged_envs %d\ncontact_overflow %ld\nstate_hash %016llx\n", rate,
-              wall, flagged, overflow, static_cast<unsigned long long>(engine::batch_state_hash(state)));
+  std::printf("env_steps_per_s %.0f\nwall_s %.3f\nflagged_envs %d\ncontact_overflow %ld\nsubstepped_env_steps %ld\nstate_hash %016llx\n",
+              rate, wall, flagged, overflow, substepped, static_cast<unsigned long long>(engine::batch_state_hash(state)));
   if (record) {
     recorder.write(*record);
     std::printf("trajectory %s\n", record->c_str());

@@ -217,6 +217,23 @@ foreach(level 1 2 3)
   set_tests_properties(pyramid_v1_level${level}_still_tracks PROPERTIES LABELS unit TIMEOUT 300)
 endforeach()
 
+# The densest reproducer of the engine's flagged lanes (docs/physics.md, "Flagged lanes"): 256
+# rollouts of the first pyramid's z1 prior pass through the arms' hinge-triple singular poses.
+# With the adaptive substeps none diverges; without them (--substeps 1, and the old 300 rad/s
+# bound) 31 of 256 do.
+if(EXISTS ${PYRAMID_V1_DIR}/level1.manifest.json)
+  add_test(NAME engine_singular_poses_stay_finite
+           COMMAND $<TARGET_FILE:mpyr> probe sample --pyramid ${PYRAMID_V1_DIR} --level 1 --rollouts 256
+                   --seconds 10 --json --threads 1)
+  set_tests_properties(engine_singular_poses_stay_finite PROPERTIES LABELS unit TIMEOUT 300
+                       PASS_REGULAR_EXPRESSION "\"diverged\": 0[,}]")
+  add_test(NAME engine_singular_poses_check_can_fail
+           COMMAND $<TARGET_FILE:mpyr> probe sample --pyramid ${PYRAMID_V1_DIR} --level 1 --rollouts 256
+                   --seconds 10 --json --threads 1 --substeps 1 --max-angular-speed 300)
+  set_tests_properties(engine_singular_poses_check_can_fail PROPERTIES LABELS unit TIMEOUT 300
+                       PASS_REGULAR_EXPRESSION "\"diverged\": [1-9][0-9]*[,}]")
+endif()
+
 # --filmstrip: a probe draws its recording, one row per env (here three alphas, four frames each),
 # and writes the trajectory beside it when --record is not given.
 if(EXISTS ${PYRAMID_DIR}/pyramid.ckpt)

@@ -29,40 +29,47 @@ struct StabilityReport {
   int non_finite = 0;         // envs with a non-finite qpos/qvel entry at any check
   long first_flag_step = -1;  // step at which the first lane was flagged
   long contact_overflow = 0;  // contact candidates dropped for lack of slots, all envs
+  long substepped = 0;        // env-steps taken as substeps (StepConfig::substeps)
+  int envs = 0;
+  long steps = 0;
   double seconds = 0.0;
 };
 
 template <class Real>
 StabilityReport run_stability(const Model& model, const StepConfig& config,
-                              const PdScenario& scenario = PdScenario{}) {  // seed 1, std 0.3 rad, every 4 steps
+                              const PdScenario& scenario = PdScenario{},  // seed 1, std 0.3 rad, every 4 steps
+                              int envs = kEnvs, long steps = kSteps) {
   omp_set_num_threads(2);
   Simulator<Real> sim(model, config);
-  auto state = sim.make_state(kEnvs);
+  auto state = sim.make_state(envs);
   EXPECT_DOUBLE_EQ(scenario.target_std, 0.3);
   StabilityReport r;
-  std::vector<std::uint8_t> bad(kEnvs, 0);
+  r.envs = envs;
+  r.steps = steps;
+  std::vector<std::uint8_t> bad(envs, 0);
   auto check_finite = [&]() {
-    for (int e = 0; e < kEnvs; ++e) {
+    for (int e = 0; e < envs; ++e) {
       for (int i = 0; i < model.nq && !bad[e]; ++i) bad[e] = !std::isfinite(state.q(i, e));
       for (int i = 0; i < model.nv && !bad[e]; ++i) bad[e] = !std::isfinite(state.v(i, e));
     }
   };
   const auto start = std::chrono::steady_clock::now();
-  for (long s = 0; s < kSteps; ++s) {
+  for (long s = 0; s < steps; ++s) {
     update_pd_targets(sim.model(), scenario, state);
     sim.step(state);
     if (r.first_flag_step < 0) {
-      for (int e = 0; e < kEnvs; ++e)
+      for (int e = 0; e < envs; ++e)
         if (state.flagged[e]) r.first_flag_step = s;
     }
     if (s % 100 == 99) check_finite();
   }
   check_finite();
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  for (int e = 0; e < kEnvs; ++e) {
+  for (int e = 0; e < envs; ++e) {
     r.flagged += state.flagged[e];
     r.non_finite += bad[e];
     r.contact_overflow += state.contact_overflow[e];
+    r.substepped += state.substepped[e];
   }
   return r;
 }
@@ -70,15 +77,23 @@ StabilityReport run_stability(const Model& model, const StepConfig& config,
 void print_report(const char* label, const StabilityReport& r) {
   std::printf(
       "%s: %ld env-steps, flagged envs %d, non-finite envs %d, first flag at step %ld, contact "
-      "overflow %ld, "
-      "%.1f s (%.0f env-steps/s, 2 threads)\n",
-      label, static_cast<long>(kEnvs) * kSteps, r.flagged, r.non_finite, r.first_flag_step,
-      r.contact_overflow, r.seconds, kEnvs * static_cast<double>(kSteps) / r.seconds);
+      "overflow %ld, substepped env-steps %ld, %.1f s (%.0f env-steps/s, 2 threads)\n",
+      label, static_cast<long>(r.envs) * r.steps, r.flagged, r.non_finite, r.first_flag_step,
+      r.contact_overflow, r.substepped, r.seconds, r.envs * static_cast<double>(r.steps) / r.seconds);
 }
 
 TEST(Stability, PhcGainsMillionEnvStepsFloat) {
   const StabilityReport r = run_stability<float>(humanoid(), StepConfig{});
   print_report("float, gain scale 1", r);
+  EXPECT_EQ(r.non_finite, 0);
+  EXPECT_EQ(r.flagged, 0);
+}
+
+// The soak: 4096 envs x 24,415 steps = 100,003,840 env-steps (203 s of simulated time per env).
+// Before the adaptive substeps about one env in 5-10 M env-steps was flagged (docs/physics.md).
+TEST(Stability, PhcGainsHundredMillionEnvStepsFloat) {
+  const StabilityReport r = run_stability<float>(humanoid(), StepConfig{}, PdScenario{}, 4096, 24415);
+  print_report("float, gain scale 1, soak", r);
   EXPECT_EQ(r.non_finite, 0);
   EXPECT_EQ(r.flagged, 0);
 }
@@ -99,9 +114,9 @@ TEST(Stability, PhcGainsMillionEnvStepsDouble) {
 // is the harder case for the integrator (same frequency doubling, damping ratio halved); it is
 // checked as well, by editing the model's kp before building the simulator.
 // Measured (docs/physics.md): PHC gains 0 flagged (float and double), gain_scale 4 0 flagged,
-// kp x4 alone 169 of 256 flagged, the first at step 17. The kp-only failure is numerical: it
-// happens without contacts, limits or torque limits, in double too, and goes away at dt 1/480
-// with the same target schedule.
+// kp x4 alone 169 of 256 flagged before the adaptive substeps, 0 with them. The kp-only failure
+// was numerical: it happened without contacts, limits or torque limits, in double too, and went
+// away at dt 1/480 with the same target schedule.
 TEST(Stability, FourTimesStifferGainsMillionEnvStepsFloat) {
   StepConfig config;
   config.gain_scale = 4.0;
@@ -111,9 +126,20 @@ TEST(Stability, FourTimesStifferGainsMillionEnvStepsFloat) {
   EXPECT_EQ(r.flagged, 0);
 }
 
+// kp x4 with kd unchanged at dt 1/120, the case: 169 of 256 envs flagged (the first at
+// step 17) before the adaptive substeps; a lane whose joints turn more than substep_angle in a
+// step now takes it as 4 substeps, which holds it (about 40 % of the env-steps substep here).
+TEST(Stability, FourTimesStifferKpOnlyMillionEnvStepsFloat) {
+  Model model = humanoid();
+  for (double& kp : model.joint_kp) kp *= 4.0;
+  const StabilityReport r = run_stability<float>(model, StepConfig{});
+  print_report("float, kp x4, kd x1, dt 1/120", r);
+  EXPECT_EQ(r.non_finite, 0);
+  EXPECT_EQ(r.flagged, 0);
+}
+
 // kp x4 with kd unchanged, at the step a user would take for a servo that stiff: dt 1/240 with the
-// targets still resampled at 30 Hz (every 8 steps). At dt 1/120 it flags 169 of 256 envs (the
-// first at step 17); MuJoCo 2.2.2 does not hold even the unscaled gains at dt 1/120 with either
+// targets still resampled at 30 Hz (every 8 steps). MuJoCo 2.2.2 does not hold even the unscaled gains at dt 1/120 with either
 // of its integrators (docs/physics.md, "Stiffer servos").
 TEST(Stability, FourTimesStifferKpOnlyAtHalfTheStepMillionEnvStepsFloat) {
   Model model = humanoid();

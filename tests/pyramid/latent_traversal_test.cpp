@@ -64,19 +64,21 @@ TEST(LatentTraversal, ACoordinateTheDecoderIgnoresHasNoEffectAndRanksLast) {
   EXPECT_EQ(r.diverged, 0);
 }
 
-// The seeded decoders undamped drive the physics to diverge within a few steps; those cells
-// (restarted at the clip's start by the env) are counted and left out of the effects, so a
-// coordinate whose cells all diverged shows no effect instead of the restart's jump.
+// The seeded decoders undamped swing the joints hard; with the engine's speed bound lowered to
+// 100 rad/s their lanes are flagged as diverged within a few steps (at the default 1000 rad/s the
+// adaptive substeps hold them). Those cells (restarted at the clip's start by the env) are counted
+// and left out of the effects, so a coordinate whose cells all diverged shows no effect instead of
+// the restart's jump.
 TEST(LatentTraversal, DivergedCellsAreCountedAndLeftOut) {
   Scene s;
   const auto motions = rl::testing_assets::bundled_motions(s.model);
-  const TraversalResult wild =
-      traverse_latents(s.model, motions, rl::HumanoidEnvConfig{}, s.pyramid, config_of(2));
+  rl::HumanoidEnvConfig strict;
+  strict.physics.max_angular_speed = 100.0;
+  const TraversalResult wild = traverse_latents(s.model, motions, strict, s.pyramid, config_of(2));
   EXPECT_GT(wild.diverged, 0);
   for (const double e : wild.effect_m) EXPECT_TRUE(std::isfinite(e));
   calm(s.pyramid);
-  const TraversalResult calm_result =
-      traverse_latents(s.model, motions, rl::HumanoidEnvConfig{}, s.pyramid, config_of(2));
+  const TraversalResult calm_result = traverse_latents(s.model, motions, strict, s.pyramid, config_of(2));
   EXPECT_EQ(calm_result.diverged, 0);
 }
 
