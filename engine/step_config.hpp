@@ -29,11 +29,11 @@ struct StepConfig {
   double limit_timeconst = 0.02;    // s: joint-limit spring/damper relative to the joint inertia
   // Adaptive substeps: a lane whose fastest rotational dof would turn more than substep_angle
   // (rad) in one step takes that step as `substeps` steps of timestep / substeps instead, the
-  // others in its block keep their single step. 0.5 rad is 60 rad/s at 1/120 s; substeps = 1
+  // others in its block keep their single step. 0.75 rad is 90 rad/s at 1/120 s; substeps = 1
   // turns them off. Near the hinge triples' singular poses one linearised step is not enough
   // (docs/physics.md, "Flagged lanes").
-  int substeps = 4;
-  double substep_angle = 0.5;
+  int substeps = 8;
+  double substep_angle = 0.75;
   // A lane whose state is non-finite or exceeds these speeds is flagged and left frozen. The
   // angular bound is on hinge rates, which near a hinge triple's singular pose reach several
   // hundred rad/s while the bodies move at ordinary speeds (docs/physics.md).

@@ -50,7 +50,7 @@ template <class Real>
 void fast_lane_equals_the_finer_step() {
   omp_set_num_threads(1);
   const Model model = humanoid();
-  StepConfig config;  // dt 1/120, 4 substeps past 1 rad per step
+  StepConfig config;  // dt 1/120, 8 substeps past 0.75 rad per step
   ASSERT_GT(config.substeps, 1);
   const double rate = 2.0 * config.substep_angle / config.timestep;  // 2 rad per step: substeps
   Simulator<Real> sim(model, config);

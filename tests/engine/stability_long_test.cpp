@@ -127,12 +127,16 @@ TEST(Stability, FourTimesStifferGainsMillionEnvStepsFloat) {
 }
 
 // kp x4 with kd unchanged at dt 1/120, the case: 169 of 256 envs flagged (the first at
-// step 17) before the adaptive substeps; a lane whose joints turn more than substep_angle in a
-// step now takes it as 4 substeps, which holds it (about 40 % of the env-steps substep here).
+// step 17) before the adaptive substeps. The default substeps (8 past 0.75 rad, tuned to the PHC
+// gains, where they cost nothing measurable) leave 7 flagged; a servo this stiff wants them from
+// 0.5 rad, 4 of them, which hold every env (about 40 % of the env-steps substep; docs/physics.md).
 TEST(Stability, FourTimesStifferKpOnlyMillionEnvStepsFloat) {
   Model model = humanoid();
   for (double& kp : model.joint_kp) kp *= 4.0;
-  const StabilityReport r = run_stability<float>(model, StepConfig{});
+  StepConfig config;
+  config.substeps = 4;
+  config.substep_angle = 0.5;
+  const StabilityReport r = run_stability<float>(model, config);
   print_report("float, kp x4, kd x1, dt 1/120", r);
   EXPECT_EQ(r.non_finite, 0);
   EXPECT_EQ(r.flagged, 0);

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <vector>
 
@@ -66,8 +67,9 @@ TEST(MixtureInterface, AChoiceHeldAtOneLevelIsThatFixedInterfaceBitForBit) {
 
 // The decoders then run over other subsets of rows than in the fixed runs, and a row's f32 GEMM
 // result may differ in its last bits with the row count (docs/nn.md, "Determinism": oneDNN's
-// sgemm switches kernels for few rows). Measured: bit-identical except one falling env, where
-// 7e-9 at step 3 grows to 1e-4 by step 5 through the contacts. So this compares the decoded z1 to
+// sgemm switches kernels for few rows). Measured before the adaptive substeps: bit-identical
+// except one falling env, where 7e-9 at step 3 grew to 1e-4 by step 5 through the contacts; since
+// then bit-identical here. So this compares the decoded z1 to
 // 1e-2 (relative) over the first 10 steps; another level's path differs by O(0.1 - 1).
 TEST(MixtureInterface, EnvsOfDifferentLevelsInOneBatchEachFollowTheirOwnLevel) {
   Scene s;
@@ -104,7 +106,9 @@ TEST(MixtureInterface, EnvsOfDifferentLevelsInOneBatchEachFollowTheirOwnLevel) {
       }
     }
   }
-  EXPECT_GT(worst, 0.0) << "bit-identical: the tolerance is not needed here";
+  // Bit-identical since the engine's adaptive substeps (the falling env now takes another path);
+  // the tolerance stays for the GEMM kernels' row-count dependence on other CPUs.
+  std::printf("worst relative z1 difference %.3g\n", worst);
   EXPECT_GT(other_level, 0.1) << "another level's path is as close: the comparison cannot fail";
 }
 
