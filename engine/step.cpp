@@ -160,14 +160,17 @@ void step_block(const Model& model, const TreeLayout& layout, const CollisionPla
                                 " envs, the lane type " + std::to_string(lanes));
   }
   ContactRecord<Real>& record = state.contacts[static_cast<size_t>(first_env / lanes)];
-  const int warm_slots = record.slots;
-  ws.warm_slots = warm_slots;
-  ensure_size(ws.warm_id, warm_slots);
-  ensure_size(ws.warm_impulse, 3 * warm_slots);
-  for (int k = 0; k < warm_slots; ++k) ws.warm_id[k] = load<L>(record.id.data() + static_cast<size_t>(k) * lanes);
-  for (int r = 0; r < 3 * warm_slots; ++r) {
-    ws.warm_impulse[r] = load<L>(record.impulse.data() + static_cast<size_t>(r) * lanes);
-  }
+  // ws.warm_* <- the block's contact record: the warm start of the step (and of its first substep)
+  auto load_warm_start = [&] {
+    ws.warm_slots = record.slots;
+    ensure_size(ws.warm_id, record.slots);
+    ensure_size(ws.warm_impulse, 3 * record.slots);
+    for (int k = 0; k < record.slots; ++k) ws.warm_id[k] = load<L>(record.id.data() + static_cast<size_t>(k) * lanes);
+    for (int r = 0; r < 3 * record.slots; ++r) {
+      ws.warm_impulse[r] = load<L>(record.impulse.data() + static_cast<size_t>(r) * lanes);
+    }
+  };
+  load_warm_start();
   L was_flagged = splat<L>(0.0);
   for (int lane = 0; lane < lanes; ++lane) lane_set(was_flagged, lane, state.flagged[first_env + lane]);
   const auto frozen = was_flagged > splat<L>(0.5);
@@ -190,12 +193,7 @@ void step_block(const Model& model, const TreeLayout& layout, const CollisionPla
     ws.full_impulse.assign(ws.warm_impulse.begin(), ws.warm_impulse.begin() + 3 * full_slots);
     ws.start_qpos = ws.qpos;
     ws.start_qvel = ws.qvel;
-    // The first substep warm-starts from the record, like the full step.
-    ws.warm_slots = warm_slots;
-    for (int k = 0; k < warm_slots; ++k) ws.warm_id[k] = load<L>(record.id.data() + static_cast<size_t>(k) * lanes);
-    for (int r = 0; r < 3 * warm_slots; ++r) {
-      ws.warm_impulse[r] = load<L>(record.impulse.data() + static_cast<size_t>(r) * lanes);
-    }
+    load_warm_start();  // the first substep warm-starts from the record, like the full step
     StepConfig sub = config;
     sub.timestep = config.timestep / config.substeps;
     auto sub_healthy = healthy || !healthy;  // all lanes
@@ -221,7 +219,7 @@ void step_block(const Model& model, const TreeLayout& layout, const CollisionPla
     ensure_size(ws.warm_id, slots);
     ensure_size(ws.warm_impulse, 3 * slots);
     const L none = splat<L>(-1.0), zero = splat<L>(0.0);
-    for (int k = slots - 1; k >= 0; --k) {
+    for (int k = 0; k < slots; ++k) {
       const L sub_id = k < sub_slots ? ws.warm_id[k] : none;
       const L full_id = k < full_slots ? ws.full_id[k] : none;
       ws.warm_id[k] = select(fine, sub_id, full_id);
