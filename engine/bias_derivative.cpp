@@ -14,8 +14,7 @@ namespace {
 bool feeds_axis_rate(const Model& model, int j, int d) {
   const int joint_j = model.dof_joint[j], joint_d = model.dof_joint[d];
   const JointType type_d = model.joint_type[joint_d];
-  const int local_d = d - model.joint_dof_adr[joint_d];
-  if (type_d == JointType::Free && local_d < 3) return false;
+  if (model.dof_is_linear(d)) return false;
   if (joint_j == joint_d && type_d != JointType::Hinge) {
     const int local_j = j - model.joint_dof_adr[joint_j];
     const bool j_rotational = type_d == JointType::Ball || local_j >= 3;

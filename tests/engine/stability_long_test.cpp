@@ -143,8 +143,8 @@ TEST(Stability, FourTimesStifferKpOnlyMillionEnvStepsFloat) {
 }
 
 // kp x4 with kd unchanged, at the step a user would take for a servo that stiff: dt 1/240 with the
-// targets still resampled at 30 Hz (every 8 steps). MuJoCo 2.2.2 does not hold even the unscaled gains at dt 1/120 with either
-// of its integrators (docs/physics.md, "Stiffer servos").
+// targets still resampled at 30 Hz (every 8 steps). MuJoCo 2.2.2 does not hold even the unscaled
+// gains at dt 1/120 with either of its integrators (docs/physics.md, "Stiffer servos").
 TEST(Stability, FourTimesStifferKpOnlyAtHalfTheStepMillionEnvStepsFloat) {
   Model model = humanoid();
   for (double& kp : model.joint_kp) kp *= 4.0;
