@@ -92,8 +92,9 @@ MaskOf<L> advance_block(const Model& model, const TreeLayout& layout, const Coll
   if (config.implicit_coriolis) {
     ws.implicit_lower = ws.mass_matrix;
     ws.implicit_upper = ws.mass_matrix;
-    add_bias_velocity_derivative(model, layout, ws.kin, ws.vel, ws.qvel.data(), config.timestep,
-                                 ws.implicit_lower.data(), ws.implicit_upper.data(), ws.bias_derivative);
+    add_bias_velocity_derivative(model, layout, ws.kin, ws.vel, ws.composite.data(), ws.qvel.data(),
+                                 config.timestep, ws.implicit_lower.data(), ws.implicit_upper.data(),
+                                 ws.bias_derivative);
   }
 
   // Contacts are solved against the symmetric augmented M (as MuJoCo's implicit integrator does

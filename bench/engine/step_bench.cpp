@@ -248,28 +248,22 @@ bool feeds_axis_rate(const Model& m, int j, int d) {
   return true;
 }
 
-// bias_derivative.cpp: D = d(bias)/d(qvel) column by column, then (M + h D) = LU and one solve.
+// bias_derivative.cpp's recursive path (the one the humanoid takes): per-body K, p and momentum,
+// their subtree sums, per-dof psi, Ic S, B^T S and Ic psi + B S, then two dots per stored lower entry
+// and one per upper; then (M + h D) = LU and one solve.
 void count_implicit_coriolis(const Model& m, const TreeLayout& t, Count& n) {
-  double f = (m.nbody() - 1) * kInertiaTimesMotion;  // body momenta I v
+  // J [w]x 27, 2 h.u 6, K11 diagonal 12 and off-diagonal 15, p 15, momentum I v
+  double f = (m.nbody() - 1) * (27 + 6 + 12 + 15 + 15 + kInertiaTimesMotion);
+  for (int b = 1; b < m.nbody(); ++b)
+    if (m.body_parent[b] > 0) f += 6 + 3 + kForceAdd;  // subtree sums
   for (int j = 0; j < m.nv; ++j) {
-    const int bj = m.dof_body[j], end = t.body_subtree_end[bj];
-    int dof_end = j + 1;
-    for (int c = bj; c < end; ++c) {
-      for (int d = m.body_dof_start[c]; d < m.body_dof_start[c] + m.body_dof_count[c]; ++d) {
-        if (c == bj && d < j) continue;
-        if (d == j)
-          f += kMotionAdd;
-        else if (feeds_axis_rate(m, j, d))
-          f += kCrossMotion + kScaleMotion + kMotionAdd;
-      }
-      // I da + Sj x* (I v) + v x* (I Sj), with I v computed once per body (below)
-      f += 2 * kInertiaTimesMotion + 2 * kCrossForce + 2 * kForceAdd;
-      if (m.body_dof_count[c] > 0)
-        dof_end = std::max(dof_end, m.body_dof_start[c] + m.body_dof_count[c]);
-    }
-    f += (end - 1 - bj) * kForceAdd;
-    f += (dof_end - j) * (kMotionDotForce + 2);
-    f += (t.row_length[j] - 1) * (kMotionDotForce + 2);
+    const int bj = m.dof_body[j];
+    for (int d = j + 1; d < m.body_dof_start[bj] + m.body_dof_count[bj]; ++d)
+      if (feeds_axis_rate(m, j, d)) f += kCrossMotion + kScaleMotion + kMotionAdd;
+    // S x v and psi 36, K11 a 15, a x tau 9, B S 30, B^T S 30, Ic S, Ic psi + B S
+    f += kCrossMotion + 6 + 15 + kCross + 30 + 30 + 2 * kInertiaTimesMotion + kForceAdd;
+    f += 2 * kMotionDotForce + 3;                              // diagonal
+    f += (t.row_length[j] - 1) * (3 * kMotionDotForce + 5);  // lower and upper entries of row j
   }
   f += m.nv;  // qacc = force + J^T lambda
   f += count_factorize_lu(t) + count_triangular_solves(t);
@@ -575,8 +569,11 @@ void BM_StageContactSolve(benchmark::State& bench) {
 }
 
 // The implicit Coriolis path: M + h dC/dv assembled, LU-factorised and solved with the total force.
-template <class L>
-void BM_StageImplicitCoriolis(benchmark::State& bench) {
+// `Columns` runs the column-by-column derivative (the peer of the recursive one).
+enum class CoriolisPath { Recursive, Columns };
+
+template <class L, CoriolisPath Path>
+void stage_implicit_coriolis(benchmark::State& bench) {
   Block<L> block(true);
   auto& ws = block.ws;
   const Model& model = block.sim.model();
@@ -587,18 +584,61 @@ void BM_StageImplicitCoriolis(benchmark::State& bench) {
   for (size_t i = 0; i < force.size(); ++i) force[i] = -ws.bias[i];
   joint_forces(model, layout, block.sim.config(), ws.qpos.data(), ws.qvel.data(), ws.target.data(),
                force.data(), augmented.data());
+  const double h = block.sim.config().timestep;
   for (auto _ : bench) {
     ws.implicit_lower = augmented;
     ws.implicit_upper = augmented;
-    add_bias_velocity_derivative(model, layout, ws.kin, ws.vel, ws.qvel.data(),
-                                 block.sim.config().timestep, ws.implicit_lower.data(),
-                                 ws.implicit_upper.data(), ws.bias_derivative);
+    if constexpr (Path == CoriolisPath::Recursive)
+      add_bias_velocity_derivative(model, layout, ws.kin, ws.vel, ws.composite.data(), ws.qvel.data(), h,
+                                   ws.implicit_lower.data(), ws.implicit_upper.data(), ws.bias_derivative);
+    else
+      add_bias_velocity_derivative_by_columns(model, layout, ws.kin, ws.vel, ws.qvel.data(), h,
+                                              ws.implicit_lower.data(), ws.implicit_upper.data(),
+                                              ws.bias_derivative);
     factorize_lu(layout, ws.implicit_lower.data(), ws.implicit_upper.data());
     ws.qacc = force;
     solve_lu(layout, ws.implicit_lower.data(), ws.implicit_upper.data(), ws.qacc.data());
     benchmark::ClobberMemory();
   }
   report(bench, block);
+}
+
+// The derivative alone (no LU), recursive and by columns.
+template <class L, CoriolisPath Path>
+void stage_coriolis_derivative(benchmark::State& bench) {
+  Block<L> block(true);
+  auto& ws = block.ws;
+  const Model& model = block.sim.model();
+  const TreeLayout& layout = block.sim.layout();
+  const double h = block.sim.config().timestep;
+  for (auto _ : bench) {
+    if constexpr (Path == CoriolisPath::Recursive)
+      add_bias_velocity_derivative(model, layout, ws.kin, ws.vel, ws.composite.data(), ws.qvel.data(), h,
+                                   ws.implicit_lower.data(), ws.implicit_upper.data(), ws.bias_derivative);
+    else
+      add_bias_velocity_derivative_by_columns(model, layout, ws.kin, ws.vel, ws.qvel.data(), h,
+                                              ws.implicit_lower.data(), ws.implicit_upper.data(),
+                                              ws.bias_derivative);
+    benchmark::ClobberMemory();
+  }
+  report(bench, block);
+}
+
+template <class L>
+void BM_StageImplicitCoriolis(benchmark::State& bench) {
+  stage_implicit_coriolis<L, CoriolisPath::Recursive>(bench);
+}
+template <class L>
+void BM_StageImplicitCoriolisByColumns(benchmark::State& bench) {
+  stage_implicit_coriolis<L, CoriolisPath::Columns>(bench);
+}
+template <class L>
+void BM_StageCoriolisDerivative(benchmark::State& bench) {
+  stage_coriolis_derivative<L, CoriolisPath::Recursive>(bench);
+}
+template <class L>
+void BM_StageCoriolisDerivativeByColumns(benchmark::State& bench) {
+  stage_coriolis_derivative<L, CoriolisPath::Columns>(bench);
 }
 
 template <class L>
@@ -700,6 +740,9 @@ MPYR_STAGE_BENCH(BM_StageBiasForces);
 MPYR_STAGE_BENCH(BM_StageJointForcesAndFactor);
 MPYR_STAGE_BENCH(BM_StageContactSolve);
 MPYR_STAGE_BENCH(BM_StageImplicitCoriolis);
+MPYR_STAGE_BENCH(BM_StageImplicitCoriolisByColumns);
+MPYR_STAGE_BENCH(BM_StageCoriolisDerivative);
+MPYR_STAGE_BENCH(BM_StageCoriolisDerivativeByColumns);
 MPYR_STAGE_BENCH(BM_StageIntegrate);
 
 }  // namespace

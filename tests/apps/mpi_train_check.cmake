@@ -2,7 +2,7 @@
 # pyramid): `mpirun -np 2 mpyr train ...` over E envs ends with the networks and observation
 # statistics of the one-process run over the same E envs to 1e-6 relative (1e-5 for the teacher;
 # ||a - b|| / ||a|| per tensor; same seed, same minibatches) after `split` iterations (18 optimiser
-# steps for the teacher, 8 for the task, 4 for the pyramid level, whose closed loop lets the summation order's
+# steps for the teacher, 4 for the task, 4 for the pyramid level, whose closed loop lets the summation order's
 # rounding grow fastest: docs/distributed.md), its Adam moments to 1e-4; two 4-iteration runs over 2 ranks
 # are bit-identical (checkpoint and log); a 2-rank run stopped after `split` iterations and
 # resumed over 2 ranks logs and saves exactly what the uninterrupted one did; resuming it in one
@@ -35,8 +35,10 @@ if(KIND STREQUAL "teacher")
 elseif(KIND STREQUAL "task")
   set(common train task --checkpoint-every 2 --seed 3 --eval-every 0 --threads 1)
   set(new_run --task reach --interface raw --config ${CONFIG} --envs 32 --eval-envs 8)
-  # after 2 iterations: the third rollout's chaotic lanes amplify the weights' rounding (6.8e-4)
-  set(split 2)
+  # after 1 iteration (4 optimiser steps): from the second rollout on, lanes near a fall amplify the
+  # first update's summation-order rounding (1e-7 in the weights) to 3e-4 in the observation mean
+  # (engine at the recursive Coriolis derivative; before it the third rollout did, docs/distributed.md)
+  set(split 1)
 elseif(KIND STREQUAL "pyramid")
   set(common train pyramid --level 1 --checkpoint-every 2 --seed 5 --eval-every 0 --threads 1)
   set(new_run --config ${CONFIG} --envs 48)

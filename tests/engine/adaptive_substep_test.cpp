@@ -158,11 +158,15 @@ TEST(AdaptiveSubsteps, NextBlockDoesNotDependOnTheWorkspaceHistory) {
 }
 
 // The stability scenario (random PD targets) over 24 envs and over 48: the first 24 are
-// bit-identical whatever shares their blocks (padding lanes included), with substeps taken.
+// bit-identical whatever shares their blocks (padding lanes included), with substeps taken. At the
+// default angle (0.75 rad) whether any of these 24 envs substeps in 10 s is a matter of rounding
+// (12 to 17 per 10^6 env-steps); 0.3 rad makes substeps routine, so the test always exercises them.
 TEST(AdaptiveSubsteps, ScenarioDoesNotDependOnTheBatchSize) {
   omp_set_num_threads(1);
   const Model model = humanoid();
-  Simulator<float> sim(model, StepConfig{});
+  StepConfig config;
+  config.substep_angle = 0.3;
+  Simulator<float> sim(model, config);
   PdScenario scenario;
   auto small = sim.make_state(24);
   auto large = sim.make_state(48);
