@@ -8,6 +8,8 @@ usage: scripts/plot_distillation.py RUN[=LABEL] ... [--out FILE.png] [--teacher 
 RUN is a run directory (its log.jsonl and eval.jsonl) or an exported level's log
 (assets/models/pyramid/level2.log.jsonl, with level2.evals.jsonl beside it).
        [--early FRACTION (also plot the first FRACTION of the steps in a second figure)]
+       [--same-budget (cut every run at the shortest run's last env-step, and print each run's
+        values at the early fraction and at that budget)]
 Needs Debian's python3-matplotlib (installed by scripts/setup.sh).
 """
 import argparse
@@ -71,6 +73,7 @@ def main():
     parser.add_argument("--teacher", type=pathlib.Path)
     parser.add_argument("--early", type=float, default=None)
     parser.add_argument("--title", default=None)
+    parser.add_argument("--same-budget", action="store_true")
     args = parser.parse_args()
     runs = []
     for spec in args.runs:
@@ -83,12 +86,41 @@ def main():
             name, log, evals = path.name, path / "log.jsonl", path / "eval.jsonl"
         runs.append((label or name, read_jsonl(log), read_jsonl(evals, False)))
     teacher = json.loads(args.teacher.read_text()) if args.teacher else None
-    plot(runs, teacher, args.out, title=args.title)
+    last = min(r[1][-1]["total_env_steps"] for r in runs) / 1e6
+    budget = last if args.same_budget else None
+    title = args.title
+    if budget is not None:
+        title = (title or "pyramid distillation") + f" (each run's first {budget:.1f} M env-steps)"
+        print_budget_table(runs, budget, args.early)
+    plot(runs, teacher, args.out, max_steps=budget, title=title)
     if args.early:
-        last = min(r[1][-1]["total_env_steps"] for r in runs) / 1e6
         early = args.out.with_name(args.out.stem + "_early" + args.out.suffix)
         plot(runs, teacher, early, max_steps=args.early * last,
              title=(args.title or "pyramid distillation") + f" (first {args.early:.0%} of the steps)")
+
+
+def at_budget(rows, steps_m):
+    """The last row at or below steps_m million env-steps (None when the run starts later)."""
+    kept = [r for r in rows if r["total_env_steps"] / 1e6 <= steps_m + 1e-9]
+    return kept[-1] if kept else None
+
+
+def print_budget_table(runs, budget, early):
+    points = ([("early", early * budget)] if early else []) + [("final", budget)]
+    print("| run | point | env-steps (M) | updates | reconstruction | mean reward | episode length | "
+          "PHC Succ | strict Succ | E_g-mpjpe mm |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for label, rows, evals in runs:
+        for name, steps in points:
+            row = at_budget(rows, steps)
+            ev = at_budget(evals, steps)
+            if row is None:
+                continue
+            evaluation = (f"{ev['phc']['success_rate']:.0%} | {ev['strict']['success_rate']:.0%} | "
+                          f"{ev['phc']['g_mpjpe_mm']:.1f}") if ev else "- | - | -"
+            print(f"| {label} | {name} | {row['total_env_steps'] / 1e6:.1f} | {row['iteration']} | "
+                  f"{row['reconstruction']:.3f} | {row['mean_reward']:.3f} | {row['mean_episode_length']:.1f} | "
+                  f"{evaluation} |")
 
 
 if __name__ == "__main__":
