@@ -129,9 +129,10 @@ DistillConfig parse_distill_config(const std::string& text, const std::string& n
     throw rl::ConfigError(name + ": horizon: " + std::to_string(config.horizon) +
                           " is not a multiple of level " + std::to_string(config.level) +
                           "'s block of " + std::to_string(horizons[config.level]) + " steps");
-  if (config.action_weight > 0.0 && config.level != 2)
+  if (config.action_weight > 0.0 && config.level < 2)
     throw rl::ConfigError(
-        name + ": action_weight: the action term is built for level 2 (through D1) only");
+        name + ": action_weight: the action term is for levels 2 and 3 (through the frozen decoders "
+               "below them); level 1 reconstructs the teacher's actions already");
   if (config.logvar_min >= config.logvar_max)
     throw rl::ConfigError(name + ": logvar_min: must be below logvar_max");
   return config;

@@ -32,8 +32,9 @@ struct DistillConfig {
   // Control-step offsets of the reference frames the level's encoder sees (levels 2, 3;
   // level 1 sees the next frame, {1}). Defaults by level in defaults_for().
   std::vector<int> goal_offsets = {1};
-  // lambda_a of the appendix's action term for level 2: its decoded z1 through the frozen D1
-  // against the teacher's action at each step (0: off, the latent reconstruction alone).
+  // lambda_a of the appendix's action term for levels 2 and 3: the decoded latents through the
+  // frozen decoders below (D1; or D2 at each step's phase, then D1) against the teacher's action
+  // at each step (0: off, the latent reconstruction alone).
   double action_weight = 0.0;
   double ar1_weight = 0.005;                   // appendix
   double ar1_phi = 0.99;                       // appendix

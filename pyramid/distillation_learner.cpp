@@ -36,8 +36,9 @@ DistillationLearner::DistillationLearner(rl::HumanoidEnv& env, DistillConfig con
   const auto counts = reducer_.counts(num_envs_);
   global_envs_ = static_cast<int>(nn::total_count(counts));
   first_env_ = static_cast<int>(nn::offset_of_rank(counts, reducer_.rank()));
-  LatentLevel* below = model_.num_levels() > 1 ? &model_.level(model_.num_levels() - 1) : nullptr;
-  trainer_ = std::make_unique<VaeTrainer>(trained_level(), below, communicator);
+  std::vector<LatentLevel*> frozen_path;  // the levels below the trained one, top down
+  for (int l = model_.num_levels() - 1; l >= 1; --l) frozen_path.push_back(&model_.level(l));
+  trainer_ = std::make_unique<VaeTrainer>(trained_level(), std::move(frozen_path), communicator);
   env_order_.resize(static_cast<size_t>(global_envs_));
 }
 

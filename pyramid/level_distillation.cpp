@@ -78,6 +78,7 @@ LevelDistillation::LevelDistillation(rl::HumanoidEnv& env, rl::TrackingTask& tas
   proprio_ = nn::Tensor<float>(n, l.spec().proprio_dim);
   actions_ = nn::Tensor<float>(n, env.action_dim());
   open_block_.assign(static_cast<size_t>(n), -1);
+  open_child_.assign(static_cast<size_t>(n), -1);
   mask_.assign(static_cast<size_t>(n), 0);
   env_blocks_.resize(static_cast<size_t>(n));
 }
@@ -117,6 +118,9 @@ void LevelDistillation::collect_rollout() {
   child_targets_.clear();
   child_proprio1_.clear();
   child_actions_.clear();
+  action_proprio2_.clear();
+  action_child_.clear();
+  action_phase_.clear();
   LatentLevel& l = level();
   const LevelSpec& spec = l.spec();
   LatentLevel& below = model_.level(level_ - 1);
@@ -190,21 +194,41 @@ void LevelDistillation::collect_rollout() {
       child_proprio_.insert(child_proprio_.end(), normalized_proprio.begin(),
                             normalized_proprio.end());
     }
-    if (config_.action_weight > 0.0 && c > 0) {  // the action term: a^T and level 1's s^p
+    if (config_.action_weight > 0.0) {
+      // the action term's rows: level 2 labels its children (every step), level 3 every step of
+      // every env, under the child (level-2 block) it belongs to
+      if (level_ == 3) {
+        for (int i = 0; i < c; ++i)
+          open_child_[static_cast<size_t>(child_envs[static_cast<size_t>(i)])] =
+              static_cast<int>(child_block_.size()) - c + i;
+        action_envs_.resize(static_cast<size_t>(n));
+        for (int e = 0; e < n; ++e) action_envs_[static_cast<size_t>(e)] = e;
+      } else {
+        action_envs_ = child_envs;
+      }
+      const int a = static_cast<int>(action_envs_.size());
       const size_t actions = static_cast<size_t>(env_.action_dim());
-      teacher_obs_.resize(c, obs_dim_);
-      for (int i = 0; i < c; ++i) {
-        const int e = child_envs[static_cast<size_t>(i)];
+      teacher_obs_.resize(a, obs_dim_);
+      for (int i = 0; i < a; ++i) {
+        const int e = action_envs_[static_cast<size_t>(i)];
         std::memcpy(teacher_obs_.row(i), obs + static_cast<size_t>(e) * obs_dim_,
                     sizeof(float) * obs_dim_);
         model_.level(1).proprio_normalizer().normalize(proprio_.row(e), normalized_proprio.data(),
                                                        1);
         child_proprio1_.insert(child_proprio1_.end(), normalized_proprio.begin(),
                                normalized_proprio.end());
+        if (level_ == 3) {
+          model_.level(2).proprio_normalizer().normalize(proprio_.row(e), normalized_proprio.data(), 1);
+          action_proprio2_.insert(action_proprio2_.end(), normalized_proprio.begin(), normalized_proprio.end());
+          action_child_.push_back(open_child_[static_cast<size_t>(e)]);
+          action_phase_.push_back(runtime_->block_step(e) % child_h);
+        }
       }
-      const size_t first = child_actions_.size();
-      child_actions_.resize(first + static_cast<size_t>(c) * actions);
-      teacher_->act_mean(teacher_obs_.data(), c, child_actions_.data() + first);
+      if (a > 0) {
+        const size_t first = child_actions_.size();
+        child_actions_.resize(first + static_cast<size_t>(a) * actions);
+        teacher_->act_mean(teacher_obs_.data(), a, child_actions_.data() + first);
+      }
     }
     rollout_.targets_s += rl::seconds_since(t0);
 
@@ -255,9 +279,12 @@ DistillUpdateStats LevelDistillation::update() {
   std::vector<std::vector<int>> block_children(blocks_.size());
   for (size_t c = 0; c < child_block_.size(); ++c)
     block_children[static_cast<size_t>(child_block_[c])].push_back(static_cast<int>(c));
+  std::vector<std::vector<int>> child_steps(level_ == 3 ? child_block_.size() : 0);  // level 3's action rows
+  for (size_t r = 0; r < action_child_.size(); ++r)
+    child_steps[static_cast<size_t>(action_child_[r])].push_back(static_cast<int>(r));
 
   const int minibatches = minibatch_count();
-  std::vector<int> mb_blocks, mb_children, mb_phase;
+  std::vector<int> mb_blocks, mb_children, mb_phase, mb_action_rows;
   for (int epoch = 0; epoch < config_.epochs; ++epoch) {
     shuffle_envs(kShuffle, epoch);
     for (int mb = 0; mb < minibatches; ++mb) {
@@ -295,18 +322,37 @@ DistillUpdateStats LevelDistillation::update() {
       }
       const bool action_term = config_.action_weight > 0.0;
       const size_t actions = static_cast<size_t>(env_.action_dim());
+      // the action rows: level 2's are its children; level 3's the steps of each child
+      mb_action_parent_.clear();
+      mb_action_phase_.clear();
+      mb_action_rows.clear();  // level 3: the rows' indices in the rollout
+      if (action_term && level_ == 3) {
+        for (int i = 0; i < children; ++i)
+          for (const int r : child_steps[static_cast<size_t>(mb_children[static_cast<size_t>(i)])]) {
+            mb_action_parent_.push_back(i);
+            mb_action_phase_.push_back(action_phase_[static_cast<size_t>(r)]);
+            mb_action_rows.push_back(r);
+          }
+      }
+      const int action_rows = level_ == 3 ? static_cast<int>(mb_action_parent_.size()) : children;
       if (action_term) {
-        mb_proprio1_.resize(children, p);
-        mb_actions_.resize(children, static_cast<int64_t>(actions));
+        mb_proprio1_.resize(action_rows, p);
+        mb_actions_.resize(action_rows, static_cast<int64_t>(actions));
+        if (level_ == 3) mb_proprio2_.resize(action_rows, p);
       }
       for (int i = 0; i < children; ++i) {
         const size_t c = static_cast<size_t>(mb_children[static_cast<size_t>(i)]);
         std::memcpy(mb_proprio_.row(i), child_proprio_.data() + c * p, sizeof(float) * p);
         std::memcpy(mb_targets_.row(i), child_targets_.data() + c * out, sizeof(float) * out);
-        if (!action_term) continue;
-        std::memcpy(mb_proprio1_.row(i), child_proprio1_.data() + c * p, sizeof(float) * p);
-        std::memcpy(mb_actions_.row(i), child_actions_.data() + c * actions,
-                    sizeof(float) * actions);
+      }
+      for (int i = 0; action_term && i < action_rows; ++i) {
+        // level 2: row i is child i; level 3: the step's global row
+        const size_t r = static_cast<size_t>(level_ == 3 ? mb_action_rows[static_cast<size_t>(i)]
+                                                         : mb_children[static_cast<size_t>(i)]);
+        std::memcpy(mb_proprio1_.row(i), child_proprio1_.data() + r * p, sizeof(float) * p);
+        std::memcpy(mb_actions_.row(i), child_actions_.data() + r * actions, sizeof(float) * actions);
+        if (level_ != 3) continue;
+        std::memcpy(mb_proprio2_.row(i), action_proprio2_.data() + r * p, sizeof(float) * p);
       }
       VaeMinibatch minibatch;
       minibatch.blocks = rows;
@@ -319,8 +365,14 @@ DistillUpdateStats LevelDistillation::update() {
       minibatch.child_phase = mb_phase.data();
       minibatch.targets = mb_targets_.data();
       if (action_term) {
-        minibatch.action_proprio = mb_proprio1_.data();
+        minibatch.action_proprio1 = mb_proprio1_.data();
         minibatch.action_targets = mb_actions_.data();
+        if (level_ == 3) {
+          minibatch.action_rows = action_rows;
+          minibatch.action_parent = mb_action_parent_.data();
+          minibatch.action_phase = mb_action_phase_.data();
+          minibatch.action_proprio2 = mb_proprio2_.data();
+        }
       }
       stats.add(trainer_->step(minibatch, step_weights));
     }

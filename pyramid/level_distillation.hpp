@@ -78,18 +78,23 @@ class LevelDistillation final : public DistillationLearner {
   std::vector<int> child_block_, child_phase_;
   std::vector<float> block_inputs_, block_noise_;  // [blocks, width] flat
   std::vector<float> child_proprio_, child_targets_;               // [children, width] flat
-  std::vector<float> child_proprio1_, child_actions_;  // the action term's: level-1 s^p, a^T
+  // The action term's rows: at level 2 its children; at level 3 every control step, under the
+  // child (level-2 block) it belongs to, at its phase in that block. Level-1 s^p, level-2 s^p
+  // (level 3), the teacher's action a^T.
+  std::vector<float> child_proprio1_, child_actions_, action_proprio2_;
+  std::vector<int> action_child_, action_phase_;
   std::vector<int> open_block_;  // [num_envs]: the block an env's children belong to, -1 none
+  std::vector<int> open_child_;  // [num_envs]: the child an env's steps belong to (level 3's action rows)
 
   // Step buffers.
   nn::Tensor<float> teacher_obs_, proprio_, inputs_, goals_, mean_, log_std_, noise_, target_rows_,
       actions_;
-  std::vector<int> envs_;
+  std::vector<int> envs_, action_envs_;
   std::vector<uint8_t> mask_;
   // Minibatch buffers, grown on demand.
-  nn::Tensor<float> mb_inputs_, mb_noise_, mb_proprio_, mb_targets_, mb_proprio1_, mb_actions_;
+  nn::Tensor<float> mb_inputs_, mb_noise_, mb_proprio_, mb_targets_, mb_proprio1_, mb_proprio2_, mb_actions_;
   std::vector<uint8_t> mb_continues_;
-  std::vector<int> mb_child_block_;
+  std::vector<int> mb_child_block_, mb_action_parent_, mb_action_phase_;
   std::vector<std::vector<int>> env_blocks_;  // per env: its blocks in time order
 };
 

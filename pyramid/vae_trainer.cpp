@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cstring>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 #include "nn/gaussian.hpp"
 #include "nn/grad_clip.hpp"
@@ -17,11 +19,17 @@ nn::Adam<float> adam_for(const nn::Mlp<float>& network) {
   return nn::Adam<float>(static_cast<int64_t>(network.parameters().size()));
 }
 
+// Rows of the action term: the children's, or action_rows with a parent each.
+int action_row_count(const VaeMinibatch& batch) {
+  if (batch.action_targets == nullptr) return 0;
+  return batch.action_parent ? batch.action_rows : batch.children;
+}
+
 }  // namespace
 
-VaeTrainer::VaeTrainer(LatentLevel& level, LatentLevel* below, nn::Communicator& communicator)
+VaeTrainer::VaeTrainer(LatentLevel& level, std::vector<LatentLevel*> frozen_path, nn::Communicator& communicator)
     : level_(level),
-      below_(below),
+      frozen_path_(std::move(frozen_path)),
       reducer_(communicator),
       encoder_adam_(adam_for(level.encoder())),
       prior_adam_(adam_for(level.prior())),
@@ -33,20 +41,22 @@ VaeStepTerms VaeTrainer::step(const VaeMinibatch& batch, const VaeWeights& weigh
   nn::Mlp<float>& decoder = level_.decoder();
   const int rows = batch.blocks, children = batch.children;
   const bool local_rows = rows > 0 && children > 0;
-  // the whole minibatch's blocks, children and AR(1) pairs (this rank's alone with one rank)
-  int all_blocks = rows, all_children = children, all_pairs = 0;
+  // the whole minibatch's blocks, children, AR(1) pairs and action rows (this rank's alone with
+  // one rank)
+  int all_blocks = rows, all_children = children, all_pairs = 0, all_action_rows = action_row_count(batch);
   if (reducer_.distributed()) {
-    double counts[3] = {static_cast<double>(rows), static_cast<double>(children),
-                        static_cast<double>(ar1_pairs(batch.continues, rows))};
+    double counts[4] = {static_cast<double>(rows), static_cast<double>(children),
+                        static_cast<double>(ar1_pairs(batch.continues, rows)), static_cast<double>(all_action_rows)};
     reducer_.sum(std::span<double>(counts));
     all_blocks = static_cast<int>(counts[0]);
     all_children = static_cast<int>(counts[1]);
     all_pairs = static_cast<int>(counts[2]);
+    all_action_rows = static_cast<int>(counts[3]);
   }
   if (all_blocks == 0 || all_children == 0) return {};
   VaeStepTerms terms;
   if (local_rows) {
-    terms = gradients(batch, weights, all_blocks, all_children, all_pairs);
+    terms = gradients(batch, weights, all_blocks, all_children, all_pairs, all_action_rows);
   } else {  // none of the minibatch's rows are this rank's: it adds zero gradients
     for (nn::Mlp<float>* network : {&encoder, &prior, &decoder})
       std::ranges::fill(network->gradients(), 0.0f);
@@ -66,7 +76,7 @@ VaeStepTerms VaeTrainer::step(const VaeMinibatch& batch, const VaeWeights& weigh
 }
 
 VaeStepTerms VaeTrainer::gradients(const VaeMinibatch& batch, const VaeWeights& weights, int all_blocks,
-                                   int all_children, int all_pairs) {
+                                   int all_children, int all_pairs, int all_action_rows) {
   const LevelSpec& spec = level_.spec();
   nn::Mlp<float>& encoder = level_.encoder();
   nn::Mlp<float>& prior = level_.prior();
@@ -117,33 +127,8 @@ VaeStepTerms VaeTrainer::gradients(const VaeMinibatch& batch, const VaeWeights& 
   std::fill(d_out_.data(), d_out_.data() + static_cast<size_t>(children) * out, 0.0f);
   terms.reconstruction = reconstruction_l2<float>(decoded, batch.targets, children, out,
                                                   d_out_.data(), 1.0f, all_children);
-  if (batch.action_proprio != nullptr && weights.action > 0.0) {
-    if (below_ == nullptr)
-      throw std::logic_error("VaeTrainer: an action term without the level below");
-    nn::Mlp<float>& d1 = below_->decoder();  // frozen: its own gradients are computed and unused
-    const int in1 = d1.input_size(), actions = d1.output_size();
-    below_in_.resize(children, in1);
-    d_below_out_.resize(children, actions);
-    d_below_in_.resize(children, in1);
-    for (int c = 0; c < children; ++c) {
-      float* row = below_in_.row(c);
-      std::memcpy(row, decoded + static_cast<size_t>(c) * out, sizeof(float) * out);
-      std::memcpy(row + out, batch.action_proprio + static_cast<size_t>(c) * p, sizeof(float) * p);
-    }
-    const float* action = d1.forward(below_in_.data(), children);
-    std::fill(d_below_out_.data(), d_below_out_.data() + static_cast<size_t>(children) * actions,
-              0.0f);
-    terms.action =
-        reconstruction_l2<float>(action, batch.action_targets, children, actions,
-                                 d_below_out_.data(), static_cast<float>(weights.action),
-                                 all_children);
-    d1.backward(d_below_out_.data(), d_below_in_.data(), false);
-    for (int c = 0; c < children; ++c) {
-      float* d = d_out_.row(c);
-      const float* g = d_below_in_.row(c);
-      for (int j = 0; j < out; ++j) d[j] += g[j];
-    }
-  }
+  if (batch.action_targets != nullptr && weights.action > 0.0 && all_action_rows > 0)
+    terms.action = action_term(batch, decoded, weights.action, all_action_rows);
   decoder.backward(d_out_.data(), d_decoder_in_.data(), false);
   std::fill(d_z_.data(), d_z_.data() + static_cast<size_t>(rows) * d, 0.0f);
   for (int c = 0; c < children; ++c) {  // a block's latent feeds every one of its children
@@ -170,6 +155,71 @@ VaeStepTerms VaeTrainer::gradients(const VaeMinibatch& batch, const VaeWeights& 
   encoder.backward(d_heads_q_.data(), nullptr, false);
   prior.backward(d_heads_p_.data(), nullptr, false);
   return terms;
+}
+
+double VaeTrainer::action_term(const VaeMinibatch& batch, const float* decoded, double weight,
+                               int all_action_rows) {
+  const int levels = static_cast<int>(frozen_path_.size());
+  if (levels != level_.spec().level - 1)
+    throw std::logic_error("VaeTrainer: the action term needs the frozen levels " +
+                           std::to_string(level_.spec().level - 1) + "..1 below level " +
+                           std::to_string(level_.spec().level) + ", got " + std::to_string(levels));
+  const int rows = action_row_count(batch), out = level_.spec().output_dim;
+  path_in_.resize(static_cast<size_t>(levels));
+  path_d_in_.resize(static_cast<size_t>(levels));
+  path_d_out_.resize(static_cast<size_t>(levels));
+  // forward: each frozen decoder on the output above it, the row's s^p and its phase
+  const float* above = decoded;
+  int above_width = out;
+  for (int k = 0; k < levels; ++k) {
+    const LatentLevel& frozen = *frozen_path_[static_cast<size_t>(k)];
+    const LevelSpec& fs = frozen.spec();
+    const float* proprio = fs.level == 1 ? batch.action_proprio1 : batch.action_proprio2;
+    if (proprio == nullptr || (fs.phases > 0 && batch.action_phase == nullptr))
+      throw std::logic_error("VaeTrainer: the action term's rows lack level " + std::to_string(fs.level) +
+                             "'s s^p or phases");
+    nn::Mlp<float>& decoder = frozen_path_[static_cast<size_t>(k)]->decoder();
+    const int width = decoder.input_size(), p = fs.proprio_dim;
+    nn::Tensor<float>& in = path_in_[static_cast<size_t>(k)];
+    in.resize(rows, width);
+    for (int r = 0; r < rows; ++r) {
+      const int source = k == 0 && batch.action_parent ? batch.action_parent[r] : r;
+      float* row = in.row(r);
+      std::memcpy(row, above + static_cast<size_t>(source) * above_width, sizeof(float) * above_width);
+      std::memcpy(row + above_width, proprio + static_cast<size_t>(r) * p, sizeof(float) * p);
+      if (fs.phases > 0) {
+        std::fill(row + above_width + p, row + width, 0.0f);
+        row[above_width + p + batch.action_phase[r]] = 1.0f;
+      }
+    }
+    above = decoder.forward(in.data(), rows);  // frozen: its own gradients are computed and unused
+    above_width = decoder.output_size();
+  }
+  nn::Tensor<float>& d_actions = path_d_out_[static_cast<size_t>(levels - 1)];
+  d_actions.resize(rows, above_width);
+  std::fill(d_actions.data(), d_actions.data() + static_cast<size_t>(rows) * above_width, 0.0f);
+  const double loss = reconstruction_l2<float>(above, batch.action_targets, rows, above_width, d_actions.data(),
+                                               static_cast<float>(weight), all_action_rows);
+  // backward through the path; the topmost input gradient lands on the trained decoder's output
+  for (int k = levels - 1; k >= 0; --k) {
+    nn::Mlp<float>& decoder = frozen_path_[static_cast<size_t>(k)]->decoder();
+    nn::Tensor<float>& d_in = path_d_in_[static_cast<size_t>(k)];
+    d_in.resize(rows, decoder.input_size());
+    decoder.backward(path_d_out_[static_cast<size_t>(k)].data(), d_in.data(), false);
+    const int width = k == 0 ? out : frozen_path_[static_cast<size_t>(k - 1)]->decoder().output_size();
+    if (k > 0) {
+      nn::Tensor<float>& d_above = path_d_out_[static_cast<size_t>(k - 1)];
+      d_above.resize(rows, width);
+      for (int r = 0; r < rows; ++r) std::memcpy(d_above.row(r), d_in.row(r), sizeof(float) * width);
+      continue;
+    }
+    for (int r = 0; r < rows; ++r) {
+      float* d = d_out_.row(batch.action_parent ? batch.action_parent[r] : r);
+      const float* g = d_in.row(r);
+      for (int j = 0; j < width; ++j) d[j] += g[j];
+    }
+  }
+  return loss;
 }
 
 void VaeTrainer::save(nn::Checkpoint& checkpoint, const std::string& prefix) const {

@@ -6,8 +6,10 @@
 //   L = (1/C) sum_c ||D(z_block(c), s^p_c[, phase_c]) - target_c||_2 + beta (1/B) sum_b KL(q_b ||
 //   p_b)
 //       + w_ar (1/P) sum_(b continues b-1) ||mu_b - phi mu_(b-1)||_2,   z_b = mu_b + sigma_b eps_b
-// and, optionally, lambda_a (1/C) sum_c ||D1(z-hat_c, s^p_c) - a^T_c||_2 through the frozen D1 (the
-// appendix's generic loss scores decoded actions against the teacher).
+// and, optionally, lambda_a (1/A) sum_a ||D1(... D_(L-1)(z-hat, s^p_a, phase_a) ..., s^p_a) - a^T_a||_2
+// through the frozen lower path (the appendix's generic loss scores decoded actions against the
+// teacher): at level 2 one action row per child (z1-hat through D1), at level 3 one per control
+// step of each child block (z2-hat through D2 at the step's phase, then D1).
 #pragma once
 
 #include <cstdint>
@@ -36,10 +38,15 @@ struct VaeMinibatch {
   const float* child_proprio = nullptr;
   const int* child_phase = nullptr;  // [children], for levels with phases
   const float* targets = nullptr;    // [children, output_dim]
-  // The appendix's action term (level 2 only): each child's decoded z1 through the frozen D1 on
-  // its s^p (normalised by level 1's statistics) against the teacher's action there.
-  const float* action_proprio = nullptr;  // [children, proprio_dim], or null: no action term
-  const float* action_targets = nullptr;  // [children, action_dim]
+  // The appendix's action term: action rows, each a control step under one child, its decoded
+  // output through the frozen path on the step's s^p against the teacher's action there.
+  // action_parent null: row i is child i (level 2, whose children are the steps).
+  int action_rows = 0;                     // with action_parent
+  const int* action_parent = nullptr;      // [action_rows]: the child of each row
+  const int* action_phase = nullptr;       // [rows]: the step's phase in D2's block (level 3)
+  const float* action_proprio1 = nullptr;  // [rows, proprio_dim] by level 1's statistics
+  const float* action_proprio2 = nullptr;  // [rows, proprio_dim] by level 2's (level 3)
+  const float* action_targets = nullptr;   // [rows, action_dim], or null: no action term
 };
 
 struct VaeWeights {
@@ -49,18 +56,19 @@ struct VaeWeights {
 
 struct VaeStepTerms {
   double reconstruction = 0.0, kl = 0.0, ar1 = 0.0, grad_norm = 0.0;
-  double action = 0.0;  // mean ||D1(z-hat, s^p) - a^T||_2 (0 without the term)
+  double action = 0.0;  // mean ||decoded action - a^T||_2 over the action rows (0 without the term)
 };
 
 class VaeTrainer {
  public:
-  // below: the frozen level whose decoder maps the trained level's output to actions, for the
-  // action term (level 1 under a trained level 2); null without it.
+  // frozen_path: the frozen levels whose decoders map the trained level's output to actions, for
+  // the action term, from the level just below down to level 1 ({level 1} under level 2,
+  // {level 2, level 1} under level 3); empty without it.
   // communicator: the ranks of a data-parallel run (docs/distributed.md). Each rank's step() gets its own
   // rows of one minibatch (possibly none); the means divide by the whole minibatch's blocks,
   // children and pairs, and the gradients and terms are summed over ranks in rank order before
   // clipping and Adam, so the level stays the same on every rank. Every rank calls step().
-  explicit VaeTrainer(LatentLevel& level, LatentLevel* below = nullptr,
+  explicit VaeTrainer(LatentLevel& level, std::vector<LatentLevel*> frozen_path = {},
                       nn::Communicator& communicator = nn::single_process());
   VaeStepTerms step(const VaeMinibatch& batch, const VaeWeights& weights);
 
@@ -72,15 +80,17 @@ class VaeTrainer {
   // The loss terms and gradients of this rank's rows, the means over all_* rows (encoder.
   // prior and decoder gradients overwritten).
   VaeStepTerms gradients(const VaeMinibatch& batch, const VaeWeights& weights, int all_blocks,
-                         int all_children, int all_pairs);
+                         int all_children, int all_pairs, int all_action_rows);
+  // The action term's loss, and its gradient added to d_out_ (the trained decoder's output).
+  double action_term(const VaeMinibatch& batch, const float* decoded, double weight, int all_action_rows);
 
   LatentLevel& level_;
-  LatentLevel* below_;
+  std::vector<LatentLevel*> frozen_path_;
   nn::RankReducer reducer_;
   nn::Adam<float> encoder_adam_, prior_adam_, decoder_adam_;
   nn::Tensor<float> prior_in_, mean_q_, log_std_q_, mean_p_, log_std_p_, z_, decoder_in_, d_out_,
-      d_decoder_in_, below_in_, d_below_out_, d_below_in_, d_z_, d_mean_q_, d_log_std_q_, d_mean_p_,
-      d_log_std_p_, d_heads_q_, d_heads_p_;
+      d_decoder_in_, d_z_, d_mean_q_, d_log_std_q_, d_mean_p_, d_log_std_p_, d_heads_q_, d_heads_p_;
+  std::vector<nn::Tensor<float>> path_in_, path_d_in_, path_d_out_;  // per frozen decoder
   std::vector<float> kl_, d_kl_;
 };
 

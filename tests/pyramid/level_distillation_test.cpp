@@ -7,8 +7,11 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <string>
 #include <vector>
 
 #include "../rl/bundled_assets.hpp"
@@ -176,6 +179,46 @@ TEST(LevelDistillation, ActionTermThroughTheFrozenD1) {
                           level2_config());
   plain.collect_rollout();
   EXPECT_EQ(plain.update().action, 0.0);
+}
+
+}  // namespace
+}  // namespace mpyr::pyramid
+
+namespace mpyr::pyramid {
+namespace {
+
+// Level 3's action term over the committed pyramid's frozen levels 1 and 2: every control step is
+// an action row under its z2 child (D2 at the step's phase, then D1), labelled by the teacher.
+TEST(LevelDistillation, LevelThreeActionTermThroughTheFrozenD2AndD1) {
+  Level2Setup setup;
+  rl::GaussianPolicy teacher = rl::GaussianPolicy::load(
+      nn::Checkpoint::load(std::string(MPYR_SOURCE_DIR) + "/assets/models/teacher/policy.ckpt"));
+  const std::string pyramid = std::string(MPYR_SOURCE_DIR) + "/assets/models/pyramid/pyramid.ckpt";
+  DistillConfig config = defaults_for(3);
+  config.encoder_hidden = {64};
+  config.prior_hidden = {64};
+  config.decoder_hidden = {64, 64};
+  config.horizon = 10;
+  config.minibatch_size = 160;
+  config.lr = nn::Schedule::constant(2e-3);
+  config.seed = 7;
+  config.action_weight = 1.0;
+  LevelDistillation learner(*setup.env, *setup.task, PyramidModel::load(std::filesystem::path(pyramid), 2), config,
+                            &teacher);
+  std::vector<double> action;
+  for (int i = 0; i < 3; ++i) {
+    learner.collect_rollout();
+    action.push_back(learner.update().action);
+  }
+  std::printf("level-3 action term over 3 updates: %.4f -> %.4f\n", action.front(), action.back());
+  for (const double a : action) EXPECT_TRUE(a > 0.0 && std::isfinite(a)) << a;
+  // the frozen levels under the trained one are unchanged by the term's backward pass
+  const PyramidModel committed = PyramidModel::load(std::filesystem::path(pyramid), 2);
+  for (int l = 1; l <= 2; ++l) {
+    const auto& before = committed.level(l).decoder().parameters();
+    const auto& after = learner.model().level(l).decoder().parameters();
+    EXPECT_TRUE(std::equal(before.begin(), before.end(), after.begin(), after.end())) << "level " << l;
+  }
 }
 
 }  // namespace
