@@ -136,17 +136,7 @@ void add_bias_velocity_derivative(const Model& model, const TreeLayout& layout, 
   }
   for (int c = nb - 1; c > 0; --c) {
     const int parent = model.body_parent[c];
-    if (parent <= 0) continue;
-    SubtreeCoriolis<L>& to = s.subtree[parent];
-    const SubtreeCoriolis<L>& from = s.subtree[c];
-    to.kxx += from.kxx;
-    to.kyy += from.kyy;
-    to.kzz += from.kzz;
-    to.kxy += from.kxy;
-    to.kxz += from.kxz;
-    to.kyz += from.kyz;
-    to.p += from.p;
-    to.momentum += from.momentum;
+    if (parent > 0) s.subtree[parent] += s.subtree[c];
   }
   for (int j = 0; j < model.nv; ++j) {
     const int bj = model.dof_body[j];

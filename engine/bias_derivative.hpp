@@ -20,6 +20,19 @@ struct SubtreeCoriolis {
 };
 
 template <class L>
+MPYR_LANE_INLINE SubtreeCoriolis<L>& operator+=(SubtreeCoriolis<L>& a, const SubtreeCoriolis<L>& b) {
+  a.kxx += b.kxx;
+  a.kyy += b.kyy;
+  a.kzz += b.kzz;
+  a.kxy += b.kxy;
+  a.kxz += b.kxz;
+  a.kyz += b.kyz;
+  a.p += b.p;
+  a.momentum += b.momentum;
+  return a;
+}
+
+template <class L>
 struct BiasDerivativeScratch {
   // column by column (the general path)
   std::vector<Motion<L>> acceleration;  // per body: d(acceleration)/d(qvel_j)

@@ -50,8 +50,9 @@ struct Level2Setup {
   }
 };
 
-DistillConfig level2_config() {
-  DistillConfig config = defaults_for(2);
+// small networks and rollouts for a temporal level
+DistillConfig small_config(int level) {
+  DistillConfig config = defaults_for(level);
   config.encoder_hidden = {64};
   config.prior_hidden = {64};
   config.decoder_hidden = {64, 64};
@@ -61,6 +62,8 @@ DistillConfig level2_config() {
   config.seed = 7;
   return config;
 }
+
+DistillConfig level2_config() { return small_config(2); }
 
 struct Outcome {
   std::vector<float> parameters;
@@ -194,14 +197,7 @@ TEST(LevelDistillation, LevelThreeActionTermThroughTheFrozenD2AndD1) {
   rl::GaussianPolicy teacher = rl::GaussianPolicy::load(
       nn::Checkpoint::load(std::string(MPYR_SOURCE_DIR) + "/assets/models/teacher/policy.ckpt"));
   const std::string pyramid = std::string(MPYR_SOURCE_DIR) + "/assets/models/pyramid/pyramid.ckpt";
-  DistillConfig config = defaults_for(3);
-  config.encoder_hidden = {64};
-  config.prior_hidden = {64};
-  config.decoder_hidden = {64, 64};
-  config.horizon = 10;
-  config.minibatch_size = 160;
-  config.lr = nn::Schedule::constant(2e-3);
-  config.seed = 7;
+  DistillConfig config = small_config(3);
   config.action_weight = 1.0;
   LevelDistillation learner(*setup.env, *setup.task, PyramidModel::load(std::filesystem::path(pyramid), 2), config,
                             &teacher);
