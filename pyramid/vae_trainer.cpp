@@ -19,6 +19,17 @@ nn::Adam<float> adam_for(const nn::Mlp<float>& network) {
   return nn::Adam<float>(static_cast<int64_t>(network.parameters().size()));
 }
 
+// One decoder input row: [latent; s^p; one-hot phase (when the level has phases)].
+void write_decoder_row(float* row, const float* latent, int latent_dim, const float* proprio, int proprio_dim,
+                       int phases, int phase) {
+  std::memcpy(row, latent, sizeof(float) * latent_dim);
+  std::memcpy(row + latent_dim, proprio, sizeof(float) * proprio_dim);
+  if (phases > 0) {
+    std::fill(row + latent_dim + proprio_dim, row + latent_dim + proprio_dim + phases, 0.0f);
+    row[latent_dim + proprio_dim + phase] = 1.0f;
+  }
+}
+
 // Rows of the action term: the children's, or action_rows with a parent each.
 int action_row_count(const VaeMinibatch& batch) {
   if (batch.action_targets == nullptr) return 0;
@@ -110,16 +121,11 @@ VaeStepTerms VaeTrainer::gradients(const VaeMinibatch& batch, const VaeWeights& 
   nn::gaussian_sample(q, batch.noise, z_.data());
   for (int c = 0; c < children; ++c) {
     const int b = batch.child_block ? batch.child_block[c] : c;
-    float* row = decoder_in_.row(c);
-    std::memcpy(row, z_.row(b), sizeof(float) * d);
     const float* proprio = batch.child_proprio
                                ? batch.child_proprio + static_cast<size_t>(c) * p
                                : batch.encoder_inputs + static_cast<size_t>(b) * in_width;
-    std::memcpy(row + d, proprio, sizeof(float) * p);
-    if (spec.phases > 0) {
-      std::fill(row + d + p, row + dec_width, 0.0f);
-      row[d + p + batch.child_phase[c]] = 1.0f;
-    }
+    write_decoder_row(decoder_in_.row(c), z_.row(b), d, proprio, p, spec.phases,
+                      spec.phases > 0 ? batch.child_phase[c] : 0);
   }
   const float* decoded = decoder.forward(decoder_in_.data(), children);
 
@@ -172,25 +178,20 @@ double VaeTrainer::action_term(const VaeMinibatch& batch, const float* decoded, 
   const float* above = decoded;
   int above_width = out;
   for (int k = 0; k < levels; ++k) {
-    const LatentLevel& frozen = *frozen_path_[static_cast<size_t>(k)];
+    LatentLevel& frozen = *frozen_path_[static_cast<size_t>(k)];
     const LevelSpec& fs = frozen.spec();
     const float* proprio = fs.level == 1 ? batch.action_proprio1 : batch.action_proprio2;
     if (proprio == nullptr || (fs.phases > 0 && batch.action_phase == nullptr))
       throw std::logic_error("VaeTrainer: the action term's rows lack level " + std::to_string(fs.level) +
                              "'s s^p or phases");
-    nn::Mlp<float>& decoder = frozen_path_[static_cast<size_t>(k)]->decoder();
-    const int width = decoder.input_size(), p = fs.proprio_dim;
+    nn::Mlp<float>& decoder = frozen.decoder();
+    const int p = fs.proprio_dim;
     nn::Tensor<float>& in = path_in_[static_cast<size_t>(k)];
-    in.resize(rows, width);
+    in.resize(rows, decoder.input_size());
     for (int r = 0; r < rows; ++r) {
       const int source = k == 0 && batch.action_parent ? batch.action_parent[r] : r;
-      float* row = in.row(r);
-      std::memcpy(row, above + static_cast<size_t>(source) * above_width, sizeof(float) * above_width);
-      std::memcpy(row + above_width, proprio + static_cast<size_t>(r) * p, sizeof(float) * p);
-      if (fs.phases > 0) {
-        std::fill(row + above_width + p, row + width, 0.0f);
-        row[above_width + p + batch.action_phase[r]] = 1.0f;
-      }
+      write_decoder_row(in.row(r), above + static_cast<size_t>(source) * above_width, above_width,
+                        proprio + static_cast<size_t>(r) * p, p, fs.phases, fs.phases > 0 ? batch.action_phase[r] : 0);
     }
     above = decoder.forward(in.data(), rows);  // frozen: its own gradients are computed and unused
     above_width = decoder.output_size();
